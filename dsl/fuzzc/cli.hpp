@@ -1,0 +1,44 @@
+#pragma once
+// What every fuzzc subcommand shares: exit codes, usage errors, and loading a
+// .fuzzy file with its diagnostics printed to stderr.
+
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "fuzzy/dsl/diagnostics.hpp"
+#include "fuzzy/engine/model.hpp"
+
+namespace fuzzc {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_bad_input = 1;  ///< the .fuzzy file or a data file is wrong
+inline constexpr int exit_usage = 2;      ///< the command line is wrong
+
+/// A command line fuzzc cannot act on; main prints it with a pointer to --help.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Bad input already reported to stderr.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Args = std::span<const std::string_view>;
+
+/// Whether stderr is a terminal that wants GCC's colours (NO_COLOR respected).
+bool colour_stderr();
+
+/// Parses and lowers `path`, printing every diagnostic; throws InputError when
+/// there was an error (warnings alone do not stop it).
+fuzzy::Model load_model(const std::string& path);
+
+/// True for -h / --help.
+bool wants_help(Args args);
+
+int run_eval(Args args);
+
+}  // namespace fuzzc

@@ -1,0 +1,57 @@
+// fuzzc: the .fuzzy rule compiler's command line.
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cstdio>
+#include <vector>
+
+#include "cli.hpp"
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(fuzzc::Args);
+};
+
+constexpr std::array commands{
+    Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval},
+};
+
+void print_help() {
+  fmt::print("usage: fuzzc COMMAND [ARGS...]\n\nfuzzc {}: fuzzy rule maps (.fuzzy files) to flat evaluators.\n\ncommands:\n",
+             FUZZC_VERSION);
+  for (const auto& c : commands) fmt::print("  {:<10} {}\n", c.name, c.summary);
+  fmt::print(
+      "\n'fuzzc COMMAND --help' tells more. Exit status: 0 success, 1 bad input (the .fuzzy\n"
+      "file or a data file), 2 bad usage.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+    print_help();
+    return args.empty() ? fuzzc::exit_usage : fuzzc::exit_ok;
+  }
+  if (args[0] == "--version") {
+    fmt::print("fuzzc {}\n", FUZZC_VERSION);
+    return fuzzc::exit_ok;
+  }
+  for (const auto& c : commands) {
+    if (c.name != args[0]) continue;
+    try {
+      return c.run(fuzzc::Args(args).subspan(1));
+    } catch (const fuzzc::UsageError& e) {
+      fmt::print(stderr, "fuzzc: {}\n(see 'fuzzc {} --help')\n", e.what(), c.name);
+      return fuzzc::exit_usage;
+    } catch (const fuzzc::InputError&) {
+      return fuzzc::exit_bad_input;
+    }
+  }
+  fmt::print(stderr, "fuzzc: unknown command '{}' (see 'fuzzc --help')\n", args[0]);
+  return fuzzc::exit_usage;
+}

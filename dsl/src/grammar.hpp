@@ -1,0 +1,140 @@
+#pragma once
+// The .fuzzy grammar (PEGTL 3). One rule per line; rules that name something
+// the AST keeps have their own type so actions.hpp can attach to them, and every
+// rule used under must<> has its message in errors.hpp. docs/language.md is the
+// reader's version of this file.
+
+#include <tao/pegtl.hpp>
+
+namespace fuzzy::dsl::grammar {
+
+using namespace tao::pegtl;
+
+// Layout: spaces, tabs, newlines (LF or CRLF) and '#' comments.
+struct comment : seq<one<'#'>, until<eolf>> {};
+struct blank : sor<space, comment> {};
+struct skip : star<blank> {};
+struct byte_order_mark : utf8::one<0xfeff> {};
+
+// Keywords are reserved: no variable or term may be called `is`.
+struct kw_system : TAO_PEGTL_KEYWORD("system") {};
+struct kw_input : TAO_PEGTL_KEYWORD("input") {};
+struct kw_output : TAO_PEGTL_KEYWORD("output") {};
+struct kw_range : TAO_PEGTL_KEYWORD("range") {};
+struct kw_default : TAO_PEGTL_KEYWORD("default") {};
+struct kw_conjunction : TAO_PEGTL_KEYWORD("conjunction") {};
+struct kw_aggregation : TAO_PEGTL_KEYWORD("aggregation") {};
+struct kw_defuzzifier : TAO_PEGTL_KEYWORD("defuzzifier") {};
+struct kw_map : TAO_PEGTL_KEYWORD("map") {};
+struct kw_when : TAO_PEGTL_KEYWORD("when") {};
+struct kw_if : TAO_PEGTL_KEYWORD("if") {};
+struct kw_then : TAO_PEGTL_KEYWORD("then") {};
+struct kw_and : TAO_PEGTL_KEYWORD("and") {};
+struct kw_is : TAO_PEGTL_KEYWORD("is") {};
+struct keyword : sor<kw_system, kw_input, kw_output, kw_range, kw_default, kw_conjunction, kw_aggregation, kw_defuzzifier, kw_map, kw_when, kw_if, kw_then, kw_and, kw_is> {};
+struct name : seq<not_at<keyword>, identifier> {};
+
+// Numbers: 12, -0.011, .5, 1e-3. A letter straight after one is an error, not a unit.
+struct sign : one<'+', '-'> {};
+struct digits : plus<digit> {};
+struct fraction : seq<one<'.'>, digits> {};
+struct mantissa : sor<seq<digits, opt<fraction>>, fraction> {};
+struct exponent_digits : seq<opt<sign>, digits> {};
+struct exponent : seq<one<'e', 'E'>, must<exponent_digits>> {};
+struct number : seq<opt<sign>, mantissa, opt<exponent>, not_at<identifier_other>> {};
+
+// Punctuation, one type per place it is expected so each gets its own message.
+struct equals : one<'='> {};
+struct comma : one<','> {};
+struct colon : one<':'> {};
+struct unit_text : plus<not_one<']', '\r', '\n'>> {};
+struct unit_close : one<']'> {};
+struct unit : seq<one<'['>, must<unit_text>, must<unit_close>> {};
+
+// system NAME
+struct system_name : name {};
+struct system_decl : seq<kw_system, skip, must<system_name>, skip> {};
+
+// input NAME [unit] range LOW .. HIGH { TERM = shape(a, b, ...) ... }
+struct input_name : name {};
+struct range_low : number {};
+struct range_dots : string<'.', '.'> {};
+struct range_high : number {};
+struct input_range : seq<kw_range, skip, must<range_low>, skip, must<range_dots>, skip, must<range_high>, skip> {};
+struct shape_name : name {};
+struct shape_open : one<'('> {};
+struct breakpoint : number {};
+struct shape_close : one<')'> {};
+struct breakpoint_list : opt<breakpoint, skip, star<comma, skip, must<breakpoint>, skip>> {};
+struct shape_call : seq<shape_name, skip, must<shape_open>, skip, breakpoint_list, must<shape_close>> {};
+struct input_term_name : name {};
+struct input_term_equals : equals {};
+struct input_term : seq<input_term_name, skip, must<input_term_equals>, skip, must<shape_call>, skip> {};
+struct input_open : one<'{'> {};
+struct input_close : one<'}'> {};
+struct input_decl : seq<kw_input, skip, must<input_name>, skip, opt<unit, skip>, opt<input_range>, must<input_open>, skip, star<input_term>, must<input_close>, skip> {};
+
+// output NAME [unit] { TERM = value ... default = value }
+struct output_name : name {};
+struct singleton : number {};
+struct output_term_name : name {};
+struct output_term_equals : equals {};
+struct output_term : seq<output_term_name, skip, must<output_term_equals>, skip, must<singleton>, skip> {};
+struct default_value : number {};
+struct default_equals : equals {};
+struct output_default : seq<kw_default, skip, must<default_equals>, skip, must<default_value>, skip> {};
+struct output_open : one<'{'> {};
+struct output_close : one<'}'> {};
+struct output_decl : seq<kw_output, skip, must<output_name>, skip, opt<unit, skip>, must<output_open>, skip, star<sor<output_default, output_term>>, must<output_close>, skip> {};
+
+// conjunction min | aggregation max | defuzzifier weighted_average
+struct operator_keyword : sor<kw_conjunction, kw_aggregation, kw_defuzzifier> {};
+struct operator_value : name {};
+struct operator_decl : seq<operator_keyword, skip, must<operator_value>, skip> {};
+
+// VARIABLE is TERM, joined by `and`
+struct condition_variable : name {};
+struct condition_is : kw_is {};
+struct condition_term : name {};
+struct condition : seq<condition_variable, skip, must<condition_is>, skip, must<condition_term>, skip> {};
+struct conditions : seq<must<condition>, star<kw_and, skip, must<condition>>> {};
+
+// if CONDITIONS then OUTPUT is TERM [and OUTPUT is TERM ...]
+struct conclusion_variable : name {};
+struct conclusion_is : kw_is {};
+struct conclusion_term : name {};
+struct conclusion : seq<conclusion_variable, skip, must<conclusion_is>, skip, must<conclusion_term>, skip> {};
+struct rule_start : kw_if {};
+struct rule_then : kw_then {};
+struct rule_decl : seq<rule_start, skip, conditions, must<rule_then>, skip, must<conclusion>, star<kw_and, skip, must<conclusion>>> {};
+
+// map OUTPUT[, OUTPUT] [when CONDITIONS] {
+//   ROW_VAR[, ROW_VAR] \ COLUMN_VAR : COLUMN_TERM ...
+//   ROW_TERM : CELL ...
+// }
+// A header or cell word followed by ':' starts the next row instead.
+struct map_start : kw_map {};
+struct map_output : name {};
+struct map_outputs : seq<map_output, skip, star<comma, skip, must<map_output>, skip>> {};
+struct when_clause : seq<kw_when, skip, conditions> {};
+struct map_open : one<'{'> {};
+struct row_variable : name {};
+struct header_backslash : one<'\\'> {};
+struct column_variable : name {};
+struct header_colon : colon {};
+struct ends_row_label : seq<skip, colon> {};
+struct column_label : seq<name, not_at<ends_row_label>> {};
+struct grid_header : seq<row_variable, skip, star<comma, skip, must<row_variable>, skip>, must<header_backslash>, skip, must<column_variable>, skip, must<header_colon>, skip, must<column_label>, skip, star<column_label, skip>> {};
+struct row_label : name {};
+struct row_colon : colon {};
+struct empty_cell : one<'-'> {};
+struct cell : seq<sor<empty_cell, name>, not_at<ends_row_label>> {};
+struct grid_row : seq<row_label, skip, must<row_colon>, skip, star<cell, skip>> {};
+struct map_close : one<'}'> {};
+struct map_decl : seq<map_start, skip, must<map_outputs>, opt<when_clause>, must<map_open>, skip, must<grid_header>, star<grid_row>, must<map_close>, skip> {};
+
+struct declaration : sor<input_decl, output_decl, operator_decl, map_decl, rule_decl> {};
+struct end_of_file : eof {};
+struct file : seq<opt<byte_order_mark>, skip, must<system_decl>, star<declaration>, must<end_of_file>> {};
+
+}  // namespace fuzzy::dsl::grammar

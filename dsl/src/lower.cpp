@@ -1,0 +1,520 @@
+// The semantic pass: resolves names, checks what the grammar cannot, and
+// produces the engine's Model. Every message points at the token it is about.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/spec_list.hpp"
+
+namespace fuzzy::dsl {
+namespace {
+
+/// Combinations checked for coverage at most, per output.
+constexpr std::size_t coverage_limit = 1'000'000;
+/// Uncovered combinations listed per output.
+constexpr std::size_t uncovered_listed = 10;
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean 'x'?)" when one candidate is close enough to be a typo.
+template <class Names>
+std::string suggestion(std::string_view wrong, const Names& candidates) {
+  std::string_view best;
+  std::size_t best_distance = std::max<std::size_t>(2, wrong.size() / 3) + 1;
+  for (const auto& candidate : candidates) {
+    const std::size_t d = edit_distance(wrong, candidate);
+    if (d < best_distance) best_distance = d, best = candidate;
+  }
+  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
+}
+
+template <class Terms>
+std::string term_list(const Terms& terms) {
+  std::string out;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    if (i > 0) out += (i + 1 == terms.size()) ? " and " : ", ";
+    out += terms[i].name;
+  }
+  return out;
+}
+
+class Lowering {
+ public:
+  Lowering(const Source& source, Diagnostics& diagnostics) : source_(source), diag_(diagnostics) {}
+
+  std::optional<Model> run(const ast::File& file) {
+    model_.system = file.system.text;
+    model_.source = source_.name;
+    for (const auto& d : file.declarations) {
+      if (const auto* input = std::get_if<ast::InputDecl>(&d)) declare(*input);
+      if (const auto* output = std::get_if<ast::OutputDecl>(&d)) declare(*output);
+      if (const auto* op = std::get_if<ast::OperatorDecl>(&d)) declare(*op);
+    }
+    if (model_.inputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no input", model_.system));
+    if (model_.outputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no output", model_.system));
+    for (const auto& d : file.declarations) {
+      if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) add(*rule);
+      if (const auto* map = std::get_if<ast::MapDecl>(&d)) add(*map);
+    }
+    if (diag_.has_errors()) return std::nullopt;
+    warn_unused();
+    warn_uncovered();
+    return std::move(model_);
+  }
+
+ private:
+  struct Variable {
+    bool is_output = false;
+    std::size_t index = 0;
+    Position declared;
+  };
+  struct RuleSite {
+    std::size_t rule = 0;
+    Position at;
+  };
+  using Conditions = std::vector<std::size_t>;
+
+  // ---- declarations -------------------------------------------------------
+
+  bool declare_variable(const ast::Name& name, bool is_output, std::size_t index) {
+    const auto [it, inserted] = variables_.try_emplace(name.text, Variable{is_output, index, name.position});
+    if (inserted) return true;
+    diag_.error(name.position, fmt::format("'{}' is declared twice", name.text));
+    diag_.note(it->second.declared, "first declared here");
+    return false;
+  }
+
+  std::optional<double> finite(const ast::Number& n, std::string_view what) {
+    if (std::isfinite(n.value)) return n.value;
+    diag_.error(n.position, fmt::format("{} '{}' is not a finite number", what, n.text));
+    return std::nullopt;
+  }
+
+  template <class Terms>
+  void unique_terms(const Terms& terms, std::string_view variable) {
+    std::map<std::string_view, Position> seen;
+    for (const auto& t : terms) {
+      const auto [it, inserted] = seen.try_emplace(t.name.text, t.name.position);
+      if (inserted) continue;
+      diag_.error(t.name.position, fmt::format("'{}' has two terms named '{}'", variable, t.name.text));
+      diag_.note(it->second, "the first is here");
+    }
+  }
+
+  void declare(const ast::InputDecl& decl) {
+    InputVariable input{.name = decl.name.text, .unit = decl.unit.value_or(""), .range = std::nullopt, .terms = {}};
+    if (decl.range_low && decl.range_high) {
+      const auto low = finite(*decl.range_low, "range end");
+      const auto high = finite(*decl.range_high, "range end");
+      if (low && high && !(*low < *high))
+        diag_.error(decl.range_low->position, fmt::format("empty range: {} is not below {}", decl.range_low->text, decl.range_high->text));
+      else if (low && high)
+        input.range = Range{*low, *high};
+    }
+    if (decl.terms.empty()) diag_.error(decl.name.position, fmt::format("input '{}' has no terms", decl.name.text));
+    unique_terms(decl.terms, decl.name.text);
+    // A term whose shape is wrong is still declared, so rules naming it do not add errors of their own.
+    for (const auto& t : decl.terms) {
+      InputTerm term{.name = t.name.text, .shape = 0, .breakpoints = {}, .ramps = {}};
+      lower_shape(t, term);
+      input.terms.push_back(std::move(term));
+    }
+    if (!declare_variable(decl.name, false, model_.inputs.size())) return;
+    input_terms_declared_.emplace_back();
+    for (const auto& t : decl.terms) input_terms_declared_.back().push_back(t.name.position);
+    model_.inputs.push_back(std::move(input));
+  }
+
+  void lower_shape(const ast::InputTerm& t, InputTerm& term) {
+    const auto shape = find_spec(shape_specs, t.shape.text);
+    if (!shape) {
+      diag_.error(t.shape.position, fmt::format("unknown shape '{}'; the shapes are {}", t.shape.text, keywords_of(shape_specs)));
+      return;
+    }
+    const ShapeSpec& spec = shape_specs[*shape];
+    if (t.breakpoints.size() != spec.arity) {
+      diag_.error(t.shape.position, fmt::format("'{}' takes {} breakpoints ({}), got {}", spec.keyword, spec.arity,
+                                                spec.parameters, t.breakpoints.size()));
+      return;
+    }
+    bool all_finite = true;
+    for (const auto& b : t.breakpoints) {
+      const auto value = finite(b, "breakpoint");
+      all_finite = all_finite && value.has_value();
+      term.breakpoints.push_back(b.value);
+    }
+    if (!all_finite) return;
+    if (!spec.ordered(term.breakpoints)) {
+      std::string written;
+      for (const auto& b : t.breakpoints) written += (written.empty() ? "" : ", ") + b.text;
+      diag_.error(t.shape.position, fmt::format("the breakpoints of '{}' must satisfy {}; got {}", spec.keyword, spec.order, written));
+      return;
+    }
+    term.shape = *shape;
+    term.ramps = spec.ramps(term.breakpoints);
+  }
+
+  void declare(const ast::OutputDecl& decl) {
+    OutputVariable output{.name = decl.name.text, .unit = decl.unit.value_or(""), .terms = {}};
+    if (decl.default_value)
+      if (const auto value = finite(*decl.default_value, "default")) output.default_value = *value;
+    if (decl.terms.empty()) diag_.error(decl.name.position, fmt::format("output '{}' has no terms", decl.name.text));
+    unique_terms(decl.terms, decl.name.text);
+    for (const auto& t : decl.terms) {
+      (void)finite(t.value, "value");
+      output.terms.push_back({t.name.text, t.value.value});
+    }
+    if (!declare_variable(decl.name, true, model_.outputs.size())) return;
+    output_terms_declared_.emplace_back();
+    for (const auto& t : decl.terms) output_terms_declared_.back().push_back(t.name.position);
+    model_.outputs.push_back(std::move(output));
+  }
+
+  template <class Specs>
+  void choose(const ast::OperatorDecl& decl, const Specs& specs, std::size_t& slot) {
+    const auto [it, inserted] = operators_set_.try_emplace(decl.keyword.text, decl.keyword.position);
+    if (!inserted) {
+      diag_.error(decl.keyword.position, fmt::format("the {} is chosen twice", decl.keyword.text));
+      diag_.note(it->second, "first chosen here");
+      return;
+    }
+    if (const auto index = find_spec(specs, decl.value.text))
+      slot = *index;
+    else
+      diag_.error(decl.value.position,
+                  fmt::format("unknown {} '{}'; expected {}", decl.keyword.text, decl.value.text, keywords_of(specs)));
+  }
+
+  void declare(const ast::OperatorDecl& decl) {
+    if (decl.keyword.text == "conjunction") choose(decl, conjunction_specs, model_.operators.conjunction);
+    if (decl.keyword.text == "aggregation") choose(decl, aggregation_specs, model_.operators.aggregation);
+    if (decl.keyword.text == "defuzzifier") choose(decl, defuzzifier_specs, model_.operators.defuzzifier);
+  }
+
+  // ---- name resolution ----------------------------------------------------
+
+  std::vector<std::string> variable_names(bool outputs) const {
+    std::vector<std::string> names;
+    for (const auto& [name, v] : variables_)
+      if (v.is_output == outputs) names.push_back(name);
+    return names;
+  }
+
+  /// The index of the input (want_output false) or output named `name`.
+  std::optional<std::size_t> resolve(const ast::Name& name, bool want_output, std::string_view role) {
+    const auto it = variables_.find(name.text);
+    if (it == variables_.end()) {
+      diag_.error(name.position, fmt::format("unknown {} '{}'{}", want_output ? "output" : "input", name.text,
+                                             suggestion(name.text, variable_names(want_output))));
+      return std::nullopt;
+    }
+    if (it->second.is_output != want_output) {
+      diag_.error(name.position, fmt::format("'{}' is an {}; {}", name.text, want_output ? "input" : "output", role));
+      return std::nullopt;
+    }
+    return it->second.index;
+  }
+
+  template <class Terms>
+  static std::optional<std::size_t> term_index(const Terms& terms, std::string_view name) {
+    const auto it = std::find_if(terms.begin(), terms.end(), [&](const auto& t) { return t.name == name; });
+    if (it == terms.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - terms.begin());
+  }
+
+  /// Where else a term of this name is declared, to explain a term used on the wrong variable.
+  std::string owner_of(std::string_view term) const {
+    for (const auto& v : model_.inputs)
+      if (term_index(v.terms, term)) return fmt::format("input '{}'", v.name);
+    for (const auto& v : model_.outputs)
+      if (term_index(v.terms, term)) return fmt::format("output '{}'", v.name);
+    return {};
+  }
+
+  template <class Variable>
+  std::optional<std::size_t> resolve_term(const Variable& variable, const ast::Name& term, std::string_view kind) {
+    if (const auto index = term_index(variable.terms, term.text)) return index;
+    const std::string owner = owner_of(term.text);
+    if (!owner.empty())
+      diag_.error(term.position, fmt::format("'{}' is a term of {}, not of {} '{}'", term.text, owner, kind, variable.name));
+    else
+      diag_.error(term.position, fmt::format("{} '{}' has no term '{}'; its terms are {}", kind, variable.name, term.text,
+                                             term_list(variable.terms)));
+    return std::nullopt;
+  }
+
+  std::optional<std::size_t> input_term(std::size_t input, const ast::Name& term) {
+    return resolve_term(model_.inputs[input], term, "input");
+  }
+  std::optional<std::size_t> output_term(std::size_t output, const ast::Name& term) {
+    return resolve_term(model_.outputs[output], term, "output");
+  }
+
+  /// Sets conditions[input] = term, rejecting a second test of the same input.
+  bool condition(Conditions& conditions, std::vector<Position>& tested_at, std::size_t input, std::size_t term,
+                 const ast::Name& where) {
+    if (conditions[input] != any_term) {
+      diag_.error(where.position, fmt::format("'{}' is tested twice in this rule", where.text));
+      diag_.note(tested_at[input], "tested here first");
+      return false;
+    }
+    conditions[input] = term;
+    tested_at[input] = where.position;
+    return true;
+  }
+
+  bool clauses(const std::vector<ast::Clause>& written, Conditions& conditions, std::vector<Position>& tested_at) {
+    bool ok = true;
+    for (const auto& c : written) {
+      const auto input = resolve(c.variable, false, "conditions test inputs");
+      const auto term = input ? input_term(*input, c.term) : std::nullopt;
+      ok = term && condition(conditions, tested_at, *input, *term, c.variable) && ok;
+    }
+    return ok;
+  }
+
+  // ---- rules --------------------------------------------------------------
+
+  std::string describe(const Conditions& conditions) const {
+    std::string out;
+    for (std::size_t i = 0; i < conditions.size(); ++i) {
+      if (conditions[i] == any_term) continue;
+      out += fmt::format("{}{} is {}", out.empty() ? "" : " and ", model_.inputs[i].name, model_.inputs[i].terms[conditions[i]].name);
+    }
+    return out;
+  }
+
+  /// Adds a rule unless an identical condition already concludes the same output.
+  void emit(Rule rule, Position at) {
+    const auto [it, inserted] = rule_sites_.try_emplace({rule.output, rule.conditions}, RuleSite{model_.rules.size(), at});
+    if (!inserted) {
+      const Rule& first = model_.rules[it->second.rule];
+      const auto& terms = model_.outputs[rule.output].terms;
+      if (first.term != rule.term) {
+        diag_.error(at, fmt::format("'{}' is given two values when {}: {} here, {} before", model_.outputs[rule.output].name,
+                                    describe(rule.conditions), terms[rule.term].name, terms[first.term].name));
+        diag_.note(it->second.at, fmt::format("{} is concluded here", terms[first.term].name));
+      } else {
+        diag_.warning(at, fmt::format("this rule repeats an earlier one ({} then {} is {})", describe(rule.conditions),
+                                      model_.outputs[rule.output].name, terms[rule.term].name));
+        diag_.note(it->second.at, "the earlier rule");
+      }
+      return;
+    }
+    model_.rules.push_back(std::move(rule));
+  }
+
+  void add(const ast::RuleDecl& decl) {
+    Conditions conditions(model_.inputs.size(), any_term);
+    std::vector<Position> tested_at(model_.inputs.size());
+    bool ok = clauses(decl.conditions, conditions, tested_at);
+    for (const auto& c : decl.conclusions) {
+      const auto output = resolve(c.variable, true, "a rule concludes an output");
+      const auto term = output ? output_term(*output, c.term) : std::nullopt;
+      if (!ok || !term) continue;
+      emit({conditions, *output, *term, fmt::format("line {}", decl.position.line)}, c.variable.position);
+    }
+  }
+
+  /// Each distinct name once; an error at every repeat.
+  bool distinct(const std::vector<ast::Name>& names, std::string_view what) {
+    std::map<std::string_view, Position> seen;
+    bool ok = true;
+    for (const auto& n : names) {
+      const auto [it, inserted] = seen.try_emplace(n.text, n.position);
+      if (inserted) continue;
+      diag_.error(n.position, fmt::format("{} '{}' appears twice", what, n.text));
+      diag_.note(it->second, "first here");
+      ok = false;
+    }
+    return ok;
+  }
+
+  void add(const ast::MapDecl& map) {
+    bool ok = distinct(map.outputs, "output");
+    std::vector<std::size_t> outputs;
+    for (const auto& o : map.outputs)
+      if (const auto index = resolve(o, true, "a map's cells conclude an output")) outputs.push_back(*index);
+    if (map.row_variables.size() != map.outputs.size()) {
+      diag_.error(map.row_variables.front().position,
+                  fmt::format("the map concludes {} output{} but its header names {} row variable{}; give one row variable "
+                              "per output, in the same order",
+                              map.outputs.size(), map.outputs.size() == 1 ? "" : "s", map.row_variables.size(),
+                              map.row_variables.size() == 1 ? "" : "s"));
+      ok = false;
+    }
+    std::vector<std::size_t> rows;
+    for (const auto& r : map.row_variables)
+      if (const auto index = resolve(r, false, "a grid's rows are an input's terms")) rows.push_back(*index);
+    const auto column = resolve(map.column_variable, false, "a grid's columns are an input's terms");
+    if (!ok || outputs.size() != map.outputs.size() || rows.size() != map.row_variables.size() || !column) return;
+
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k] == *column) {
+        diag_.error(map.row_variables[k].position, fmt::format("'{}' cannot be both the rows and the columns", map.column_variable.text));
+        return;
+      }
+    Conditions base(model_.inputs.size(), any_term);
+    std::vector<Position> tested_at(model_.inputs.size());
+    if (!clauses(map.when, base, tested_at)) return;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      for (const std::size_t axis : {rows[k], *column})
+        if (base[axis] != any_term) {
+          const auto& axis_name = axis == *column ? map.column_variable : map.row_variables[k];
+          diag_.error(axis_name.position, fmt::format("'{}' is fixed by 'when' and is also a grid axis", axis_name.text));
+          diag_.note(tested_at[axis], "fixed here");
+          return;
+        }
+
+    std::vector<std::optional<std::size_t>> columns;
+    for (const auto& c : map.columns) columns.push_back(input_term(*column, c));
+    ok = distinct(map.columns, "column") && std::all_of(columns.begin(), columns.end(), [](const auto& c) { return c.has_value(); });
+    std::vector<ast::Name> labels;
+    for (const auto& row : map.rows) labels.push_back(row.label);
+    ok = distinct(labels, "row") && ok;
+    if (!ok) return;
+
+    for (const auto& row : map.rows) {
+      std::vector<std::size_t> row_terms;
+      for (const std::size_t r : rows)
+        if (const auto t = input_term(r, row.label)) row_terms.push_back(*t);
+      if (row_terms.size() != rows.size()) continue;
+      if (row.cells.size() != columns.size()) {
+        const Position at = row.cells.size() > columns.size() ? row.cells[columns.size()].position : row.label.position;
+        diag_.error(at, fmt::format("row '{}' has {} cell{} but the header has {} column{}", row.label.text, row.cells.size(),
+                                    row.cells.size() == 1 ? "" : "s", columns.size(), columns.size() == 1 ? "" : "s"));
+        continue;
+      }
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const ast::Name& cell = row.cells[c];
+        if (cell.text == "-") continue;
+        for (std::size_t k = 0; k < outputs.size(); ++k) {
+          const auto term = output_term(outputs[k], cell);
+          if (!term) continue;
+          Conditions conditions = base;
+          conditions[rows[k]] = row_terms[k];
+          conditions[*column] = *columns[c];
+          emit({std::move(conditions), outputs[k], *term,
+                fmt::format("line {}: map row {} is {}, column {} is {}", cell.position.line, map.row_variables[k].text,
+                            row.label.text, map.column_variable.text, map.columns[c].text)},
+               cell.position);
+        }
+      }
+    }
+  }
+
+  // ---- warnings -----------------------------------------------------------
+
+  void warn_unused() {
+    std::vector<std::vector<bool>> input_used(model_.inputs.size());
+    std::vector<std::vector<bool>> output_used(model_.outputs.size());
+    for (std::size_t i = 0; i < model_.inputs.size(); ++i) input_used[i].assign(model_.inputs[i].terms.size(), false);
+    for (std::size_t o = 0; o < model_.outputs.size(); ++o) output_used[o].assign(model_.outputs[o].terms.size(), false);
+    for (const Rule& rule : model_.rules) {
+      output_used[rule.output][rule.term] = true;
+      for (std::size_t i = 0; i < rule.conditions.size(); ++i)
+        if (rule.conditions[i] != any_term) input_used[i][rule.conditions[i]] = true;
+    }
+    const auto report = [&](const auto& variables, const auto& used, const auto& declared, std::string_view kind,
+                            std::string_view whole, std::string_view part) {
+      for (std::size_t v = 0; v < variables.size(); ++v) {
+        if (std::none_of(used[v].begin(), used[v].end(), [](bool u) { return u; })) {
+          diag_.warning(variables_.at(variables[v].name).declared, fmt::format("{} '{}' {}", kind, variables[v].name, whole));
+          continue;
+        }
+        for (std::size_t t = 0; t < used[v].size(); ++t)
+          if (!used[v][t])
+            diag_.warning(declared[v][t], fmt::format("term '{}' of {} '{}' {}", variables[v].terms[t].name, kind, variables[v].name, part));
+      }
+    };
+    report(model_.inputs, input_used, input_terms_declared_, "input", "is tested by no rule", "is tested by no rule");
+    report(model_.outputs, output_used, output_terms_declared_, "output", "is concluded by no rule; it always takes its default",
+           "is concluded by no rule");
+  }
+
+  /// Every combination of the terms of the inputs an output's rules test should
+  /// meet at least one rule; list the ones that do not.
+  void warn_uncovered() {
+    for (std::size_t o = 0; o < model_.outputs.size(); ++o) {
+      std::vector<std::size_t> tested;  // inputs this output's rules test
+      std::set<Conditions> exact;       // rules that test all of them
+      std::vector<const Rule*> partial;
+      for (std::size_t i = 0; i < model_.inputs.size(); ++i)
+        if (std::any_of(model_.rules.begin(), model_.rules.end(), [&](const Rule& r) { return r.output == o && r.conditions[i] != any_term; }))
+          tested.push_back(i);
+      if (tested.empty()) continue;
+      std::size_t combinations = 1;
+      for (const std::size_t i : tested) {
+        combinations *= model_.inputs[i].terms.size();
+        if (combinations > coverage_limit) break;
+      }
+      if (combinations > coverage_limit) continue;
+      for (const Rule& r : model_.rules) {
+        if (r.output != o) continue;
+        if (std::all_of(tested.begin(), tested.end(), [&](std::size_t i) { return r.conditions[i] != any_term; }))
+          exact.insert(r.conditions);
+        else
+          partial.push_back(&r);
+      }
+      Conditions combo(model_.inputs.size(), any_term);
+      for (const std::size_t i : tested) combo[i] = 0;
+      std::vector<std::string> uncovered;
+      std::size_t uncovered_count = 0;
+      for (std::size_t n = 0; n < combinations; ++n) {
+        const bool covered = exact.count(combo) > 0 || std::any_of(partial.begin(), partial.end(), [&](const Rule* r) {
+                               return std::all_of(tested.begin(), tested.end(), [&](std::size_t i) {
+                                 return r->conditions[i] == any_term || r->conditions[i] == combo[i];
+                               });
+                             });
+        if (!covered && uncovered_count++ < uncovered_listed) uncovered.push_back(describe(combo));
+        for (const std::size_t i : tested) {  // next combination, odometer order
+          if (++combo[i] < model_.inputs[i].terms.size()) break;
+          combo[i] = 0;
+        }
+      }
+      if (uncovered_count == 0) continue;
+      const auto& name = model_.outputs[o].name;
+      diag_.warning(variables_.at(name).declared,
+                    fmt::format("{} of {} combinations of input terms fire no rule for '{}'{}", uncovered_count, combinations, name,
+                                std::isnan(model_.outputs[o].default_value) ? " (and it has no default)" : ""));
+      for (const auto& u : uncovered) diag_.note({}, fmt::format("not covered: {}", u));
+      if (uncovered_count > uncovered.size()) diag_.note({}, fmt::format("and {} more", uncovered_count - uncovered.size()));
+    }
+  }
+
+  const Source& source_;
+  Diagnostics& diag_;
+  Model model_;
+  std::map<std::string, Variable, std::less<>> variables_;
+  std::vector<std::vector<Position>> input_terms_declared_;
+  std::vector<std::vector<Position>> output_terms_declared_;
+  std::map<std::string, Position, std::less<>> operators_set_;
+  std::map<std::pair<std::size_t, Conditions>, RuleSite> rule_sites_;
+};
+
+}  // namespace
+
+std::optional<Model> lower(const ast::File& file, const Source& source, Diagnostics& diagnostics) {
+  return Lowering(source, diagnostics).run(file);
+}
+
+}  // namespace fuzzy::dsl

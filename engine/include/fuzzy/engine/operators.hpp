@@ -1,0 +1,61 @@
+#pragma once
+// The inference operators a model can choose. Each list is the one place that
+// names an operator: its keyword, what it computes, and the C++ expression the
+// header generator writes for it. Defaults are the thesis's (min, max,
+// weighted average).
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+namespace fuzzy {
+
+/// Combines the memberships of a rule's conditions into its strength.
+struct ConjunctionSpec {
+  std::string_view keyword;
+  double (*combine)(double strength, double membership);
+  std::string_view cpp;  ///< expression over `a` and `b`
+};
+
+/// Combines the strengths of the rules concluding one output term.
+struct AggregationSpec {
+  std::string_view keyword;
+  double (*combine)(double activation, double strength);
+  std::string_view cpp;  ///< expression over `a` and `b`
+};
+
+/// Turns the activations of an output's terms into one value, given
+/// num = Σ act·value and den = Σ act (den > 0: some rule fired).
+struct DefuzzifierSpec {
+  std::string_view keyword;
+  double (*finish)(double num, double den);
+  std::string_view cpp;  ///< expression over `num` and `den`
+  std::string_view meaning;
+};
+
+inline constexpr std::array conjunction_specs{
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "std::min(a, b)"},
+    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "a * b"},
+};
+
+inline constexpr std::array aggregation_specs{
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "std::max(a, b)"},
+    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "a + b"},
+};
+
+inline constexpr std::array defuzzifier_specs{
+    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "num / den",
+                    "sum(act * value) / sum(act) over the output's terms"},
+    DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "num",
+                    "sum(act * value) over the output's terms"},
+};
+
+/// Indices into the lists above.
+struct Operators {
+  std::size_t conjunction = 0;  // min
+  std::size_t aggregation = 0;  // max
+  std::size_t defuzzifier = 0;  // weighted_average
+};
+
+}  // namespace fuzzy

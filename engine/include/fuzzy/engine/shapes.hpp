@@ -1,0 +1,77 @@
+#pragma once
+// Membership shapes. Every shape is written as the clamp to [0, 1] of the
+// smaller of two ramps, each ramp the affine function (x - anchor) * slope.
+// That one form is what the interpreter, the branch-free evaluator and the
+// generated headers all compute, so they agree to the bit; a new shape is one
+// entry in `shape_specs` (its keyword, arity, ordering rule and ramps).
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace fuzzy {
+
+struct Ramp {
+  double anchor = 0.0;  ///< where the ramp crosses 0
+  double slope = 0.0;   ///< 1 / (run), negative for a falling edge
+
+  template <class T>
+  [[nodiscard]] constexpr T operator()(T x) const noexcept {
+    return (x - static_cast<T>(anchor)) * static_cast<T>(slope);
+  }
+};
+
+/// A shape with one edge repeats it: min(r, r) == r exactly.
+using Ramps = std::array<Ramp, 2>;
+
+struct ShapeSpec {
+  std::string_view keyword;     ///< as written in .fuzzy files
+  std::string_view parameters;  ///< breakpoint names, for messages and docs
+  std::string_view order;       ///< the ordering the breakpoints must satisfy
+  std::size_t arity;
+  bool (*ordered)(std::span<const double> p);
+  Ramps (*ramps)(std::span<const double> p);
+  std::string_view meaning;     ///< one line for `fuzzc --help` and the docs
+};
+
+namespace detail {
+[[nodiscard]] constexpr Ramp rising(double from, double to) { return {from, 1.0 / (to - from)}; }
+[[nodiscard]] constexpr Ramp falling(double from, double to) { return {to, -1.0 / (to - from)}; }
+}  // namespace detail
+
+inline constexpr std::array shape_specs{
+    ShapeSpec{"triangle", "a, b, c", "a < b < c", 3,
+              [](std::span<const double> p) { return p[0] < p[1] && p[1] < p[2]; },
+              [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::falling(p[1], p[2])}; },
+              "0 outside (a, c), 1 at b, linear in between"},
+    ShapeSpec{"trapezoid", "a, b, c, d", "a < b <= c < d", 4,
+              [](std::span<const double> p) { return p[0] < p[1] && p[1] <= p[2] && p[2] < p[3]; },
+              [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::falling(p[2], p[3])}; },
+              "0 outside (a, d), 1 on [b, c], linear on the edges"},
+    ShapeSpec{"shoulder_left", "a, b", "a < b", 2,
+              [](std::span<const double> p) { return p[0] < p[1]; },
+              [](std::span<const double> p) { return Ramps{detail::falling(p[0], p[1]), detail::falling(p[0], p[1])}; },
+              "1 up to a, 0 from b on, linear in between"},
+    ShapeSpec{"shoulder_right", "a, b", "a < b", 2,
+              [](std::span<const double> p) { return p[0] < p[1]; },
+              [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::rising(p[0], p[1])}; },
+              "0 up to a, 1 from b on, linear in between"},
+};
+
+/// min that keeps NaN when `a` is NaN (std::min returns its first argument
+/// unless `b < a`); the generated code uses the same argument order.
+template <class T>
+[[nodiscard]] constexpr T min_keep_first(T a, T b) noexcept { return b < a ? b : a; }
+
+/// μ(x) = clamp(min(r0(x), r1(x)), 0, 1). NaN maps to 0: a NaN input belongs to
+/// no term. ±inf saturates like any value far beyond the breakpoints.
+template <class T>
+[[nodiscard]] constexpr T membership(const Ramps& r, T x) noexcept {
+  const T edge = min_keep_first(r[0](x), r[1](x));
+  const T capped = min_keep_first(edge, T(1));
+  return std::max(T(0), capped);  // (0 < capped) ? capped : 0, so NaN -> 0
+}
+
+}  // namespace fuzzy
