@@ -1,1 +1,28 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+# Catch2's main is compiled once; the test sources link against it.
+add_library(catch_main OBJECT catch_main.cpp)
+target_link_libraries(catch_main PUBLIC Catch2::Catch2)
+
+# The literal transcription of Anexo B, shared by the tests that check against the thesis.
+add_library(anexo_b_oracle STATIC oracle/anexo_b.cpp)
+target_include_directories(anexo_b_oracle PUBLIC oracle)
+
+add_executable(fuzzc_tests
+  engine/shapes_test.cpp
+  engine/interpreter_test.cpp
+  engine/csv_test.cpp
+  dsl/cases_test.cpp
+  dsl/diagnostics_test.cpp
+  dsl/segway_test.cpp
+
+)
+target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzy::dsl fuzzy::engine anexo_b_oracle fmt::fmt)
+target_compile_definitions(fuzzc_tests PRIVATE
+  FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FUZZC_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/dsl/cases")
+catch_discover_tests(fuzzc_tests)
+
+
+add_subdirectory(cli)

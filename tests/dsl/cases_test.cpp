@@ -1,0 +1,91 @@
+// The parser's catalogue: every file under cases/good must load, every file
+// under cases/bad must not, and each file lists, in '# expect: ' comments, the
+// errors and warnings it must produce (line:column: severity: message), in order.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "fuzzy/dsl/parse.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fuzzy::dsl::Severity;
+
+std::vector<std::string> cases(const std::string& folder) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(FUZZC_CASES_DIR) / folder))
+    if (entry.path().extension() == ".fuzzy") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<std::string> expected_in(const std::string& text) {
+  static constexpr std::string_view marker = "# expect: ";
+  std::vector<std::string> out;
+  for (std::size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) {
+    const auto begin = at + marker.size();
+    auto end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    if (text[end - 1] == '\r') --end;
+    out.push_back(text.substr(begin, end - begin));
+  }
+  return out;
+}
+
+std::vector<std::string> reported(const fuzzy::dsl::Diagnostics& diagnostics) {
+  static constexpr std::string_view names[] = {"error", "warning", "note"};
+  std::vector<std::string> out;
+  for (const auto& d : diagnostics.items()) {
+    if (d.severity == Severity::note) continue;
+    const auto severity = names[static_cast<std::size_t>(d.severity)];
+    out.push_back(d.position.line == 0 ? fmt::format("{}: {}", severity, d.message)
+                                       : fmt::format("{}:{}: {}: {}", d.position.line, d.position.column, severity, d.message));
+  }
+  return out;
+}
+
+void check_case(const std::string& path, bool must_load) {
+  const auto source = fuzzy::dsl::read_source(path);
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto model = fuzzy::dsl::load(source, diagnostics);
+  INFO(fuzzy::dsl::format(source, diagnostics));
+  CHECK(model.has_value() == must_load);
+  CHECK(reported(diagnostics) == expected_in(source.text));
+}
+
+}  // namespace
+
+TEST_CASE("valid files load, with exactly the warnings they list", "[dsl][cases]") {
+  const auto files = cases("good");
+  REQUIRE(files.size() >= 5);
+  for (const auto& path : files) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) { check_case(path, true); }
+  }
+}
+
+TEST_CASE("broken files are refused, each with its message, line and column", "[dsl][cases]") {
+  const auto files = cases("bad");
+  REQUIRE(files.size() >= 25);
+  for (const auto& path : files) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      REQUIRE_FALSE(expected_in(fuzzy::dsl::read_source(path).text).empty());
+      check_case(path, false);
+    }
+  }
+}
+
+TEST_CASE("inputs with no text to hold a comment", "[dsl][cases]") {
+  const auto [text, expected] = GENERATE(table<std::string, std::string>({
+      {"", "1:1: error: a .fuzzy file starts with 'system NAME'"},
+      {"\xEF\xBB\xBF", "1:4: error: a .fuzzy file starts with 'system NAME'"},
+      {std::string("\x00\x01\xff\xfe", 4), "1:1: error: a .fuzzy file starts with 'system NAME'"},
+      {"system s\n\xff\xfe garbage", "2:1: error: expected a declaration: input, output, map, if, conjunction, aggregation or defuzzifier"},
+      {"system", "1:7: error: expected the system's name after 'system'"},
+  }));
+  fuzzy::dsl::Diagnostics diagnostics;
+  CHECK_FALSE(fuzzy::dsl::load({"raw.fuzzy", text}, diagnostics).has_value());
+  CHECK(reported(diagnostics) == std::vector<std::string>{expected});
+}
