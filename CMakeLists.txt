@@ -19,6 +19,9 @@ find_package(pegtl 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(FuzzcGenerate)
+
 add_subdirectory(engine)
 add_subdirectory(dsl)
 

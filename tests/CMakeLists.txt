@@ -26,3 +26,4 @@ catch_discover_tests(fuzzc_tests)
 
 
 add_subdirectory(cli)
+add_subdirectory(codegen)

@@ -40,5 +40,7 @@ fuzzy::Model load_model(const std::string& path);
 bool wants_help(Args args);
 
 int run_eval(Args args);
+int run_compile(Args args);
+int run_ir(Args args);
 
 }  // namespace fuzzc

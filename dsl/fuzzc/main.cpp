@@ -17,7 +17,9 @@ struct Command {
 };
 
 constexpr std::array commands{
+    Command{"compile", "write a standalone C++ header with a branch-free evaluator", fuzzc::run_compile},
     Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval},
+    Command{"ir", "print the flat IR the evaluators and generators read", fuzzc::run_ir},
 };
 
 void print_help() {

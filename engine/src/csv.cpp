@@ -1,8 +1,9 @@
 #include "fuzzy/engine/csv.hpp"
 
+#include "fuzzy/engine/shortest.hpp"
+
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 
 namespace fuzzy::csv {
@@ -103,10 +104,6 @@ std::vector<std::vector<double>> numbers(const Table& table, std::span<const std
   return out;
 }
 
-std::string format_number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return {buffer, result.ptr};
-}
+std::string format_number(double value) { return shortest(value); }
 
 }  // namespace fuzzy::csv

@@ -46,3 +46,24 @@ fuzzc_cli_test(no_command EXIT 2 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_
 fuzzc_cli_test(unknown_command EXIT 2 STDERR "unknown command 'frobnicate'" COMMAND $<TARGET_FILE:fuzzc> frobnicate)
 fuzzc_cli_test(eval_without_csv EXIT 2 STDERR "give the inputs with --csv" COMMAND $<TARGET_FILE:fuzzc> eval ${segway})
 fuzzc_cli_test(eval_unknown_option EXIT 2 STDERR "unknown option '--fast'" COMMAND $<TARGET_FILE:fuzzc> eval ${segway} --fast)
+
+# fuzzc compile and fuzzc ir
+fuzzc_cli_test(golden_header EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.hpp
+  REFRESH "build/dsl/fuzzc/fuzzc compile rules/segway.fuzzy -o tests/golden/segway.hpp"
+  COMMAND $<TARGET_FILE:fuzzc> compile rules/segway.fuzzy -o -)
+fuzzc_cli_test(golden_ir EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.ir
+  REFRESH "build/dsl/fuzzc/fuzzc ir rules/segway.fuzzy > tests/golden/segway.ir"
+  COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy)
+fuzzc_cli_test(compile_help EXIT 0 STDOUT "usage: fuzzc compile FILE.fuzzy -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile --help)
+fuzzc_cli_test(compile_without_output EXIT 2 STDERR "name the header with -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile ${segway})
+fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float, not 'half'"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.hpp --scalar half)
+fuzzc_cli_test(compile_keyword_namespace EXIT 1 STDERR "namespace 'class' cannot be a C\\+\\+ name"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --namespace class)
+
+# A failed compile leaves an existing output as it was and no temporary file beside it.
+add_test(NAME cli.compile_keeps_output_on_error
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad/unknown_term.fuzzy
+                 -DGOOD=${segway} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/keeps_output -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)

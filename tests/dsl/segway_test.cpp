@@ -8,8 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <random>
 
+#include "../points.hpp"
 #include "../support.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/csv.hpp"
@@ -20,16 +20,7 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 constexpr double tolerance = 1e-12;
-constexpr double limits[] = {0.011, 0.08, 0.9, 0.9, 0.3};  // phi3, phi3_dot, vel_right, vel_left, curv
-
 oracle::AnexoBOutputs thesis(const std::vector<double>& x) { return oracle::anexo_b({x[0], x[1], x[2], x[3], x[4]}); }
-
-/// Every breakpoint of a limit L, just either side of it, and values far beyond.
-std::vector<double> probes(double limit) {
-  const double d = limit * 1e-9;
-  return {-std::numeric_limits<double>::infinity(), -1e6 * limit, -limit - d, -limit, -limit + d, -limit / 2, -d,
-          -std::numeric_limits<double>::denorm_min(), 0.0, d, limit / 3, limit - d, limit, limit + d, 10 * limit};
-}
 
 void check_against_thesis(const fuzzy::Model& model, const std::vector<double>& x, fuzzy::Trace& trace) {
   fuzzy::evaluate(model, x, trace);
@@ -67,34 +58,17 @@ TEST_CASE("segway.fuzzy equals Anexo B on a grid through every breakpoint", "[se
   const auto model = test::segway_model();
   fuzzy::Trace trace;
   std::size_t points = 0;
-  std::vector<double> x(5);
-  for (const double a : probes(limits[0]))
-    for (const double b : probes(limits[1]))
-      for (const double c : probes(limits[2]))
-        for (const double d : probes(limits[3]))
-          for (const double e : probes(limits[4])) {
-            x = {a, b, c, d, e};
-            check_against_thesis(model, x, trace);
-            ++points;
-          }
+  test::for_each_probe_point([&](const std::vector<double>& x) {
+    check_against_thesis(model, x, trace);
+    ++points;
+  });
   CHECK(points >= 10'000);
 }
 
 TEST_CASE("segway.fuzzy equals Anexo B at random points well beyond the limits", "[segway][oracle]") {
   const auto model = test::segway_model();
   fuzzy::Trace trace;
-  std::mt19937_64 rng(20111214);
-  std::uniform_real_distribution<double> near(-3.0, 3.0);       // in units of each input's limit
-  std::uniform_real_distribution<double> exponent(-3.0, 8.0);    // magnitudes up to 1e8 limits
-  std::bernoulli_distribution far(0.2), negative(0.5);
-  std::vector<double> x(5);
-  for (int n = 0; n < 20'000; ++n) {
-    for (std::size_t i = 0; i < 5; ++i) {
-      const double u = far(rng) ? (negative(rng) ? -1 : 1) * std::pow(10.0, exponent(rng)) : near(rng);
-      x[i] = u * limits[i];
-    }
-    check_against_thesis(model, x, trace);
-  }
+  for (const auto& x : test::random_points(20'000)) check_against_thesis(model, x, trace);
 }
 
 TEST_CASE("the golden map outputs agree with Anexo B", "[segway][golden]") {

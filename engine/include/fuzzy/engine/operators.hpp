@@ -15,39 +15,40 @@ namespace fuzzy {
 struct ConjunctionSpec {
   std::string_view keyword;
   double (*combine)(double strength, double membership);
-  std::string_view cpp;  ///< expression over `a` and `b`
+  std::string_view cpp;  ///< generated C++ over {a} and {b} (the header defines lo and hi)
 };
 
 /// Combines the strengths of the rules concluding one output term.
 struct AggregationSpec {
   std::string_view keyword;
   double (*combine)(double activation, double strength);
-  std::string_view cpp;  ///< expression over `a` and `b`
+  std::string_view cpp;  ///< generated C++ over {a} and {b}
 };
 
 /// Turns the activations of an output's terms into one value, given
-/// num = Σ act·value and den = Σ act (den > 0: some rule fired).
+/// num = Σ act·value and den = Σ act (den > 0: some rule fired). The generated
+/// code computes it whether or not a rule fired, so it must not trap on den = 0.
 struct DefuzzifierSpec {
   std::string_view keyword;
   double (*finish)(double num, double den);
-  std::string_view cpp;  ///< expression over `num` and `den`
+  std::string_view cpp;  ///< generated C++ over {num} and {den}
   std::string_view meaning;
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "std::min(a, b)"},
-    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "a * b"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "lo({a}, {b})"},
+    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "std::max(a, b)"},
-    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "a + b"},
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "hi({a}, {b})"},
+    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}"},
 };
 
 inline constexpr std::array defuzzifier_specs{
-    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "num / den",
+    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / hi({den}, std::numeric_limits<scalar>::denorm_min())",
                     "sum(act * value) / sum(act) over the output's terms"},
-    DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "num",
+    DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
                     "sum(act * value) over the output's terms"},
 };
 

@@ -1,0 +1,58 @@
+#pragma once
+// The in-process evaluator: runs a Program with no branch that depends on the
+// data. Memberships are min/max arithmetic, steps are grouped by depth and kind
+// into runs (one tight loop each, over index arrays), and "no rule fired" is a
+// bitwise select. The results equal the interpreter's bit for bit.
+//
+// An Evaluator keeps its scratch values, so one object serves one thread at a time.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fuzzy/engine/program.hpp"
+
+namespace fuzzy {
+
+class Evaluator {
+ public:
+  explicit Evaluator(const Program& program);
+
+  /// inputs: one per program input; outputs: one per program output (declaration order).
+  void evaluate(std::span<const double> inputs, std::span<double> outputs) noexcept;
+  [[nodiscard]] std::vector<double> evaluate(std::span<const double> inputs);
+
+  [[nodiscard]] std::size_t input_count() const noexcept { return input_count_; }
+  [[nodiscard]] std::size_t output_count() const noexcept { return output_defaults_.size(); }
+
+  /// Operands of the step runs, in evaluation order (for the kernels).
+  struct Run {
+    std::uint32_t begin = 0;  ///< first slot it writes
+    std::uint32_t end = 0;
+    bool conjoin = true;
+  };
+
+ private:
+  using Kernel = void (*)(Evaluator&, const double* inputs, double* outputs) noexcept;
+  template <std::size_t C, std::size_t A, std::size_t D>
+  static void kernel(Evaluator& e, const double* inputs, double* outputs) noexcept;
+  static Kernel pick(const Operators& ops);
+
+  std::size_t input_count_ = 0;
+  // memberships, one entry per membership slot (slots 2 .. 2 + m)
+  std::vector<std::uint32_t> membership_input_;
+  std::vector<Ramps> membership_ramps_;
+  // steps: slot begin + i of a run = op(values[a[i]], values[b[i]])
+  std::vector<Run> runs_;
+  std::vector<std::uint32_t> operand_a_;  ///< indexed by slot
+  std::vector<std::uint32_t> operand_b_;
+  // defuzzification: terms of output o are [term_begin_[o], term_begin_[o + 1])
+  std::vector<std::uint32_t> term_begin_;
+  std::vector<std::uint32_t> term_activation_;
+  std::vector<double> term_value_;
+  std::vector<double> output_defaults_;
+  std::vector<double> values_;
+  Kernel kernel_ = nullptr;
+};
+
+}  // namespace fuzzy

@@ -1,0 +1,122 @@
+#include "fuzzy/engine/evaluator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+namespace fuzzy {
+namespace {
+
+/// cond ? a : b without a branch: the mask is all ones or all zeros.
+inline double select(bool cond, double a, double b) noexcept {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(cond);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+}  // namespace
+
+Evaluator::Evaluator(const Program& program)
+    : input_count_(program.inputs.size()), values_(program.slot_count(), 0.0), kernel_(pick(program.operators)) {
+  values_[Program::zero_slot] = 0.0;
+  values_[Program::one_slot] = 1.0;
+  for (const auto& m : program.memberships) {
+    membership_input_.push_back(m.input);
+    membership_ramps_.push_back(m.ramps);
+  }
+
+  // Depth of each slot; steps of one depth and kind form a run. New slot numbers
+  // follow the run order, so each run writes a contiguous range.
+  const std::size_t first_step = program.step_slot(0);
+  std::vector<std::uint32_t> depth(program.slot_count(), 0);
+  for (std::size_t s = 0; s < program.steps.size(); ++s) {
+    const auto& step = program.steps[s];
+    depth[first_step + s] = 1 + std::max(depth[step.a], depth[step.b]);
+  }
+  std::vector<std::size_t> order(program.steps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return std::pair(depth[first_step + x], program.steps[x].kind) < std::pair(depth[first_step + y], program.steps[y].kind);
+  });
+  std::vector<std::uint32_t> renumber(program.slot_count());
+  std::iota(renumber.begin(), renumber.begin() + static_cast<std::ptrdiff_t>(first_step), 0u);
+  for (std::size_t i = 0; i < order.size(); ++i) renumber[first_step + order[i]] = static_cast<std::uint32_t>(first_step + i);
+
+  operand_a_.assign(program.slot_count(), 0);
+  operand_b_.assign(program.slot_count(), 0);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto& step = program.steps[order[i]];
+    const auto slot = static_cast<std::uint32_t>(first_step + i);
+    operand_a_[slot] = renumber[step.a];
+    operand_b_[slot] = renumber[step.b];
+    const bool conjoin = step.kind == Program::StepKind::conjoin;
+    const auto d = depth[first_step + order[i]];
+    if (runs_.empty() || runs_.back().conjoin != conjoin || depth[first_step + order[i - 1]] != d)
+      runs_.push_back({slot, slot + 1, conjoin});
+    else
+      runs_.back().end = slot + 1;
+  }
+
+  term_begin_.push_back(0);
+  for (const auto& output : program.outputs) {
+    for (const auto& term : output.terms) {
+      term_activation_.push_back(renumber[term.activation]);
+      term_value_.push_back(term.value);
+    }
+    term_begin_.push_back(static_cast<std::uint32_t>(term_activation_.size()));
+    output_defaults_.push_back(output.default_value);
+  }
+}
+
+template <std::size_t C, std::size_t A, std::size_t D>
+void Evaluator::kernel(Evaluator& e, const double* inputs, double* outputs) noexcept {
+  constexpr auto conjoin = conjunction_specs[C].combine;
+  constexpr auto aggregate = aggregation_specs[A].combine;
+  constexpr auto finish = defuzzifier_specs[D].finish;
+  double* v = e.values_.data();
+  const std::size_t memberships = e.membership_ramps_.size();
+  for (std::size_t m = 0; m < memberships; ++m)
+    v[Program::first_membership + m] = membership(e.membership_ramps_[m], inputs[e.membership_input_[m]]);
+  const std::uint32_t* a = e.operand_a_.data();
+  const std::uint32_t* b = e.operand_b_.data();
+  for (const Run& run : e.runs_) {
+    if (run.conjoin)
+      for (std::uint32_t s = run.begin; s < run.end; ++s) v[s] = conjoin(v[a[s]], v[b[s]]);
+    else
+      for (std::uint32_t s = run.begin; s < run.end; ++s) v[s] = aggregate(v[a[s]], v[b[s]]);
+  }
+  for (std::size_t o = 0; o + 1 < e.term_begin_.size(); ++o) {
+    double num = 0.0;
+    double den = 0.0;
+    for (std::uint32_t t = e.term_begin_[o]; t < e.term_begin_[o + 1]; ++t) {
+      const double act = v[e.term_activation_[t]];
+      num += act * e.term_value_[t];
+      den += act;
+    }
+    outputs[o] = select(den > 0.0, finish(num, den), e.output_defaults_[o]);
+  }
+}
+
+Evaluator::Kernel Evaluator::pick(const Operators& ops) {
+  // Every (conjunction, aggregation, defuzzifier) triple of the spec lists, instantiated once.
+  constexpr std::size_t nc = conjunction_specs.size(), na = aggregation_specs.size(), nd = defuzzifier_specs.size();
+  constexpr auto table = []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<Kernel, sizeof...(I)>{&kernel<I / (na * nd), (I / nd) % na, I % nd>...};
+  }(std::make_index_sequence<nc * na * nd>{});
+  return table[(ops.conjunction * na + ops.aggregation) * nd + ops.defuzzifier];
+}
+
+void Evaluator::evaluate(std::span<const double> inputs, std::span<double> outputs) noexcept {
+  kernel_(*this, inputs.data(), outputs.data());
+}
+
+std::vector<double> Evaluator::evaluate(std::span<const double> inputs) {
+  if (inputs.size() != input_count_) throw std::invalid_argument("wrong number of inputs");
+  std::vector<double> outputs(output_count());
+  evaluate(inputs, outputs);
+  return outputs;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,57 @@
+// The in-process evaluator on models built for the purpose.
+
+#include "fuzzy/engine/evaluator.hpp"
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <bit>
+#include <cmath>
+#include <random>
+
+#include "../support.hpp"
+#include "fuzzy/engine/interpreter.hpp"
+
+TEST_CASE("the evaluator equals the interpreter for each operator triple", "[evaluator]") {
+  const auto [conjunction, aggregation, defuzzifier] = GENERATE(table<std::string, std::string, std::string>({
+      {"min", "max", "weighted_average"},
+      {"min", "sum", "weighted_average"},
+      {"prod", "max", "weighted_average"},
+      {"prod", "sum", "weighted_sum"},
+      {"min", "max", "weighted_sum"},
+  }));
+  const auto model = test::model_from(fmt::format(R"(system ops
+input a {{ L = shoulder_left(0, 1)  M = triangle(0, 0.5, 1)  H = shoulder_right(0, 1) }}
+input b {{ L = shoulder_left(-2, 2)  H = trapezoid(-1, 1, 2, 3) }}
+input c {{ X = triangle(-1, 0, 1) }}
+output y {{ N = -3  Z = 0  P = 5  default = 0.25 }}
+output w {{ Q = 2 }}
+conjunction {}
+aggregation {}
+defuzzifier {}
+if a is H and b is H then y is P
+if a is L then y is N
+if b is L and c is X then y is N and w is Q
+if a is M and b is H and c is X then y is Z
+if a is M then y is P
+)",
+                                                  conjunction, aggregation, defuzzifier));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  for (int n = 0; n < 20'000; ++n) {
+    const std::vector<double> x{u(rng), u(rng), n % 97 == 0 ? std::nan("") : u(rng)};
+    const auto expected = fuzzy::evaluate(model, x);
+    const auto got = evaluator.evaluate(x);
+    for (std::size_t o = 0; o < 2; ++o) {
+      INFO(conjunction << "/" << aggregation << "/" << defuzzifier << " output " << o << " at " << x[0] << ", " << x[1] << ", " << x[2]);
+      REQUIRE(std::bit_cast<std::uint64_t>(got[o]) == std::bit_cast<std::uint64_t>(expected[o]));
+    }
+  }
+}
+
+TEST_CASE("the evaluator refuses a wrong number of inputs", "[evaluator]") {
+  const auto model = test::model_from("system s\ninput a { X = triangle(0, 1, 2) }\noutput y { P = 1 }\nif a is X then y is P\n");
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  CHECK_THROWS_AS(evaluator.evaluate(std::vector{1.0, 2.0}), std::invalid_argument);
+}
