@@ -24,6 +24,7 @@ include(FuzzcGenerate)
 
 add_subdirectory(engine)
 add_subdirectory(dsl)
+add_subdirectory(plant)
 
 if(FUZZC_BUILD_TESTS)
   enable_testing()

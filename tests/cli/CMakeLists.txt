@@ -5,7 +5,11 @@ set(segway ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 
 # fuzzc_cli_test(NAME EXIT code [STDERR regex] [STDOUT regex] [STDOUT_FILE file REFRESH text] COMMAND args...)
 function(fuzzc_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;STDERR;STDOUT;STDOUT_FILE;REFRESH" "COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;STDERR;STDOUT;STDOUT_FILE;REFRESH;WORKDIR" "COMMAND")
+  if(NOT T_WORKDIR)
+    set(T_WORKDIR ${PROJECT_SOURCE_DIR})
+  endif()
+  file(MAKE_DIRECTORY ${T_WORKDIR})
   set(defines -DEXIT=${T_EXIT})
   foreach(option STDERR STDOUT STDOUT_FILE REFRESH)
     if(DEFINED T_${option})
@@ -13,7 +17,7 @@ function(fuzzc_cli_test name)
     endif()
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${run_cli} -- ${T_COMMAND}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+           WORKING_DIRECTORY ${T_WORKDIR})
 endfunction()
 
 fuzzc_cli_test(golden_map EXIT 0
@@ -67,3 +71,25 @@ fuzzc_cli_test(compile_keyword_namespace EXIT 1 STDERR "namespace 'class' cannot
 add_test(NAME cli.compile_keeps_output_on_error
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad/unknown_term.fuzzy
                  -DGOOD=${segway} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/keeps_output -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)
+
+# segway-sim, in a folder of its own since it writes plots/ there
+set(sim_dir ${CMAKE_CURRENT_BINARY_DIR}/sim)
+fuzzc_cli_test(sim_main_job EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "fuzzy +1.0 +0.0035 .* 7.28 .*lqr +1.0 +0.00035 .*any \\(linear\\).*Plots: plots/"
+  COMMAND $<TARGET_FILE:segway-sim>)
+fuzzc_cli_test(sim_divergence_reported EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "diverged at t = 14.52 s"
+  COMMAND $<TARGET_FILE:segway-sim> run --controller fuzzy --scenario m1:8 --csv diverged.csv)
+fuzzc_cli_test(sim_profile EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "lqr-discrete q = 1 bd = 0.00035 scenario .*profile.csv: 4 samples"
+  COMMAND $<TARGET_FILE:segway-sim> run --controller lqr-discrete --scenario ${data}/profile.csv)
+fuzzc_cli_test(sim_bad_profile EXIT 1 WORKDIR ${sim_dir}
+  STDERR "bad_profile.csv:3: error: t = 0.5 but row 1 should be at t = 0.01"
+  COMMAND $<TARGET_FILE:segway-sim> run --controller lqr --scenario ${data}/bad_profile.csv)
+fuzzc_cli_test(sim_unknown_controller EXIT 2 WORKDIR ${sim_dir}
+  STDERR "unknown controller 'pid'; use fuzzy, lqr or lqr-discrete"
+  COMMAND $<TARGET_FILE:segway-sim> run --controller pid)
+fuzzc_cli_test(sim_model EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "open-loop eigenvalues:  4.7221205 .*rank of controllability 6, of observability 6"
+  COMMAND $<TARGET_FILE:segway-sim> model)
+fuzzc_cli_test(sim_help EXIT 0 WORKDIR ${sim_dir} STDOUT "usage: segway-sim" COMMAND $<TARGET_FILE:segway-sim> --help)

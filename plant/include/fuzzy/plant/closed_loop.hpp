@@ -1,0 +1,82 @@
+#pragma once
+// The thesis's closed loops at T = 0.01 s (digest §4, §6) and what is measured on them.
+//
+//  fuzzy         x[k+1] = G x[k] + H [eD; eE; M1[k]] with (G, H) the zero-order hold
+//                of (A, [B N₁]); the controller reads x[k] directly (Anexo B).
+//  lqr           Anexo A: the 12-state continuous system [x; e], e = x - x̂,
+//                  [x; e]' = [A + BK, -BK; 0, A - K_o C] [x; e] + [N; 0] [M1; h; f],
+//                with M1, h, f linear between samples as Scilab's csim takes them:
+//                an exact first-order hold. u = K (x - e) + K S [h; f].
+//  lqr-discrete  the fuzzy loop's plant with u[k] = K (x[k] + S [h; f]) held over
+//                the sample, K from the discrete Riccati equation at 100 Hz.
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fuzzy/plant/discretise.hpp"
+#include "fuzzy/plant/model.hpp"
+#include "fuzzy/plant/scenario.hpp"
+
+namespace fuzzy::plant {
+
+/// What each wheel's fuzzy controller reads (digest §5).
+struct WheelInputs {
+  double phi3, phi3_dot, vel_right, vel_left, curv;
+};
+[[nodiscard]] inline WheelInputs wheel_inputs(const Vector6& x, double h, double f) noexcept {
+  return {x[2], x[3], x[4] - f - h, x[5] - f + h, x[4] - x[5] - 2 * h};
+}
+
+/// Voltages (eD, eE) from the wheel inputs.
+using FuzzyController = std::function<std::array<double, 2>(const WheelInputs&)>;
+
+struct Trajectory {
+  std::string controller;
+  double q = 1.0;
+  double bd = 0.0;
+  Scenario scenario;
+  std::vector<Vector6> x;                  ///< x[k], k = 0 .. samples - 1 (fewer when it diverged)
+  std::vector<std::array<double, 2>> u;    ///< what was applied at k
+  std::optional<double> diverged_at;       ///< t of the first sample past the bound
+};
+
+/// A state beyond this (rad, rad/s) counts as diverged: the linear model has
+/// long stopped meaning anything (the user lies on the floor at |phi| = π/2).
+inline constexpr double divergence_bound = 100.0;
+
+/// The plant the fuzzy and discrete LQR loops run: x[k+1] = G x[k] + H [eD; eE; M1].
+struct SampledPlant {
+  Matrix6 G;
+  Eigen::Matrix<double, 6, 3> H;
+};
+[[nodiscard]] SampledPlant sample(const LinearModel& model, double T = sample_time);
+
+[[nodiscard]] Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller);
+[[nodiscard]] Trajectory run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K,
+                                          const Eigen::Matrix<double, 6, 4>& Ko);
+[[nodiscard]] Trajectory run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K);
+
+/// The observation error Anexo A starts from.
+[[nodiscard]] Vector6 thesis_observer_error();
+
+/// Settling time of `signal` to `target` within a band of 5% of |step| after
+/// sample `from` (looking no further than sample `until`); nullopt if it does not settle.
+[[nodiscard]] std::optional<double> settling_time(const std::vector<double>& signal, std::size_t from, std::size_t until,
+                                                  double target, double step);
+
+struct Summary {
+  std::optional<double> forward_response;  ///< mean wheel speed after f: -1 -> 0 (t = 18.01 s)
+  std::optional<double> turn_response;     ///< (alphaD_dot - alphaE_dot) / 2 after h: 0 -> 1 (t = 3.00 s)
+  double peak_phi1 = 0, peak_phi3 = 0, peak_voltage = 0;
+};
+/// The numbers Section 7 compares, on a thesis-scenario run.
+[[nodiscard]] Summary summarise(const Trajectory& run);
+
+/// Largest constant M1 in [0, upper] (to `tolerance` N·m) for which `stays_bounded(M1)`.
+/// Assumes the runs are bounded below the limit and diverge above it.
+[[nodiscard]] double largest_bounded_torque(const std::function<bool(double)>& stays_bounded, double upper, double tolerance = 0.01);
+
+}  // namespace fuzzy::plant

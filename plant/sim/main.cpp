@@ -1,0 +1,299 @@
+// segway-sim: the thesis's closed loops on the built-in linearised plant.
+//
+//   segway-sim                      the main job: every controller, q = 0.8, 1.0, 1.2,
+//                                   the thesis scenario; a comparison table and plots
+//   segway-sim run ...              one run, as CSV and plots
+//   segway-sim model ...            A, B, eigenvalues, ranks, the LQR recomputed
+//   segway-sim limits ...           the largest constant M1 a controller holds
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "fuzzy/engine/csv.hpp"
+#include "fuzzy/plant/closed_loop.hpp"
+#include "fuzzy/plant/lqr.hpp"
+#include "plots.hpp"
+#include "segway.hpp"  // generated from rules/segway.fuzzy at build time
+
+namespace {
+
+using namespace fuzzy::plant;
+
+constexpr int exit_ok = 0, exit_bad_input = 1, exit_usage = 2;
+constexpr std::array<std::string_view, 3> controllers{"fuzzy", "lqr", "lqr-discrete"};
+
+struct Usage : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr std::string_view help = R"(usage: segway-sim [COMMAND] [OPTIONS]
+
+The closed loops of Kiyohara (2011) on the built-in linearised vehicle + user,
+sampled at 100 Hz. With no command: every controller for users q = 0.8, 1.0,
+1.2 on the thesis's 24 s scenario; prints the comparison and writes plots to
+./plots.
+
+commands:
+  run --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
+      [--scenario thesis|m1:VALUE|FILE.csv] [--csv OUT.csv] [--plots DIR]
+  model [--q Q] [--bd BD]
+  limits --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
+
+controllers:
+  fuzzy         rules/segway.fuzzy (compiled by fuzzc), reading the state directly (Anexo B)
+  lqr           the published K_ot with the published observer K_o, continuous (Anexo A)
+  lqr-discrete  state feedback held over each sample, K from the discrete Riccati
+                equation at 100 Hz with Section 6.1's weights (designed at q = 1)
+
+--bd defaults to the friction the thesis ran each controller with: 0.0035 for
+fuzzy (Anexo B), 0.00035 otherwise (Anexo A, which reproduces Section 6.1).
+A FILE.csv scenario has columns t,M1,h,f, one row per 0.01 s from t = 0.
+Exit status: 0 success, 1 bad input, 2 bad usage.
+)";
+
+std::array<double, 2> fuzzy_voltages(const WheelInputs& w) {
+  const auto out = segway::evaluate(segway::Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
+  return {out.e_right, out.e_left};
+}
+
+double default_bd(std::string_view controller) { return controller == "fuzzy" ? bd_anexo_b : bd_anexo_a; }
+
+/// The 100 Hz LQR gain, designed once like K_ot: q = 1, Anexo A's friction.
+const Matrix26& discrete_gain() {
+  static const Matrix26 K = [] {
+    const auto plant = sample(linearise(thesis_parameters(1.0, bd_anexo_a)));
+    return Matrix26(dlqr(plant.G, plant.H.leftCols<2>(), thesis_Q(), thesis_R()).K);
+  }();
+  return K;
+}
+
+Trajectory simulate(std::string_view controller, double q, double bd, const Scenario& scenario) {
+  const LinearModel model = linearise(thesis_parameters(q, bd));
+  Trajectory t;
+  if (controller == "fuzzy") t = run_fuzzy(sample(model), scenario, fuzzy_voltages);
+  else if (controller == "lqr") t = run_lqr_observer(model, scenario, published_K(), published_observer_gain());
+  else t = run_lqr_discrete(sample(model), scenario, discrete_gain());
+  t.q = q;
+  t.bd = bd;
+  return t;
+}
+
+struct Options {
+  std::string controller;
+  double q = 1.0;
+  std::optional<double> bd;
+  std::string scenario = "thesis";
+  std::string csv, plots;
+};
+
+double number(std::string_view option, std::string_view text) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) throw Usage(fmt::format("{} takes a number, not '{}'", option, text));
+  return v;
+}
+
+Options parse(const std::vector<std::string_view>& args, std::initializer_list<std::string_view> allowed) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const auto option = args[i];
+    if (std::find(allowed.begin(), allowed.end(), option) == allowed.end()) throw Usage(fmt::format("unknown option '{}'", option));
+    if (i + 1 == args.size()) throw Usage(fmt::format("{} needs a value", option));
+    const auto value = args[++i];
+    if (option == "--controller") o.controller = value;
+    if (option == "--q") o.q = number(option, value);
+    if (option == "--bd") o.bd = number(option, value);
+    if (option == "--scenario") o.scenario = value;
+    if (option == "--csv") o.csv = value;
+    if (option == "--plots") o.plots = value;
+  }
+  if (!(o.q > 0)) throw Usage("--q must be positive");
+  if (std::find(allowed.begin(), allowed.end(), "--controller") != allowed.end() &&
+      std::find(controllers.begin(), controllers.end(), o.controller) == controllers.end())
+    throw Usage(o.controller.empty() ? "which --controller? fuzzy, lqr or lqr-discrete"
+                                     : fmt::format("unknown controller '{}'; use fuzzy, lqr or lqr-discrete", o.controller));
+  return o;
+}
+
+Scenario scenario_named(const std::string& name, double q) {
+  if (name == "thesis") return thesis_scenario(q);
+  if (name.starts_with("m1:")) return constant_torque(number("--scenario m1:", name.substr(3)));
+  std::ifstream in(name, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: error: cannot open file", name));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return scenario_from_csv(text.str(), name);
+  } catch (const fuzzy::csv::Error& e) {
+    throw std::runtime_error(e.line() ? fmt::format("{}:{}: error: {}", name, e.line(), e.what()) : fmt::format("{}: error: {}", name, e.what()));
+  }
+}
+
+std::string trajectory_csv(const Trajectory& t) {
+  std::string out = "t,phi1,phi1_dot,phi3,phi3_dot,alphaD_dot,alphaE_dot,e_right,e_left,M1,h,f\n";
+  const auto& s = t.scenario;
+  for (std::size_t k = 0; k < t.x.size(); ++k) {
+    out += fuzzy::csv::format_number(static_cast<double>(k) * sample_time);
+    for (int i = 0; i < 6; ++i) out += "," + fuzzy::csv::format_number(t.x[k][i]);
+    for (const double v : {t.u[k][0], t.u[k][1], s.M1[k], s.h[k], s.f[k]}) out += "," + fuzzy::csv::format_number(v);
+    out += '\n';
+  }
+  return out;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(fmt::format("{}: error: cannot write", path));
+}
+
+std::string divergence_note(const Trajectory& t) {
+  return t.diverged_at ? fmt::format("diverged at t = {:.2f} s (a state passed ±{})", *t.diverged_at, divergence_bound) : "";
+}
+
+/// Whether `controller` holds a constant M1 for 24 s.
+bool holds(std::string_view controller, double q, double bd, double M1) {
+  return !simulate(controller, q, bd, constant_torque(M1)).diverged_at;
+}
+
+constexpr double limit_search_upper = 1000.0;
+
+std::string bisected_limit(std::string_view controller, double q, double bd) {
+  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m); }, limit_search_upper);
+  return limit >= limit_search_upper ? fmt::format(">= {:.0f}", limit_search_upper) : fmt::format("{:.2f}", limit);
+}
+
+std::string limit_text(std::string_view controller, double q, double bd) {
+  if (controller != "fuzzy") return "any (linear)";  // a stable linear loop holds every constant M1
+  return bisected_limit(controller, q, bd);
+}
+
+std::string seconds(const std::optional<double>& t, double window) {
+  return t ? fmt::format("{:.2f} s", *t) : fmt::format("> {:.2f} s", window);
+}
+
+int main_job() {
+  const std::string dir = "plots";
+  std::filesystem::create_directories(dir);
+  fmt::print("Kiyohara (2011): the thesis scenario (24 s, T = 0.01 s) on the linearised plant.\n");
+  fmt::print("Response: time for the signal to stay within 5% of the step: the mean wheel speed after f\n");
+  fmt::print("goes -1 -> 0 (t = 18.01 s), the turn rate (alphaD_dot - alphaE_dot)/2 after h goes 0 -> 1 (t = 3 s).\n");
+  fmt::print("M1 limit: the largest constant hip torque (h = f = 0) with every state within ±{} for 24 s.\n\n", divergence_bound);
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "controller", "q", "bd", "forward", "turn",
+             "|phi1| max", "|phi3| max", "|u| max", "M1 limit");
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "", "", "", "response", "response", "[rad]", "[rad]", "[V]",
+             "[N·m]");
+  for (const auto controller : controllers) {
+    for (const double q : {0.8, 1.0, 1.2}) {
+      const double bd = default_bd(controller);
+      const Trajectory t = simulate(controller, q, bd, thesis_scenario(q));
+      const Summary s = summarise(t);
+      fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}  {}\n", controller, q, bd,
+                 seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
+                 limit_text(controller, q, bd), divergence_note(t));
+      write_file(fmt::format("{}/{}_q{:.1f}.svg", dir, controller, q), segway_sim::figure(t));
+    }
+  }
+  fmt::print("\nPlots: {}/<controller>_q<q>.svg (angles, wheel speeds, voltages, the user's silhouette).\n", dir);
+  return exit_ok;
+}
+
+int run(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--controller", "--q", "--bd", "--scenario", "--csv", "--plots"});
+  const Scenario scenario = scenario_named(o.scenario, o.q);
+  const Trajectory t = simulate(o.controller, o.q, o.bd.value_or(default_bd(o.controller)), scenario);
+  if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t));
+  if (!o.plots.empty()) {
+    std::filesystem::create_directories(o.plots);
+    write_file(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t));
+  }
+  const Summary s = summarise(t);
+  fmt::print("{} q = {} bd = {} scenario {}: {} samples; |phi1| max {:.4f} rad, |phi3| max {:.5f} rad, |u| max {:.2f} V\n", o.controller,
+             o.q, t.bd, scenario.name, t.x.size(), s.peak_phi1, s.peak_phi3, s.peak_voltage);
+  if (t.diverged_at) fmt::print("{}\n", divergence_note(t));
+  return exit_ok;
+}
+
+std::string matrix_text(const Eigen::MatrixXd& M) {
+  std::string out;
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    out += "  ";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) out += fmt::format("{:>14.7g}", M(i, j));
+    out += '\n';
+  }
+  return out;
+}
+
+std::string poles_text(const std::vector<std::complex<double>>& poles) {
+  std::string out;
+  for (const auto& p : poles) out += p.imag() == 0 ? fmt::format("  {:.7f}", p.real()) : fmt::format("  {:.7f}{:+.7f}i", p.real(), p.imag());
+  return out;
+}
+
+int model(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--q", "--bd"});
+  const double bd = o.bd.value_or(bd_anexo_a);
+  const LinearModel m = linearise(thesis_parameters(o.q, bd));
+  fmt::print("Linearised vehicle + user, q = {}, bd = {}\n\nA =\n{}\nB =\n{}\nN (M1) =\n{}\n", o.q, bd, matrix_text(m.A), matrix_text(m.B),
+             matrix_text(m.N.col(0)));
+  fmt::print("open-loop eigenvalues:{}\n", poles_text(eigenvalues(m.A)));
+  fmt::print("rank of controllability {}, of observability {}\n\n", controllability_rank(m.A, m.B), observability_rank(m.A, m.C));
+  const auto lqr_result = lqr(m.A, m.B, thesis_Q(), thesis_R());
+  fmt::print("LQR with Section 6.1's Q and R (Riccati residual {:.1e}):\nK =\n{}published K_ot =\n{}", lqr_result.residual,
+             matrix_text(lqr_result.K), matrix_text(published_K()));
+  const double rel = ((lqr_result.K - published_K()).cwiseAbs().array() / published_K().cwiseAbs().array()).maxCoeff();
+  fmt::print("largest relative difference {:.2e}\n", rel);
+  fmt::print("closed-loop poles, recomputed K:{}\n", poles_text(lqr_result.closed_loop_poles));
+  fmt::print("closed-loop poles, published K_ot:{}\n", poles_text(eigenvalues(m.A + m.B * published_K())));
+  fmt::print("observer poles, published K_o:{}\n", poles_text(eigenvalues(m.A - published_observer_gain() * m.C)));
+  const auto plant = sample(m);
+  const auto d = dlqr(plant.G, plant.H.leftCols<2>(), thesis_Q(), thesis_R());
+  fmt::print("\n100 Hz LQR (discrete Riccati residual {:.1e}):\nK =\n{}closed-loop poles (z):{}\n", d.residual, matrix_text(d.K),
+             poles_text(d.closed_loop_poles));
+  return exit_ok;
+}
+
+int limits(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--controller", "--q", "--bd"});
+  const double bd = o.bd.value_or(default_bd(o.controller));
+  fmt::print("{} q = {} bd = {}: largest constant M1 with every state within ±{} for 24 s (h = f = 0), by bisection to 0.01 N·m:\n",
+             o.controller, o.q, bd, divergence_bound);
+  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd));
+  if (o.controller != "fuzzy") {
+    const LinearModel m = linearise(thesis_parameters(o.q, bd));
+    const Matrix26 K = o.controller == "lqr" ? published_K() : discrete_gain();
+    const Vector6 steady = -(m.A + m.B * K).inverse() * m.N.col(0);
+    fmt::print("  the loop is linear and stable: every M1 stays bounded; phi1 settles at {:.4f} rad per N·m ({:.2f} rad at 30 N·m)\n",
+               steady[0], 30 * steady[0]);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) return main_job();
+    const std::vector<std::string_view> rest(args.begin() + 1, args.end());
+    if (args[0] == "-h" || args[0] == "--help") {
+      fmt::print("{}", help);
+      return exit_ok;
+    }
+    if (args[0] == "run") return run(rest);
+    if (args[0] == "model") return model(rest);
+    if (args[0] == "limits") return limits(rest);
+    throw Usage(fmt::format("unknown command '{}'", args[0]));
+  } catch (const Usage& e) {
+    fmt::print(stderr, "segway-sim: {}\n(see 'segway-sim --help')\n", e.what());
+    return exit_usage;
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return exit_bad_input;
+  }
+}
