@@ -13,11 +13,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FUZZC_BUILD_TESTS "Build the test suite" ON)
+option(FUZZC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, fuzzylite)" ON)
 
 find_package(fmt REQUIRED)
 find_package(pegtl 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+
+# For this CPU only (benchmarks on the machine that runs them). It applies to
+# every target, since Eigen's fixed-size types must have one layout throughout.
+option(FUZZC_NATIVE "Compile everything with -march=native" OFF)
+if(FUZZC_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FuzzcGenerate)
@@ -26,7 +34,14 @@ add_subdirectory(engine)
 add_subdirectory(dsl)
 add_subdirectory(plant)
 
+# The literal transcription of the thesis's Anexo B: the tests' oracle, and a benchmark entry.
+add_library(anexo_b_oracle STATIC tests/oracle/anexo_b.cpp)
+target_include_directories(anexo_b_oracle PUBLIC tests/oracle)
+
 if(FUZZC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FUZZC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

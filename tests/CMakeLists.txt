@@ -5,10 +5,6 @@ include(Catch)
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 
-# The literal transcription of Anexo B, shared by the tests that check against the thesis.
-add_library(anexo_b_oracle STATIC oracle/anexo_b.cpp)
-target_include_directories(anexo_b_oracle PUBLIC oracle)
-
 add_executable(fuzzc_tests
   engine/shapes_test.cpp
   engine/interpreter_test.cpp

@@ -56,7 +56,8 @@ class Writer {
          p_.steps.size());
     line("// Standalone C++17: standard headers only, no heap, no exceptions, no RTTI, no static state.");
     line("// evaluate() has no data-dependent branch and gives fuzzc's interpreter's results bit for bit");
-    line("// (unless the compiler contracts a * b + c into a fused multiply-add).");
+    line("// (unless the compiler contracts a * b + c into a fused multiply-add, as GCC does by");
+    line("// default when FMA is enabled: -ffp-contract=off keeps it exact).");
     line("");
     const std::string guard = fmt::format("FUZZC_GENERATED_{}_HPP", upper(ns_));
     line("#ifndef {}", guard);
@@ -65,21 +66,12 @@ class Writer {
     line("#include <cstddef>");
     line("#include <limits>");
     line("");
-    line("#ifndef FUZZC_RESTRICT  // the batch form's arrays do not overlap");
-    line("#if defined(__GNUC__) || defined(_MSC_VER)");
-    line("#define FUZZC_RESTRICT __restrict");
-    line("#else");
-    line("#define FUZZC_RESTRICT");
-    line("#endif");
-    line("#endif");
-    line("");
     line("namespace {} {{", ns_);
     line("");
     line("using scalar = {};", o_.scalar);
     line("");
     structs();
     detail();
-    evaluate();
     batches();
     line("}}  // namespace {}", ns_);
     line("");
@@ -140,48 +132,94 @@ class Writer {
 
   void detail() {
     line("namespace detail {{");
-    line("// fuzzc's arithmetic. lo and hi keep their first argument unless the second is");
-    line("// smaller (larger), as std::min and std::max do; a membership is");
-    line("// clamp(min(rise, fall), 0, 1), and NaN belongs to no term.");
-    line("//");
-    line("// GCC turns chains of ?: over constants (the clamp) into compare-and-jump; a");
-    line("// select on a one-lane vector always becomes min, max or a blend. Constant");
-    line("// evaluation takes the plain path, which computes the same values.");
+    line("// fuzzc's arithmetic, three ways: lo and hi keep their first argument unless the");
+    line("// second is smaller (larger), as std::min and std::max do; a membership is");
+    line("// clamp(min(rise, fall), 0, 1), so NaN belongs to no term. All three compute the same bits.");
+    line("struct plain {{  // ?: as written; what constant evaluation runs");
+    line("  using value = scalar;");
+    line("  static constexpr scalar splat(scalar x) noexcept {{ return x; }}");
+    line("  static constexpr scalar lo(scalar a, scalar b) noexcept {{ return b < a ? b : a; }}");
+    line("  static constexpr scalar hi(scalar a, scalar b) noexcept {{ return a < b ? b : a; }}");
+    line("  static constexpr scalar mu(scalar edge) noexcept {{ return hi(scalar(0), lo(edge, scalar(1))); }}");
+    line("  /// `value` when some rule fired (den > 0), else `fallback`; both are computed.");
+    line("  static constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {{");
+    line("    return scalar(0) < den ? value : fallback;");
+    line("  }}");
+    line("}};");
+    line("");
     line("#if defined(__GNUC__)");
-    line("#define FUZZC_LANES 1");
+    line("// GCC turns chains of ?: over constants (the clamp) into compare-and-jump; a");
+    line("// select on vectors always becomes min, max or a blend. One lane for a single");
+    line("// evaluation, FUZZC_BATCH_BYTES of lanes for the batch forms.");
+    line("#define FUZZC_VECTORS 1");
+    line("#ifndef FUZZC_BATCH_BYTES  // the widest vectors the target has");
+    line("#if defined(__AVX512F__)");
+    line("#define FUZZC_BATCH_BYTES 64");
+    line("#elif defined(__AVX__)");
+    line("#define FUZZC_BATCH_BYTES 32");
+    line("#else");
+    line("#define FUZZC_BATCH_BYTES 16");
+    line("#endif");
+    line("#endif");
+    line("template <class V>");
+    line("struct vector_ops {{");
+    line("  using value = V;");
+    line("  static V splat(scalar x) noexcept {{ return V{{}} + x; }}");
+    line("  static V lo(V a, V b) noexcept {{ return b < a ? b : a; }}");
+    line("  static V hi(V a, V b) noexcept {{ return a < b ? b : a; }}");
+    line("  static V mu(V edge) noexcept {{ return hi(splat(0), lo(edge, splat(1))); }}");
+    line("  static V fired_or(V den, V value, V fallback) noexcept {{ return splat(0) < den ? value : fallback; }}");
+    line("}};");
     line("typedef scalar lane __attribute__((vector_size(sizeof(scalar))));");
+    line("typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));");
+    line("using batch = vector_ops<wide>;");
+    line("#define FUZZC_INLINE __attribute__((always_inline)) inline");
+    line("#else");
+    line("#define FUZZC_INLINE inline");
     line("#endif");
-    line("constexpr scalar lo(scalar a, scalar b) noexcept {{");
-    line("#if defined(FUZZC_LANES)");
-    line("  if (!__builtin_is_constant_evaluated()) {{");
-    line("    const lane x = {{a}}, y = {{b}};");
-    line("    return (y < x ? y : x)[0];");
-    line("  }}");
-    line("#endif");
-    line("  return b < a ? b : a;");
-    line("}}");
-    line("constexpr scalar hi(scalar a, scalar b) noexcept {{");
-    line("#if defined(FUZZC_LANES)");
-    line("  if (!__builtin_is_constant_evaluated()) {{");
-    line("    const lane x = {{a}}, y = {{b}};");
-    line("    return (x < y ? y : x)[0];");
-    line("  }}");
-    line("#endif");
-    line("  return a < b ? b : a;");
-    line("}}");
-    line("constexpr scalar mu(scalar edge) noexcept {{ return hi(scalar(0), lo(edge, scalar(1))); }}");
-    line("constexpr scalar mu(scalar rise, scalar fall) noexcept {{ return mu(lo(rise, fall)); }}");
-    line("/// `value` when some rule fired (den > 0), else `fallback`; both are computed.");
-    line("constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {{");
-    line("#if defined(FUZZC_LANES)");
-    line("  if (!__builtin_is_constant_evaluated()) {{");
-    line("    const lane d = {{den}}, zero = {{scalar(0)}}, x = {{value}}, y = {{fallback}};");
-    line("    return (zero < d ? x : y)[0];");
-    line("  }}");
-    line("#endif");
-    line("  return scalar(0) < den ? value : fallback;");
-    line("}}");
+    line("");
+    line("struct lanes {{  // one-lane vectors at run time, plain ?: in constant evaluation");
+    line("  using value = scalar;");
+    for (const auto& [name, params, args] : {std::tuple{"lo", "scalar a, scalar b", "a, b"}, std::tuple{"hi", "scalar a, scalar b", "a, b"},
+                                             std::tuple{"mu", "scalar edge", "edge"},
+                                             std::tuple{"fired_or", "scalar den, scalar value, scalar fallback", "den, value, fallback"}}) {
+      line("  static constexpr scalar {}({}) noexcept {{", name, params);
+      line("#if defined(FUZZC_VECTORS)");
+      std::string lanes_args;
+      for (std::string_view rest = args; !rest.empty();) {
+        const auto comma = rest.find(", ");
+        const auto arg = rest.substr(0, comma);
+        lanes_args += fmt::format("{}lane{{{}}}", lanes_args.empty() ? "" : ", ", arg);
+        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 2);
+      }
+      line("    if (!__builtin_is_constant_evaluated()) return vector_ops<lane>::{}({})[0];", name, lanes_args);
+      line("#endif");
+      line("    return plain::{}({});", name, args);
+      line("  }}");
+    }
+    line("  static constexpr scalar splat(scalar x) noexcept {{ return x; }}");
+    line("}};");
+    line("");
+    line("template <class T>");
+    line("struct In {{");
+    for (const auto& v : p_.inputs) line("  T {};", v.name);
+    line("}};");
+    line("template <class T>");
+    line("struct Out {{");
+    for (const auto& v : p_.outputs) line("  T {};", v.name);
+    line("}};");
+    line("");
+    evaluate_template();
     line("}}  // namespace detail");
+    line("");
+    std::string fields, results;
+    for (const auto& v : p_.inputs) fields += fmt::format("{}in.{}", fields.empty() ? "" : ", ", v.name);
+    for (const auto& v : p_.outputs) results += fmt::format("{}r.{}", results.empty() ? "" : ", ", v.name);
+    line("/// The outputs at `in`; an output none of whose rules fire takes its default.");
+    line("constexpr Outputs evaluate(const Inputs& in) noexcept {{");
+    line("  const detail::Out<scalar> r = detail::evaluate<detail::lanes>(detail::In<scalar>{{{}}});", fields);
+    line("  return Outputs{{{}}};", results);
+    line("}}");
     line("");
   }
 
@@ -196,22 +234,18 @@ class Writer {
     return fmt::format("({} - {}) * {}", x, number(r.anchor), number(r.slope));
   }
 
-  void evaluate() {
-    line("/// The outputs at `in`; an output none of whose rules fire takes its default.");
-    line("constexpr Outputs evaluate(const Inputs& in) noexcept {{");
-    line("  using detail::fired_or;");
-    line("  using detail::hi;");
-    line("  using detail::lo;");
-    line("  using detail::mu;");
-    line("");
+  void evaluate_template() {
+    line("/// The evaluation for any of the three arithmetics; T is a scalar or a vector of them.");
+    line("template <class Ops, class T = typename Ops::value>");
+    line("FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {{");
     line("  // Memberships");
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
       const auto& mu = p_.memberships[m];
       const std::string x = fmt::format("in.{}", p_.inputs[mu.input].name);
       const auto& r = mu.ramps;
       const bool one_edge = r[0].anchor == r[1].anchor && r[0].slope == r[1].slope;
-      line("  const scalar {} = mu({});", names_[Program::membership_slot(m)],
-           one_edge ? ramp(r[0], x) : fmt::format("{}, {}", ramp(r[0], x), ramp(r[1], x)));
+      line("  const T {} = Ops::mu({});", names_[Program::membership_slot(m)],
+           one_edge ? ramp(r[0], x) : fmt::format("Ops::lo({}, {})", ramp(r[0], x), ramp(r[1], x)));
     }
     line("");
     line("  // Rule strengths and activations, factored and shared (lo = and, hi = or for min/max)");
@@ -219,25 +253,26 @@ class Writer {
     const auto aggr = aggregation_specs[p_.operators.aggregation].cpp;
     for (std::size_t s = 0; s < p_.steps.size(); ++s) {
       const auto& step = p_.steps[s];
-      line("  const scalar {} = {};", names_[p_.step_slot(s)],
+      line("  const T {} = {};", names_[p_.step_slot(s)],
            fmt::format(fmt::runtime(step.kind == Program::StepKind::conjoin ? conj : aggr), fmt::arg("a", names_[step.a]),
                        fmt::arg("b", names_[step.b])));
     }
     line("");
-    line("  Outputs out{{}};");
+    line("  Out<T> out{{}};");
     const auto finish = defuzzifier_specs[p_.operators.defuzzifier].cpp;
     for (const auto& output : p_.outputs) {
       line("  {{  // {}: {}", output.name, defuzzifier_specs[p_.operators.defuzzifier].meaning);
-      std::string num = "scalar(0)", den = "scalar(0)";
+      std::string num = "Ops::splat(0)", den = "Ops::splat(0)";
       for (const auto& term : output.terms) {
-        line("    // {} = {} <- {}", term.name, number(term.value), term.rules.empty() ? "no rule" : fmt::format("{} rule{}:", term.rules.size(), term.rules.size() == 1 ? "" : "s"));
+        line("    // {} = {} <- {}", term.name, number(term.value),
+             term.rules.empty() ? "no rule" : fmt::format("{} rule{}:", term.rules.size(), term.rules.size() == 1 ? "" : "s"));
         for (const auto& rule : term.rules) line("    //   {}", rule);
         num += fmt::format(" + {} * {}", names_[term.activation], number(term.value));
         den += fmt::format(" + {}", names_[term.activation]);
       }
-      line("    const scalar num = {};", num);
-      line("    const scalar den = {};", den);
-      line("    out.{} = fired_or(den, {}, {});", output.name,
+      line("    const T num = {};", num);
+      line("    const T den = {};", den);
+      line("    out.{} = Ops::fired_or(den, {}, Ops::splat({}));", output.name,
            fmt::format(fmt::runtime(finish), fmt::arg("num", "num"), fmt::arg("den", "den")), number(output.default_value));
       line("  }}");
     }
@@ -247,9 +282,31 @@ class Writer {
   }
 
   void batches() {
+    const auto fields = [&](std::string_view format) {
+      std::string out;
+      for (const auto& v : p_.inputs) out += fmt::format(fmt::runtime(format), fmt::arg("sep", out.empty() ? "" : ", "), fmt::arg("name", v.name));
+      return out;
+    };
+    line("// The batch forms run FUZZC_BATCH_BYTES of states at once through vector_ops");
+    line("// (GCC and clang), the rest one by one; every element equals evaluate()'s.");
+    line("");
     line("/// Array of structures: out[i] = evaluate(in[i]) for i < n.");
     line("inline void evaluate(const Inputs* in, Outputs* out, std::size_t n) noexcept {{");
-    line("  for (std::size_t i = 0; i < n; ++i) out[i] = evaluate(in[i]);");
+    line("  std::size_t i = 0;");
+    line("#if defined(FUZZC_VECTORS)");
+    line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
+    line("  for (; i + width <= n; i += width) {{");
+    line("    detail::In<detail::wide> x{{}};");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.inputs) line("      x.{0}[j] = in[i + j].{0};", v.name);
+    line("    }}");
+    line("    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.outputs) line("      out[i + j].{0} = y.{0}[j];", v.name);
+    line("    }}");
+    line("  }}");
+    line("#endif");
+    line("  for (; i < n; ++i) out[i] = evaluate(in[i]);");
     line("}}");
     line("");
     line("/// Structure of arrays: n values per input and per output, none overlapping another.");
@@ -260,15 +317,24 @@ class Writer {
     for (const auto& v : p_.outputs) line("  scalar* {};", v.name);
     line("}};");
     line("");
-    line("/// The batch form compilers vectorise: one lane per state.");
     line("inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n) noexcept {{");
-    for (const auto& v : p_.inputs) line("  const scalar* FUZZC_RESTRICT {}_ = in.{};", v.name, v.name);
-    for (const auto& v : p_.outputs) line("  scalar* FUZZC_RESTRICT {}_ = out.{};", v.name, v.name);
-    line("  for (std::size_t i = 0; i < n; ++i) {{");
-    std::string args;
-    for (const auto& v : p_.inputs) args += fmt::format("{}{}_[i]", args.empty() ? "" : ", ", v.name);
-    line("    const Outputs o = evaluate(Inputs{{{}}});", args);
-    for (const auto& v : p_.outputs) line("    {}_[i] = o.{};", v.name, v.name);
+    line("  std::size_t i = 0;");
+    line("#if defined(FUZZC_VECTORS)");
+    line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
+    line("  for (; i + width <= n; i += width) {{");
+    line("    detail::In<detail::wide> x{{}};");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.inputs) line("      x.{0}[j] = in.{0}[i + j];", v.name);
+    line("    }}");
+    line("    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.outputs) line("      out.{0}[i + j] = y.{0}[j];", v.name);
+    line("    }}");
+    line("  }}");
+    line("#endif");
+    line("  for (; i < n; ++i) {{");
+    line("    const Outputs o = evaluate(Inputs{{{}}});", fields("{sep}in.{name}[i]"));
+    for (const auto& v : p_.outputs) line("    out.{0}[i] = o.{0};", v.name);
     line("  }}");
     line("}}");
     line("");

@@ -16,9 +16,24 @@ std::string ramp(const Ramp& r) { return fmt::format("(x - {}) * {}", shortest(r
 
 }  // namespace
 
+OperationCount count_operations(const Program& p) {
+  OperationCount count;
+  for (const auto& m : p.memberships) {
+    const auto ramp = [](const Ramp& r) { return r.anchor == 0.0 ? 1u : 2u; };
+    const bool one_edge = m.ramps[0].anchor == m.ramps[1].anchor && m.ramps[0].slope == m.ramps[1].slope;
+    count.memberships += ramp(m.ramps[0]) + (one_edge ? 0 : ramp(m.ramps[1]) + 1) + 2;
+  }
+  count.steps = p.steps.size();
+  for (const auto& output : p.outputs) count.defuzzification += 3 * output.terms.size() + 3;
+  return count;
+}
+
 std::string dump(const Program& p) {
   std::string out = fmt::format("# fuzzc IR: system {} from {}, {} rules, {} slots\n", p.system,
                                 std::filesystem::path(p.source).filename().string(), p.rule_count, p.slot_count());
+  const auto ops = count_operations(p);
+  out += fmt::format("# {} operations per evaluation: {} in memberships, {} steps, {} in defuzzification\n", ops.total(),
+                     ops.memberships, ops.steps, ops.defuzzification);
   out += fmt::format("operators {}, {}, {}\n", conjunction_specs[p.operators.conjunction].keyword,
                      aggregation_specs[p.operators.aggregation].keyword, defuzzifier_specs[p.operators.defuzzifier].keyword);
   for (const auto& input : p.inputs) out += fmt::format("input {}\n", with_unit(input.name, input.unit));

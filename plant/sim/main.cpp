@@ -134,9 +134,8 @@ Scenario scenario_named(const std::string& name, double q) {
   }
 }
 
-std::string trajectory_csv(const Trajectory& t) {
+std::string trajectory_csv(const Trajectory& t, const Scenario& s) {
   std::string out = "t,phi1,phi1_dot,phi3,phi3_dot,alphaD_dot,alphaE_dot,e_right,e_left,M1,h,f\n";
-  const auto& s = t.scenario;
   for (std::size_t k = 0; k < t.x.size(); ++k) {
     out += fuzzy::csv::format_number(static_cast<double>(k) * sample_time);
     for (int i = 0; i < 6; ++i) out += "," + fuzzy::csv::format_number(t.x[k][i]);
@@ -207,7 +206,7 @@ int run(const std::vector<std::string_view>& args) {
   const Options o = parse(args, {"--controller", "--q", "--bd", "--scenario", "--csv", "--plots"});
   const Scenario scenario = scenario_named(o.scenario, o.q);
   const Trajectory t = simulate(o.controller, o.q, o.bd.value_or(default_bd(o.controller)), scenario);
-  if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t));
+  if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t, scenario));
   if (!o.plots.empty()) {
     std::filesystem::create_directories(o.plots);
     write_file(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t));

@@ -49,7 +49,7 @@ std::string figure(const fuzzy::plant::Trajectory& run) {
     body.series.push_back({fmt::format("t = {:.2f} s", instants[i]), colours[i], {0.0, hip_x[k], head_x[k]}, {0.0, hip_z[k], head_z[k]}, 2.5});
   }
 
-  std::string title = fmt::format("{}, q = {}, bd = {}, scenario {}", run.controller, run.q, run.bd, run.scenario.name);
+  std::string title = fmt::format("{}, q = {}, bd = {}, scenario {}", run.controller, run.q, run.bd, run.scenario);
   if (run.diverged_at) title += fmt::format(" (diverged at t = {:.2f} s)", *run.diverged_at);
   return render_svg(title, {angles, wheels, voltages, body});
 }

@@ -8,13 +8,14 @@ namespace {
 
 bool out_of_bounds(const Vector6& x) { return !(x.cwiseAbs().maxCoeff() <= divergence_bound); }  // NaN too
 
-Trajectory start(std::string controller, const Scenario& scenario) {
-  Trajectory t;
-  t.controller = std::move(controller);
-  t.scenario = scenario;
+void start(Trajectory& t, std::string_view controller, const Scenario& scenario) {
+  t.controller = controller;
+  t.scenario = scenario.name;
+  t.x.clear();
+  t.u.clear();
   t.x.reserve(scenario.samples());
   t.u.reserve(scenario.samples());
-  return t;
+  t.diverged_at.reset();
 }
 
 }  // namespace
@@ -28,8 +29,8 @@ SampledPlant sample(const LinearModel& model, double T) {
 
 Vector6 thesis_observer_error() { return (Vector6() << 0.1, -0.1, -0.1, 0.01, 0.1, 0.1).finished(); }
 
-Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller) {
-  Trajectory t = start("fuzzy", scenario);
+void run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller, Trajectory& t) {
+  start(t, "fuzzy", scenario);
   Vector6 x = Vector6::Zero();
   for (std::size_t k = 0; k < scenario.samples(); ++k) {
     if (out_of_bounds(x)) {
@@ -41,11 +42,10 @@ Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const 
     t.u.push_back(u);
     x = plant.G * x + plant.H * Eigen::Vector3d(u[0], u[1], scenario.M1[k]);
   }
-  return t;
 }
 
-Trajectory run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K) {
-  Trajectory t = start("lqr-discrete", scenario);
+void run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K, Trajectory& t) {
+  start(t, "lqr-discrete", scenario);
   const Matrix62 S = command_offsets();
   Vector6 x = Vector6::Zero();
   for (std::size_t k = 0; k < scenario.samples(); ++k) {
@@ -58,12 +58,11 @@ Trajectory run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario,
     t.u.push_back({u[0], u[1]});
     x = plant.G * x + plant.H * Eigen::Vector3d(u[0], u[1], scenario.M1[k]);
   }
-  return t;
 }
 
-Trajectory run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K,
-                            const Eigen::Matrix<double, 6, 4>& Ko) {
-  Trajectory t = start("lqr", scenario);
+void run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K, const Eigen::Matrix<double, 6, 4>& Ko,
+                      Trajectory& t) {
+  start(t, "lqr", scenario);
   using Matrix12 = Eigen::Matrix<double, 12, 12>;
   Eigen::MatrixXd A_ex = Eigen::MatrixXd::Zero(12, 12);
   A_ex.topLeftCorner<6, 6>() = model.A + model.B * K;
@@ -90,7 +89,6 @@ Trajectory run_lqr_observer(const LinearModel& model, const Scenario& scenario, 
     t.u.push_back({u[0], u[1]});
     if (k + 1 < scenario.samples()) z = Phi * z + G0 * w(k) + G1 * w(k + 1);
   }
-  return t;
 }
 
 std::optional<double> settling_time(const std::vector<double>& signal, std::size_t from, std::size_t until, double target,
@@ -125,6 +123,43 @@ Summary summarise(const Trajectory& run) {
   // h goes 0 -> 1 at k = 300; f and M1 change next at k = 600.
   s.turn_response = settling_time(turn, 300, 600, 1.0, 1.0);
   return s;
+}
+
+std::vector<SweepRun> sweep_fuzzy(const SampledPlant& plant, const std::vector<double>& torques, double seconds,
+                                  const BatchFuzzyController& controller) {
+  const std::size_t n = torques.size();
+  const auto samples = constant_torque(0.0, seconds).samples();
+  // Structure of arrays: state i of run r is x[i * n + r].
+  std::vector<double> x(6 * n, 0.0), next(6 * n), curv(n), e_right(n), e_left(n);
+  std::vector<SweepRun> runs(n);
+  for (std::size_t r = 0; r < n; ++r) runs[r].M1 = torques[r];
+  const auto state = [&](std::vector<double>& v, int i) { return v.data() + static_cast<std::size_t>(i) * n; };
+  for (std::size_t k = 0; k < samples; ++k) {
+    for (std::size_t r = 0; r < n; ++r) {
+      double largest = 0;
+      for (int i = 0; i < 6; ++i) largest = std::max(largest, std::abs(x[static_cast<std::size_t>(i) * n + r]));
+      if (!runs[r].diverged_at && !(largest <= divergence_bound)) runs[r].diverged_at = static_cast<double>(k) * sample_time;
+    }
+    if (k + 1 == samples) break;
+    // h = f = 0: vel_right = alphaD_dot, vel_left = alphaE_dot, curv = alphaD_dot - alphaE_dot.
+    const double* alphaD = state(x, 4);
+    const double* alphaE = state(x, 5);
+    for (std::size_t r = 0; r < n; ++r) curv[r] = alphaD[r] - alphaE[r];
+    controller(n, {state(x, 2), state(x, 3), alphaD, alphaE, curv.data()}, {e_right.data(), e_left.data()});
+    for (int i = 0; i < 6; ++i) {
+      double* out = state(next, i);
+      for (std::size_t r = 0; r < n; ++r) out[r] = plant.H(i, 0) * e_right[r] + plant.H(i, 1) * e_left[r] + plant.H(i, 2) * torques[r];
+      for (int j = 0; j < 6; ++j) {
+        const double g = plant.G(i, j);
+        const double* in = state(x, j);
+        for (std::size_t r = 0; r < n; ++r) out[r] += g * in[r];
+      }
+    }
+    x.swap(next);
+  }
+  for (std::size_t r = 0; r < n; ++r)
+    for (int i = 0; i < 6; ++i) runs[r].final_state[i] = x[static_cast<std::size_t>(i) * n + r];
+  return runs;
 }
 
 double largest_bounded_torque(const std::function<bool(double)>& stays_bounded, double upper, double tolerance) {

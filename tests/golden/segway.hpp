@@ -5,21 +5,14 @@
 // 15 memberships and 174 shared steps; every output term lists the rules it gathers.
 // Standalone C++17: standard headers only, no heap, no exceptions, no RTTI, no static state.
 // evaluate() has no data-dependent branch and gives fuzzc's interpreter's results bit for bit
-// (unless the compiler contracts a * b + c into a fused multiply-add).
+// (unless the compiler contracts a * b + c into a fused multiply-add, as GCC does by
+// default when FMA is enabled: -ffp-contract=off keeps it exact).
 
 #ifndef FUZZC_GENERATED_SEGWAY_HPP
 #define FUZZC_GENERATED_SEGWAY_HPP
 
 #include <cstddef>
 #include <limits>
-
-#ifndef FUZZC_RESTRICT  // the batch form's arrays do not overlap
-#if defined(__GNUC__) || defined(_MSC_VER)
-#define FUZZC_RESTRICT __restrict
-#else
-#define FUZZC_RESTRICT
-#endif
-#endif
 
 namespace segway {
 
@@ -40,250 +33,292 @@ struct Outputs {
 };
 
 namespace detail {
-// fuzzc's arithmetic. lo and hi keep their first argument unless the second is
-// smaller (larger), as std::min and std::max do; a membership is
-// clamp(min(rise, fall), 0, 1), and NaN belongs to no term.
-//
-// GCC turns chains of ?: over constants (the clamp) into compare-and-jump; a
-// select on a one-lane vector always becomes min, max or a blend. Constant
-// evaluation takes the plain path, which computes the same values.
+// fuzzc's arithmetic, three ways: lo and hi keep their first argument unless the
+// second is smaller (larger), as std::min and std::max do; a membership is
+// clamp(min(rise, fall), 0, 1), so NaN belongs to no term. All three compute the same bits.
+struct plain {  // ?: as written; what constant evaluation runs
+  using value = scalar;
+  static constexpr scalar splat(scalar x) noexcept { return x; }
+  static constexpr scalar lo(scalar a, scalar b) noexcept { return b < a ? b : a; }
+  static constexpr scalar hi(scalar a, scalar b) noexcept { return a < b ? b : a; }
+  static constexpr scalar mu(scalar edge) noexcept { return hi(scalar(0), lo(edge, scalar(1))); }
+  /// `value` when some rule fired (den > 0), else `fallback`; both are computed.
+  static constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {
+    return scalar(0) < den ? value : fallback;
+  }
+};
+
 #if defined(__GNUC__)
-#define FUZZC_LANES 1
+// GCC turns chains of ?: over constants (the clamp) into compare-and-jump; a
+// select on vectors always becomes min, max or a blend. One lane for a single
+// evaluation, FUZZC_BATCH_BYTES of lanes for the batch forms.
+#define FUZZC_VECTORS 1
+#ifndef FUZZC_BATCH_BYTES  // the widest vectors the target has
+#if defined(__AVX512F__)
+#define FUZZC_BATCH_BYTES 64
+#elif defined(__AVX__)
+#define FUZZC_BATCH_BYTES 32
+#else
+#define FUZZC_BATCH_BYTES 16
+#endif
+#endif
+template <class V>
+struct vector_ops {
+  using value = V;
+  static V splat(scalar x) noexcept { return V{} + x; }
+  static V lo(V a, V b) noexcept { return b < a ? b : a; }
+  static V hi(V a, V b) noexcept { return a < b ? b : a; }
+  static V mu(V edge) noexcept { return hi(splat(0), lo(edge, splat(1))); }
+  static V fired_or(V den, V value, V fallback) noexcept { return splat(0) < den ? value : fallback; }
+};
 typedef scalar lane __attribute__((vector_size(sizeof(scalar))));
+typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));
+using batch = vector_ops<wide>;
+#define FUZZC_INLINE __attribute__((always_inline)) inline
+#else
+#define FUZZC_INLINE inline
 #endif
-constexpr scalar lo(scalar a, scalar b) noexcept {
-#if defined(FUZZC_LANES)
-  if (!__builtin_is_constant_evaluated()) {
-    const lane x = {a}, y = {b};
-    return (y < x ? y : x)[0];
-  }
-#endif
-  return b < a ? b : a;
-}
-constexpr scalar hi(scalar a, scalar b) noexcept {
-#if defined(FUZZC_LANES)
-  if (!__builtin_is_constant_evaluated()) {
-    const lane x = {a}, y = {b};
-    return (x < y ? y : x)[0];
-  }
-#endif
-  return a < b ? b : a;
-}
-constexpr scalar mu(scalar edge) noexcept { return hi(scalar(0), lo(edge, scalar(1))); }
-constexpr scalar mu(scalar rise, scalar fall) noexcept { return mu(lo(rise, fall)); }
-/// `value` when some rule fired (den > 0), else `fallback`; both are computed.
-constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {
-#if defined(FUZZC_LANES)
-  if (!__builtin_is_constant_evaluated()) {
-    const lane d = {den}, zero = {scalar(0)}, x = {value}, y = {fallback};
-    return (zero < d ? x : y)[0];
-  }
-#endif
-  return scalar(0) < den ? value : fallback;
-}
-}  // namespace detail
 
-/// The outputs at `in`; an output none of whose rules fire takes its default.
-constexpr Outputs evaluate(const Inputs& in) noexcept {
-  using detail::fired_or;
-  using detail::hi;
-  using detail::lo;
-  using detail::mu;
+struct lanes {  // one-lane vectors at run time, plain ?: in constant evaluation
+  using value = scalar;
+  static constexpr scalar lo(scalar a, scalar b) noexcept {
+#if defined(FUZZC_VECTORS)
+    if (!__builtin_is_constant_evaluated()) return vector_ops<lane>::lo(lane{a}, lane{b})[0];
+#endif
+    return plain::lo(a, b);
+  }
+  static constexpr scalar hi(scalar a, scalar b) noexcept {
+#if defined(FUZZC_VECTORS)
+    if (!__builtin_is_constant_evaluated()) return vector_ops<lane>::hi(lane{a}, lane{b})[0];
+#endif
+    return plain::hi(a, b);
+  }
+  static constexpr scalar mu(scalar edge) noexcept {
+#if defined(FUZZC_VECTORS)
+    if (!__builtin_is_constant_evaluated()) return vector_ops<lane>::mu(lane{edge})[0];
+#endif
+    return plain::mu(edge);
+  }
+  static constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {
+#if defined(FUZZC_VECTORS)
+    if (!__builtin_is_constant_evaluated()) return vector_ops<lane>::fired_or(lane{den}, lane{value}, lane{fallback})[0];
+#endif
+    return plain::fired_or(den, value, fallback);
+  }
+  static constexpr scalar splat(scalar x) noexcept { return x; }
+};
 
+template <class T>
+struct In {
+  T phi3;
+  T phi3_dot;
+  T vel_right;
+  T vel_left;
+  T curv;
+};
+template <class T>
+struct Out {
+  T e_right;
+  T e_left;
+};
+
+/// The evaluation for any of the three arithmetics; T is a scalar or a vector of them.
+template <class Ops, class T = typename Ops::value>
+FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {
   // Memberships
-  const scalar phi3_N = mu((0.0 - in.phi3) * 90.90909090909092);
-  const scalar phi3_Z = mu((in.phi3 + 0.011) * 90.90909090909092, (0.011 - in.phi3) * 90.90909090909092);
-  const scalar phi3_P = mu(in.phi3 * 90.90909090909092);
-  const scalar phi3_dot_N = mu((0.0 - in.phi3_dot) * 12.5);
-  const scalar phi3_dot_Z = mu((in.phi3_dot + 0.08) * 12.5, (0.08 - in.phi3_dot) * 12.5);
-  const scalar phi3_dot_P = mu(in.phi3_dot * 12.5);
-  const scalar vel_right_N = mu((0.0 - in.vel_right) * 1.1111111111111112);
-  const scalar vel_right_Z = mu((in.vel_right + 0.9) * 1.1111111111111112, (0.9 - in.vel_right) * 1.1111111111111112);
-  const scalar vel_right_P = mu(in.vel_right * 1.1111111111111112);
-  const scalar vel_left_N = mu((0.0 - in.vel_left) * 1.1111111111111112);
-  const scalar vel_left_Z = mu((in.vel_left + 0.9) * 1.1111111111111112, (0.9 - in.vel_left) * 1.1111111111111112);
-  const scalar vel_left_P = mu(in.vel_left * 1.1111111111111112);
-  const scalar curv_N = mu((0.0 - in.curv) * 3.3333333333333335);
-  const scalar curv_Z = mu((in.curv + 0.3) * 3.3333333333333335, (0.3 - in.curv) * 3.3333333333333335);
-  const scalar curv_P = mu(in.curv * 3.3333333333333335);
+  const T phi3_N = Ops::mu((0.0 - in.phi3) * 90.90909090909092);
+  const T phi3_Z = Ops::mu(Ops::lo((in.phi3 + 0.011) * 90.90909090909092, (0.011 - in.phi3) * 90.90909090909092));
+  const T phi3_P = Ops::mu(in.phi3 * 90.90909090909092);
+  const T phi3_dot_N = Ops::mu((0.0 - in.phi3_dot) * 12.5);
+  const T phi3_dot_Z = Ops::mu(Ops::lo((in.phi3_dot + 0.08) * 12.5, (0.08 - in.phi3_dot) * 12.5));
+  const T phi3_dot_P = Ops::mu(in.phi3_dot * 12.5);
+  const T vel_right_N = Ops::mu((0.0 - in.vel_right) * 1.1111111111111112);
+  const T vel_right_Z = Ops::mu(Ops::lo((in.vel_right + 0.9) * 1.1111111111111112, (0.9 - in.vel_right) * 1.1111111111111112));
+  const T vel_right_P = Ops::mu(in.vel_right * 1.1111111111111112);
+  const T vel_left_N = Ops::mu((0.0 - in.vel_left) * 1.1111111111111112);
+  const T vel_left_Z = Ops::mu(Ops::lo((in.vel_left + 0.9) * 1.1111111111111112, (0.9 - in.vel_left) * 1.1111111111111112));
+  const T vel_left_P = Ops::mu(in.vel_left * 1.1111111111111112);
+  const T curv_N = Ops::mu((0.0 - in.curv) * 3.3333333333333335);
+  const T curv_Z = Ops::mu(Ops::lo((in.curv + 0.3) * 3.3333333333333335, (0.3 - in.curv) * 3.3333333333333335));
+  const T curv_P = Ops::mu(in.curv * 3.3333333333333335);
 
   // Rule strengths and activations, factored and shared (lo = and, hi = or for min/max)
-  const scalar t0 = hi(curv_Z, curv_P);
-  const scalar t1 = lo(phi3_dot_N, t0);
-  const scalar t2 = lo(phi3_dot_Z, curv_P);
-  const scalar t3 = hi(t1, t2);
-  const scalar t4 = lo(vel_right_N, t3);
-  const scalar t5 = lo(phi3_N, t4);
-  const scalar t6 = lo(vel_right_Z, t0);
-  const scalar t7 = lo(vel_right_N, curv_N);
-  const scalar t8 = hi(t6, t7);
-  const scalar t9 = lo(phi3_dot_N, t8);
-  const scalar t10 = lo(vel_right_N, curv_Z);
-  const scalar t11 = lo(vel_right_Z, curv_P);
-  const scalar t12 = hi(t10, t11);
-  const scalar t13 = lo(phi3_dot_Z, t12);
-  const scalar t14 = lo(phi3_dot_P, vel_right_N);
-  const scalar t15 = lo(curv_P, t14);
-  const scalar t16 = hi(t13, t15);
-  const scalar t17 = hi(t9, t16);
-  const scalar t18 = lo(phi3_N, t17);
-  const scalar t19 = lo(phi3_Z, t4);
-  const scalar t20 = hi(t18, t19);
-  const scalar t21 = lo(vel_right_P, t0);
-  const scalar t22 = lo(vel_right_Z, curv_N);
-  const scalar t23 = hi(t21, t22);
-  const scalar t24 = lo(phi3_dot_N, t23);
-  const scalar t25 = lo(vel_right_Z, curv_Z);
-  const scalar t26 = lo(vel_right_P, curv_P);
-  const scalar t27 = hi(t7, t25);
-  const scalar t28 = hi(t26, t27);
-  const scalar t29 = lo(phi3_dot_Z, t28);
-  const scalar t30 = hi(curv_N, curv_Z);
-  const scalar t31 = lo(vel_right_N, t30);
-  const scalar t32 = hi(t11, t31);
-  const scalar t33 = lo(phi3_dot_P, t32);
-  const scalar t34 = hi(t29, t33);
-  const scalar t35 = hi(t24, t34);
-  const scalar t36 = lo(phi3_N, t35);
-  const scalar t37 = lo(phi3_Z, t17);
-  const scalar t38 = lo(phi3_P, t4);
-  const scalar t39 = hi(t37, t38);
-  const scalar t40 = hi(t36, t39);
-  const scalar t41 = lo(phi3_Z, phi3_dot_Z);
-  const scalar t42 = lo(vel_right_P, t41);
-  const scalar t43 = lo(curv_P, t42);
-  const scalar t44 = lo(phi3_dot_P, t30);
-  const scalar t45 = lo(phi3_dot_Z, curv_N);
-  const scalar t46 = hi(t44, t45);
-  const scalar t47 = lo(phi3_N, t46);
-  const scalar t48 = lo(phi3_dot_N, curv_N);
-  const scalar t49 = lo(phi3_dot_Z, curv_Z);
-  const scalar t50 = lo(phi3_dot_P, curv_P);
-  const scalar t51 = hi(t48, t49);
-  const scalar t52 = hi(t50, t51);
-  const scalar t53 = lo(phi3_Z, t52);
-  const scalar t54 = lo(phi3_P, t3);
-  const scalar t55 = hi(t53, t54);
-  const scalar t56 = hi(t47, t55);
-  const scalar t57 = lo(vel_right_Z, t56);
-  const scalar t58 = lo(phi3_P, t52);
-  const scalar t59 = lo(phi3_Z, t44);
-  const scalar t60 = hi(t58, t59);
-  const scalar t61 = lo(vel_right_N, t60);
-  const scalar t62 = lo(phi3_N, t52);
-  const scalar t63 = lo(phi3_Z, t1);
-  const scalar t64 = hi(t62, t63);
-  const scalar t65 = lo(vel_right_P, t64);
-  const scalar t66 = hi(t61, t65);
-  const scalar t67 = hi(t57, t66);
-  const scalar t68 = lo(vel_right_N, t41);
-  const scalar t69 = lo(curv_N, t68);
-  const scalar t70 = lo(phi3_P, t35);
-  const scalar t71 = lo(vel_right_Z, t30);
-  const scalar t72 = hi(t26, t71);
-  const scalar t73 = lo(phi3_dot_P, t72);
-  const scalar t74 = lo(vel_right_P, curv_Z);
-  const scalar t75 = hi(t22, t74);
-  const scalar t76 = lo(phi3_dot_Z, t75);
-  const scalar t77 = lo(phi3_dot_N, vel_right_P);
-  const scalar t78 = lo(curv_N, t77);
-  const scalar t79 = hi(t76, t78);
-  const scalar t80 = hi(t73, t79);
-  const scalar t81 = lo(phi3_Z, t80);
-  const scalar t82 = lo(vel_right_P, t46);
-  const scalar t83 = lo(phi3_N, t82);
-  const scalar t84 = hi(t81, t83);
-  const scalar t85 = hi(t70, t84);
-  const scalar t86 = lo(phi3_P, t80);
-  const scalar t87 = lo(phi3_Z, t82);
-  const scalar t88 = hi(t86, t87);
-  const scalar t89 = lo(phi3_P, t82);
-  const scalar t90 = lo(phi3_dot_N, t30);
-  const scalar t91 = hi(t45, t90);
-  const scalar t92 = lo(vel_left_N, t91);
-  const scalar t93 = lo(phi3_N, t92);
-  const scalar t94 = lo(vel_left_Z, t30);
-  const scalar t95 = lo(vel_left_N, curv_P);
-  const scalar t96 = hi(t94, t95);
-  const scalar t97 = lo(phi3_dot_N, t96);
-  const scalar t98 = lo(vel_left_N, curv_Z);
-  const scalar t99 = lo(vel_left_Z, curv_N);
-  const scalar t100 = hi(t98, t99);
-  const scalar t101 = lo(phi3_dot_Z, t100);
-  const scalar t102 = lo(phi3_dot_P, vel_left_N);
-  const scalar t103 = lo(curv_N, t102);
-  const scalar t104 = hi(t101, t103);
-  const scalar t105 = hi(t97, t104);
-  const scalar t106 = lo(phi3_N, t105);
-  const scalar t107 = lo(phi3_Z, t92);
-  const scalar t108 = hi(t106, t107);
-  const scalar t109 = lo(vel_left_P, t30);
-  const scalar t110 = lo(vel_left_Z, curv_P);
-  const scalar t111 = hi(t109, t110);
-  const scalar t112 = lo(phi3_dot_N, t111);
-  const scalar t113 = lo(vel_left_Z, curv_Z);
-  const scalar t114 = lo(vel_left_P, curv_N);
-  const scalar t115 = hi(t95, t113);
-  const scalar t116 = hi(t114, t115);
-  const scalar t117 = lo(phi3_dot_Z, t116);
-  const scalar t118 = lo(vel_left_N, t0);
-  const scalar t119 = hi(t99, t118);
-  const scalar t120 = lo(phi3_dot_P, t119);
-  const scalar t121 = hi(t117, t120);
-  const scalar t122 = hi(t112, t121);
-  const scalar t123 = lo(phi3_N, t122);
-  const scalar t124 = lo(phi3_Z, t105);
-  const scalar t125 = lo(phi3_P, t92);
-  const scalar t126 = hi(t124, t125);
-  const scalar t127 = hi(t123, t126);
-  const scalar t128 = lo(vel_left_P, t41);
-  const scalar t129 = lo(curv_N, t128);
-  const scalar t130 = lo(phi3_dot_P, t0);
-  const scalar t131 = hi(t2, t130);
-  const scalar t132 = lo(phi3_N, t131);
-  const scalar t133 = lo(phi3_dot_N, curv_P);
-  const scalar t134 = lo(phi3_dot_P, curv_N);
-  const scalar t135 = hi(t49, t133);
-  const scalar t136 = hi(t134, t135);
-  const scalar t137 = lo(phi3_Z, t136);
-  const scalar t138 = lo(phi3_P, t91);
-  const scalar t139 = hi(t137, t138);
-  const scalar t140 = hi(t132, t139);
-  const scalar t141 = lo(vel_left_Z, t140);
-  const scalar t142 = lo(phi3_P, t136);
-  const scalar t143 = lo(phi3_Z, t130);
-  const scalar t144 = hi(t142, t143);
-  const scalar t145 = lo(vel_left_N, t144);
-  const scalar t146 = lo(phi3_N, t136);
-  const scalar t147 = lo(phi3_Z, t90);
-  const scalar t148 = hi(t146, t147);
-  const scalar t149 = lo(vel_left_P, t148);
-  const scalar t150 = hi(t145, t149);
-  const scalar t151 = hi(t141, t150);
-  const scalar t152 = lo(vel_left_N, t41);
-  const scalar t153 = lo(curv_P, t152);
-  const scalar t154 = lo(phi3_P, t122);
-  const scalar t155 = lo(vel_left_Z, t0);
-  const scalar t156 = hi(t114, t155);
-  const scalar t157 = lo(phi3_dot_P, t156);
-  const scalar t158 = lo(vel_left_P, curv_Z);
-  const scalar t159 = hi(t110, t158);
-  const scalar t160 = lo(phi3_dot_Z, t159);
-  const scalar t161 = lo(phi3_dot_N, vel_left_P);
-  const scalar t162 = lo(curv_P, t161);
-  const scalar t163 = hi(t160, t162);
-  const scalar t164 = hi(t157, t163);
-  const scalar t165 = lo(phi3_Z, t164);
-  const scalar t166 = lo(vel_left_P, t131);
-  const scalar t167 = lo(phi3_N, t166);
-  const scalar t168 = hi(t165, t167);
-  const scalar t169 = hi(t154, t168);
-  const scalar t170 = lo(phi3_P, t164);
-  const scalar t171 = lo(phi3_Z, t166);
-  const scalar t172 = hi(t170, t171);
-  const scalar t173 = lo(phi3_P, t166);
+  const T t0 = Ops::hi(curv_Z, curv_P);
+  const T t1 = Ops::lo(phi3_dot_N, t0);
+  const T t2 = Ops::lo(phi3_dot_Z, curv_P);
+  const T t3 = Ops::hi(t1, t2);
+  const T t4 = Ops::lo(vel_right_N, t3);
+  const T t5 = Ops::lo(phi3_N, t4);
+  const T t6 = Ops::lo(vel_right_Z, t0);
+  const T t7 = Ops::lo(vel_right_N, curv_N);
+  const T t8 = Ops::hi(t6, t7);
+  const T t9 = Ops::lo(phi3_dot_N, t8);
+  const T t10 = Ops::lo(vel_right_N, curv_Z);
+  const T t11 = Ops::lo(vel_right_Z, curv_P);
+  const T t12 = Ops::hi(t10, t11);
+  const T t13 = Ops::lo(phi3_dot_Z, t12);
+  const T t14 = Ops::lo(phi3_dot_P, vel_right_N);
+  const T t15 = Ops::lo(curv_P, t14);
+  const T t16 = Ops::hi(t13, t15);
+  const T t17 = Ops::hi(t9, t16);
+  const T t18 = Ops::lo(phi3_N, t17);
+  const T t19 = Ops::lo(phi3_Z, t4);
+  const T t20 = Ops::hi(t18, t19);
+  const T t21 = Ops::lo(vel_right_P, t0);
+  const T t22 = Ops::lo(vel_right_Z, curv_N);
+  const T t23 = Ops::hi(t21, t22);
+  const T t24 = Ops::lo(phi3_dot_N, t23);
+  const T t25 = Ops::lo(vel_right_Z, curv_Z);
+  const T t26 = Ops::lo(vel_right_P, curv_P);
+  const T t27 = Ops::hi(t7, t25);
+  const T t28 = Ops::hi(t26, t27);
+  const T t29 = Ops::lo(phi3_dot_Z, t28);
+  const T t30 = Ops::hi(curv_N, curv_Z);
+  const T t31 = Ops::lo(vel_right_N, t30);
+  const T t32 = Ops::hi(t11, t31);
+  const T t33 = Ops::lo(phi3_dot_P, t32);
+  const T t34 = Ops::hi(t29, t33);
+  const T t35 = Ops::hi(t24, t34);
+  const T t36 = Ops::lo(phi3_N, t35);
+  const T t37 = Ops::lo(phi3_Z, t17);
+  const T t38 = Ops::lo(phi3_P, t4);
+  const T t39 = Ops::hi(t37, t38);
+  const T t40 = Ops::hi(t36, t39);
+  const T t41 = Ops::lo(phi3_Z, phi3_dot_Z);
+  const T t42 = Ops::lo(vel_right_P, t41);
+  const T t43 = Ops::lo(curv_P, t42);
+  const T t44 = Ops::lo(phi3_dot_P, t30);
+  const T t45 = Ops::lo(phi3_dot_Z, curv_N);
+  const T t46 = Ops::hi(t44, t45);
+  const T t47 = Ops::lo(phi3_N, t46);
+  const T t48 = Ops::lo(phi3_dot_N, curv_N);
+  const T t49 = Ops::lo(phi3_dot_Z, curv_Z);
+  const T t50 = Ops::lo(phi3_dot_P, curv_P);
+  const T t51 = Ops::hi(t48, t49);
+  const T t52 = Ops::hi(t50, t51);
+  const T t53 = Ops::lo(phi3_Z, t52);
+  const T t54 = Ops::lo(phi3_P, t3);
+  const T t55 = Ops::hi(t53, t54);
+  const T t56 = Ops::hi(t47, t55);
+  const T t57 = Ops::lo(vel_right_Z, t56);
+  const T t58 = Ops::lo(phi3_P, t52);
+  const T t59 = Ops::lo(phi3_Z, t44);
+  const T t60 = Ops::hi(t58, t59);
+  const T t61 = Ops::lo(vel_right_N, t60);
+  const T t62 = Ops::lo(phi3_N, t52);
+  const T t63 = Ops::lo(phi3_Z, t1);
+  const T t64 = Ops::hi(t62, t63);
+  const T t65 = Ops::lo(vel_right_P, t64);
+  const T t66 = Ops::hi(t61, t65);
+  const T t67 = Ops::hi(t57, t66);
+  const T t68 = Ops::lo(vel_right_N, t41);
+  const T t69 = Ops::lo(curv_N, t68);
+  const T t70 = Ops::lo(phi3_P, t35);
+  const T t71 = Ops::lo(vel_right_Z, t30);
+  const T t72 = Ops::hi(t26, t71);
+  const T t73 = Ops::lo(phi3_dot_P, t72);
+  const T t74 = Ops::lo(vel_right_P, curv_Z);
+  const T t75 = Ops::hi(t22, t74);
+  const T t76 = Ops::lo(phi3_dot_Z, t75);
+  const T t77 = Ops::lo(phi3_dot_N, vel_right_P);
+  const T t78 = Ops::lo(curv_N, t77);
+  const T t79 = Ops::hi(t76, t78);
+  const T t80 = Ops::hi(t73, t79);
+  const T t81 = Ops::lo(phi3_Z, t80);
+  const T t82 = Ops::lo(vel_right_P, t46);
+  const T t83 = Ops::lo(phi3_N, t82);
+  const T t84 = Ops::hi(t81, t83);
+  const T t85 = Ops::hi(t70, t84);
+  const T t86 = Ops::lo(phi3_P, t80);
+  const T t87 = Ops::lo(phi3_Z, t82);
+  const T t88 = Ops::hi(t86, t87);
+  const T t89 = Ops::lo(phi3_P, t82);
+  const T t90 = Ops::lo(phi3_dot_N, t30);
+  const T t91 = Ops::hi(t45, t90);
+  const T t92 = Ops::lo(vel_left_N, t91);
+  const T t93 = Ops::lo(phi3_N, t92);
+  const T t94 = Ops::lo(vel_left_Z, t30);
+  const T t95 = Ops::lo(vel_left_N, curv_P);
+  const T t96 = Ops::hi(t94, t95);
+  const T t97 = Ops::lo(phi3_dot_N, t96);
+  const T t98 = Ops::lo(vel_left_N, curv_Z);
+  const T t99 = Ops::lo(vel_left_Z, curv_N);
+  const T t100 = Ops::hi(t98, t99);
+  const T t101 = Ops::lo(phi3_dot_Z, t100);
+  const T t102 = Ops::lo(phi3_dot_P, vel_left_N);
+  const T t103 = Ops::lo(curv_N, t102);
+  const T t104 = Ops::hi(t101, t103);
+  const T t105 = Ops::hi(t97, t104);
+  const T t106 = Ops::lo(phi3_N, t105);
+  const T t107 = Ops::lo(phi3_Z, t92);
+  const T t108 = Ops::hi(t106, t107);
+  const T t109 = Ops::lo(vel_left_P, t30);
+  const T t110 = Ops::lo(vel_left_Z, curv_P);
+  const T t111 = Ops::hi(t109, t110);
+  const T t112 = Ops::lo(phi3_dot_N, t111);
+  const T t113 = Ops::lo(vel_left_Z, curv_Z);
+  const T t114 = Ops::lo(vel_left_P, curv_N);
+  const T t115 = Ops::hi(t95, t113);
+  const T t116 = Ops::hi(t114, t115);
+  const T t117 = Ops::lo(phi3_dot_Z, t116);
+  const T t118 = Ops::lo(vel_left_N, t0);
+  const T t119 = Ops::hi(t99, t118);
+  const T t120 = Ops::lo(phi3_dot_P, t119);
+  const T t121 = Ops::hi(t117, t120);
+  const T t122 = Ops::hi(t112, t121);
+  const T t123 = Ops::lo(phi3_N, t122);
+  const T t124 = Ops::lo(phi3_Z, t105);
+  const T t125 = Ops::lo(phi3_P, t92);
+  const T t126 = Ops::hi(t124, t125);
+  const T t127 = Ops::hi(t123, t126);
+  const T t128 = Ops::lo(vel_left_P, t41);
+  const T t129 = Ops::lo(curv_N, t128);
+  const T t130 = Ops::lo(phi3_dot_P, t0);
+  const T t131 = Ops::hi(t2, t130);
+  const T t132 = Ops::lo(phi3_N, t131);
+  const T t133 = Ops::lo(phi3_dot_N, curv_P);
+  const T t134 = Ops::lo(phi3_dot_P, curv_N);
+  const T t135 = Ops::hi(t49, t133);
+  const T t136 = Ops::hi(t134, t135);
+  const T t137 = Ops::lo(phi3_Z, t136);
+  const T t138 = Ops::lo(phi3_P, t91);
+  const T t139 = Ops::hi(t137, t138);
+  const T t140 = Ops::hi(t132, t139);
+  const T t141 = Ops::lo(vel_left_Z, t140);
+  const T t142 = Ops::lo(phi3_P, t136);
+  const T t143 = Ops::lo(phi3_Z, t130);
+  const T t144 = Ops::hi(t142, t143);
+  const T t145 = Ops::lo(vel_left_N, t144);
+  const T t146 = Ops::lo(phi3_N, t136);
+  const T t147 = Ops::lo(phi3_Z, t90);
+  const T t148 = Ops::hi(t146, t147);
+  const T t149 = Ops::lo(vel_left_P, t148);
+  const T t150 = Ops::hi(t145, t149);
+  const T t151 = Ops::hi(t141, t150);
+  const T t152 = Ops::lo(vel_left_N, t41);
+  const T t153 = Ops::lo(curv_P, t152);
+  const T t154 = Ops::lo(phi3_P, t122);
+  const T t155 = Ops::lo(vel_left_Z, t0);
+  const T t156 = Ops::hi(t114, t155);
+  const T t157 = Ops::lo(phi3_dot_P, t156);
+  const T t158 = Ops::lo(vel_left_P, curv_Z);
+  const T t159 = Ops::hi(t110, t158);
+  const T t160 = Ops::lo(phi3_dot_Z, t159);
+  const T t161 = Ops::lo(phi3_dot_N, vel_left_P);
+  const T t162 = Ops::lo(curv_P, t161);
+  const T t163 = Ops::hi(t160, t162);
+  const T t164 = Ops::hi(t157, t163);
+  const T t165 = Ops::lo(phi3_Z, t164);
+  const T t166 = Ops::lo(vel_left_P, t131);
+  const T t167 = Ops::lo(phi3_N, t166);
+  const T t168 = Ops::hi(t165, t167);
+  const T t169 = Ops::hi(t154, t168);
+  const T t170 = Ops::lo(phi3_P, t164);
+  const T t171 = Ops::lo(phi3_Z, t166);
+  const T t172 = Ops::hi(t170, t171);
+  const T t173 = Ops::lo(phi3_P, t166);
 
-  Outputs out{};
+  Out<T> out{};
   {  // e_right: sum(act * value) / sum(act) over the output's terms
     // NB = -24.0 <- 3 rules:
     //   line 79, Table 7: phi3 is N and phi3_dot is N and vel_right is N and curv is Z
@@ -375,9 +410,9 @@ constexpr Outputs evaluate(const Inputs& in) noexcept {
     //   line 89, Table 8: phi3 is P and phi3_dot is P and vel_right is P and curv is Z
     //   line 99, Table 9: phi3 is P and phi3_dot is Z and vel_right is P and curv is N
     //   line 115, Table 11: phi3 is P and phi3_dot is P and vel_right is P and curv is N
-    const scalar num = scalar(0) + t5 * -24.0 + t20 * -18.0 + t40 * -12.0 + t43 * -1.0 + t67 * 0.0 + t69 * 1.0 + t85 * 12.0 + t88 * 18.0 + t89 * 24.0;
-    const scalar den = scalar(0) + t5 + t20 + t40 + t43 + t67 + t69 + t85 + t88 + t89;
-    out.e_right = fired_or(den, num / hi(den, std::numeric_limits<scalar>::denorm_min()), std::numeric_limits<scalar>::quiet_NaN());
+    const T num = Ops::splat(0) + t5 * -24.0 + t20 * -18.0 + t40 * -12.0 + t43 * -1.0 + t67 * 0.0 + t69 * 1.0 + t85 * 12.0 + t88 * 18.0 + t89 * 24.0;
+    const T den = Ops::splat(0) + t5 + t20 + t40 + t43 + t67 + t69 + t85 + t88 + t89;
+    out.e_right = Ops::fired_or(den, num / Ops::hi(den, Ops::splat(std::numeric_limits<scalar>::denorm_min())), Ops::splat(std::numeric_limits<scalar>::quiet_NaN()));
   }
   {  // e_left: sum(act * value) / sum(act) over the output's terms
     // NB = -24.0 <- 3 rules:
@@ -470,16 +505,46 @@ constexpr Outputs evaluate(const Inputs& in) noexcept {
     //   line 89, Table 8: phi3 is P and phi3_dot is P and vel_left is P and curv is Z
     //   line 173, Table 18: phi3 is P and phi3_dot is Z and vel_left is P and curv is P
     //   line 189, Table 20: phi3 is P and phi3_dot is P and vel_left is P and curv is P
-    const scalar num = scalar(0) + t93 * -24.0 + t108 * -18.0 + t127 * -12.0 + t129 * -1.0 + t151 * 0.0 + t153 * 1.0 + t169 * 12.0 + t172 * 18.0 + t173 * 24.0;
-    const scalar den = scalar(0) + t93 + t108 + t127 + t129 + t151 + t153 + t169 + t172 + t173;
-    out.e_left = fired_or(den, num / hi(den, std::numeric_limits<scalar>::denorm_min()), std::numeric_limits<scalar>::quiet_NaN());
+    const T num = Ops::splat(0) + t93 * -24.0 + t108 * -18.0 + t127 * -12.0 + t129 * -1.0 + t151 * 0.0 + t153 * 1.0 + t169 * 12.0 + t172 * 18.0 + t173 * 24.0;
+    const T den = Ops::splat(0) + t93 + t108 + t127 + t129 + t151 + t153 + t169 + t172 + t173;
+    out.e_left = Ops::fired_or(den, num / Ops::hi(den, Ops::splat(std::numeric_limits<scalar>::denorm_min())), Ops::splat(std::numeric_limits<scalar>::quiet_NaN()));
   }
   return out;
 }
 
+}  // namespace detail
+
+/// The outputs at `in`; an output none of whose rules fire takes its default.
+constexpr Outputs evaluate(const Inputs& in) noexcept {
+  const detail::Out<scalar> r = detail::evaluate<detail::lanes>(detail::In<scalar>{in.phi3, in.phi3_dot, in.vel_right, in.vel_left, in.curv});
+  return Outputs{r.e_right, r.e_left};
+}
+
+// The batch forms run FUZZC_BATCH_BYTES of states at once through vector_ops
+// (GCC and clang), the rest one by one; every element equals evaluate()'s.
+
 /// Array of structures: out[i] = evaluate(in[i]) for i < n.
 inline void evaluate(const Inputs* in, Outputs* out, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) out[i] = evaluate(in[i]);
+  std::size_t i = 0;
+#if defined(FUZZC_VECTORS)
+  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);
+  for (; i + width <= n; i += width) {
+    detail::In<detail::wide> x{};
+    for (std::size_t j = 0; j < width; ++j) {
+      x.phi3[j] = in[i + j].phi3;
+      x.phi3_dot[j] = in[i + j].phi3_dot;
+      x.vel_right[j] = in[i + j].vel_right;
+      x.vel_left[j] = in[i + j].vel_left;
+      x.curv[j] = in[i + j].curv;
+    }
+    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);
+    for (std::size_t j = 0; j < width; ++j) {
+      out[i + j].e_right = y.e_right[j];
+      out[i + j].e_left = y.e_left[j];
+    }
+  }
+#endif
+  for (; i < n; ++i) out[i] = evaluate(in[i]);
 }
 
 /// Structure of arrays: n values per input and per output, none overlapping another.
@@ -495,19 +560,30 @@ struct OutputArrays {
   scalar* e_left;
 };
 
-/// The batch form compilers vectorise: one lane per state.
 inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n) noexcept {
-  const scalar* FUZZC_RESTRICT phi3_ = in.phi3;
-  const scalar* FUZZC_RESTRICT phi3_dot_ = in.phi3_dot;
-  const scalar* FUZZC_RESTRICT vel_right_ = in.vel_right;
-  const scalar* FUZZC_RESTRICT vel_left_ = in.vel_left;
-  const scalar* FUZZC_RESTRICT curv_ = in.curv;
-  scalar* FUZZC_RESTRICT e_right_ = out.e_right;
-  scalar* FUZZC_RESTRICT e_left_ = out.e_left;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Outputs o = evaluate(Inputs{phi3_[i], phi3_dot_[i], vel_right_[i], vel_left_[i], curv_[i]});
-    e_right_[i] = o.e_right;
-    e_left_[i] = o.e_left;
+  std::size_t i = 0;
+#if defined(FUZZC_VECTORS)
+  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);
+  for (; i + width <= n; i += width) {
+    detail::In<detail::wide> x{};
+    for (std::size_t j = 0; j < width; ++j) {
+      x.phi3[j] = in.phi3[i + j];
+      x.phi3_dot[j] = in.phi3_dot[i + j];
+      x.vel_right[j] = in.vel_right[i + j];
+      x.vel_left[j] = in.vel_left[i + j];
+      x.curv[j] = in.curv[i + j];
+    }
+    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);
+    for (std::size_t j = 0; j < width; ++j) {
+      out.e_right[i + j] = y.e_right[j];
+      out.e_left[i + j] = y.e_left[j];
+    }
+  }
+#endif
+  for (; i < n; ++i) {
+    const Outputs o = evaluate(Inputs{in.phi3[i], in.phi3_dot[i], in.vel_right[i], in.vel_left[i], in.curv[i]});
+    out.e_right[i] = o.e_right;
+    out.e_left[i] = o.e_left;
   }
 }
 

@@ -91,6 +91,30 @@ TEST_CASE("the fuzzy controller holds a constant M1 of 7 N·m but not 8 at q = 1
   CHECK(limit < 8.0);
 }
 
+TEST_CASE("the batched sweep equals one run at a time", "[plant][fuzzy][sweep]") {
+  const auto plant = sample(linearise(thesis_parameters(1.1, bd_anexo_b)));
+  std::vector<double> torques;
+  for (int t = 0; t < 37; ++t) torques.push_back(0.3 * t);  // 37: not a multiple of any vector width
+  const auto runs = sweep_fuzzy(plant, torques, 24.0, [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+    segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
+  });
+  REQUIRE(runs.size() == torques.size());
+  std::size_t diverged = 0;
+  for (const auto& run : runs) {
+    const auto one = run_fuzzy(plant, constant_torque(run.M1), generated);
+    INFO("M1 = " << run.M1);
+    CHECK(run.diverged_at.has_value() == one.diverged_at.has_value());
+    if (one.diverged_at) {
+      CHECK(std::abs(*run.diverged_at - *one.diverged_at) <= 0.011);
+      ++diverged;
+      continue;
+    }
+    for (int i = 0; i < 6; ++i) CHECK_THAT(run.final_state[i], WithinAbs(one.x.back()[i], 1e-9 * (1 + std::abs(one.x.back()[i]))));
+  }
+  CHECK(diverged > 0);  // the range crosses the limit, so both kinds of run are checked
+  CHECK(diverged < runs.size());
+}
+
 TEST_CASE("the LQR with observer holds 30 N·m, leaning the trunk by about 0.89 rad", "[plant][lqr][limits]") {
   const auto m = linearise(thesis_parameters(1.0, bd_anexo_a));
   const auto run = run_lqr_observer(m, constant_torque(30.0), published_K(), published_observer_gain());

@@ -15,7 +15,7 @@ namespace fuzzy {
 struct ConjunctionSpec {
   std::string_view keyword;
   double (*combine)(double strength, double membership);
-  std::string_view cpp;  ///< generated C++ over {a} and {b} (the header defines lo and hi)
+  std::string_view cpp;  ///< generated C++ over {a} and {b}; Ops is the header's arithmetic (lo, hi, splat)
 };
 
 /// Combines the strengths of the rules concluding one output term.
@@ -36,17 +36,17 @@ struct DefuzzifierSpec {
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "lo({a}, {b})"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})"},
     ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "hi({a}, {b})"},
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})"},
     AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}"},
 };
 
 inline constexpr std::array defuzzifier_specs{
-    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / hi({den}, std::numeric_limits<scalar>::denorm_min())",
+    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / Ops::hi({den}, Ops::splat(std::numeric_limits<scalar>::denorm_min()))",
                     "sum(act * value) / sum(act) over the output's terms"},
     DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
                     "sum(act * value) over the output's terms"},

@@ -69,6 +69,19 @@ struct Program {
   [[nodiscard]] std::size_t slot_count() const noexcept { return first_membership + memberships.size() + steps.size(); }
 };
 
+/// The floating-point operations one evaluation of a program needs, counted as
+/// the generated code does them: a ramp is a multiply and, unless its anchor is
+/// 0, a subtraction; a membership adds a min of two distinct ramps and the
+/// clamp's two selects; each step is one operation; each output term adds a
+/// multiply and two additions, and each output a max, a division and a select.
+struct OperationCount {
+  std::size_t memberships = 0;
+  std::size_t steps = 0;
+  std::size_t defuzzification = 0;
+  [[nodiscard]] std::size_t total() const noexcept { return memberships + steps + defuzzification; }
+};
+[[nodiscard]] OperationCount count_operations(const Program& program);
+
 /// Compiles a model into the flat IR.
 [[nodiscard]] Program compile(const Model& model);
 

@@ -33,11 +33,13 @@ struct WheelInputs {
 /// Voltages (eD, eE) from the wheel inputs.
 using FuzzyController = std::function<std::array<double, 2>(const WheelInputs&)>;
 
+/// A run: x[k] and what was applied at k, for the samples of its scenario (not
+/// kept here, to spare a copy per run). Passing one back in reuses its storage.
 struct Trajectory {
   std::string controller;
+  std::string scenario;                    ///< its name
   double q = 1.0;
   double bd = 0.0;
-  Scenario scenario;
   std::vector<Vector6> x;                  ///< x[k], k = 0 .. samples - 1 (fewer when it diverged)
   std::vector<std::array<double, 2>> u;    ///< what was applied at k
   std::optional<double> diverged_at;       ///< t of the first sample past the bound
@@ -54,10 +56,28 @@ struct SampledPlant {
 };
 [[nodiscard]] SampledPlant sample(const LinearModel& model, double T = sample_time);
 
-[[nodiscard]] Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller);
-[[nodiscard]] Trajectory run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K,
-                                          const Eigen::Matrix<double, 6, 4>& Ko);
-[[nodiscard]] Trajectory run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K);
+/// Each run writes into `out`, reusing its storage (q and bd are the caller's to set).
+void run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller, Trajectory& out);
+void run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K, const Eigen::Matrix<double, 6, 4>& Ko,
+                      Trajectory& out);
+void run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K, Trajectory& out);
+
+[[nodiscard]] inline Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller) {
+  Trajectory t;
+  run_fuzzy(plant, scenario, controller, t);
+  return t;
+}
+[[nodiscard]] inline Trajectory run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K,
+                                                 const Eigen::Matrix<double, 6, 4>& Ko) {
+  Trajectory t;
+  run_lqr_observer(model, scenario, K, Ko, t);
+  return t;
+}
+[[nodiscard]] inline Trajectory run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K) {
+  Trajectory t;
+  run_lqr_discrete(plant, scenario, K, t);
+  return t;
+}
 
 /// The observation error Anexo A starts from.
 [[nodiscard]] Vector6 thesis_observer_error();
@@ -74,6 +94,25 @@ struct Summary {
 };
 /// The numbers Section 7 compares, on a thesis-scenario run.
 [[nodiscard]] Summary summarise(const Trajectory& run);
+
+/// A fuzzy controller over n states at once (structure of arrays): five input
+/// arrays in WheelInputs order, two output arrays (eD, eE).
+using BatchFuzzyController =
+    std::function<void(std::size_t n, const std::array<const double*, 5>& inputs, const std::array<double*, 2>& outputs)>;
+
+struct SweepRun {
+  double M1 = 0;
+  std::optional<double> diverged_at;  ///< as in Trajectory
+  Vector6 final_state = Vector6::Zero();
+};
+
+/// The fuzzy loop at one user for every constant torque in `torques` (h = f = 0),
+/// all runs advanced together: one batch controller call per sample, and the
+/// plant update vectorised across runs. Each run is run_fuzzy on
+/// constant_torque(M1, seconds) with the same controller, to rounding: the
+/// plant update adds its terms in another order.
+[[nodiscard]] std::vector<SweepRun> sweep_fuzzy(const SampledPlant& plant, const std::vector<double>& torques, double seconds,
+                                                const BatchFuzzyController& controller);
 
 /// Largest constant M1 in [0, upper] (to `tolerance` N·m) for which `stays_bounded(M1)`.
 /// Assumes the runs are bounded below the limit and diverge above it.

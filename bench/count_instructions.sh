@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Instructions per controller step of the generated header, counted by callgrind
+# (repeatable, unlike time): the difference between 101,000 and 1,000 steps,
+# divided by 100,000, so start-up and the ring's set-up cancel out.
+#   bench/count_instructions.sh [BUILD_DIR]      (default: build)
+set -euo pipefail
+build=${1:-build}
+loop=$build/bench/step_loop
+count() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$loop" "$1" 2>&1 >/dev/null |
+    sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+small=$(count 1000)
+large=$(count 101000)
+echo "instructions per step: $(( (large - small) / 100000 ))  ($loop, $(grep -o -- '-march=native' "$build/CMakeCache.txt" | head -1 || echo baseline flags))"

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Renders segway_bench's JSON (--benchmark_out) as the Markdown table in the README.
+
+    build/bench/segway_bench --benchmark_out=bench.json --benchmark_out_format=json
+    python3 bench/report.py bench.json
+
+Each row is one benchmark: the time per item (a controller step, a state of a
+batch, a run) and its ratio to fuzzylite's step and to the interpreter's step,
+for rows that count steps. All come from the same run of the same binary.
+"""
+import json
+import sys
+
+PER_STEP = ("step/", "batch4096/", "iteration/")
+
+
+def per_item_ns(b):
+    return 1e9 / b["items_per_second"]
+
+
+def fmt_time(ns):
+    if ns >= 1e6:
+        return f"{ns / 1e6:.2f} ms"
+    if ns >= 1e3:
+        return f"{ns / 1e3:.1f} µs"
+    return f"{ns:.1f} ns"
+
+
+def main(path):
+    with open(path) as f:
+        data = json.load(f)
+    ctx = data["context"]
+    runs = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    by_name = {b["name"]: b for b in runs}
+    fuzzylite = per_item_ns(by_name["step/fuzzylite"])
+    interpreter = per_item_ns(by_name["step/interpreter"])
+    print(f"Machine: {ctx.get('cpu_model', '?')}, {ctx['num_cpus']} cores at {ctx['mhz_per_cpu']} MHz; "
+          f"{ctx.get('compiler', '?')}, flags `{ctx.get('build_flags', '?').strip()}`; {ctx['date']}.")
+    print(f"fuzzylite cross-check: {ctx.get('fuzzylite_agreement', '?')}.")
+    print()
+    print("| benchmark | per item | items/s | × fuzzylite | × interpreter |")
+    print("|---|---:|---:|---:|---:|")
+    for b in runs:
+        ns = per_item_ns(b)
+        name = b["name"].replace("/real_time", "")
+        ratios = ("", "")
+        if b["name"].startswith(PER_STEP):
+            ratios = (f"{fuzzylite / ns:,.0f}" if ns < fuzzylite else f"{fuzzylite / ns:.2f}",
+                      f"{interpreter / ns:,.1f}")
+        print(f"| `{name}` | {fmt_time(ns)} | {b['items_per_second']:,.0f} | {ratios[0]} | {ratios[1]} |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
