@@ -19,6 +19,9 @@ find_package(fmt REQUIRED)
 find_package(pegtl 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# No fused multiply-add contraction (GCC's default wherever FMA is enabled): the
+# interpreter, the evaluator and the generated headers must round alike.
+add_compile_options(-ffp-contract=off)
 
 # For this CPU only (benchmarks on the machine that runs them). It applies to
 # every target, since Eigen's fixed-size types must have one layout throughout.

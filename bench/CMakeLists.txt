@@ -4,8 +4,8 @@ find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h REQUIRED)
 find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
 
 set(bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-# No fused multiply-add contraction: the generated header then computes the
-# interpreter's bits, which the cross-check before timing insists on.
+# As everything here (top-level CMakeLists.txt): the cross-check before timing
+# insists that the header computes the interpreter's bits.
 string(APPEND bench_flags " -ffp-contract=off")
 if(FUZZC_NATIVE)
   string(APPEND bench_flags " -march=native")
@@ -15,7 +15,6 @@ add_executable(segway_bench segway_bench.cpp fuzzylite_engine.cpp)
 target_include_directories(segway_bench PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzy::dsl fuzzy::engine fuzzy::plant anexo_b_oracle
                                            ${FUZZYLITE_LIBRARY} fmt::fmt)
-target_compile_options(segway_bench PRIVATE -ffp-contract=off)
 target_compile_definitions(segway_bench PRIVATE
   FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy"
   FUZZC_BENCH_FLAGS="${bench_flags}"
@@ -30,5 +29,4 @@ endif()
 
 # The header's step alone, for bench/count_instructions.sh (callgrind).
 add_executable(step_loop step_loop.cpp)
-target_compile_options(step_loop PRIVATE -ffp-contract=off)
 fuzzc_generate(TARGET step_loop RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)

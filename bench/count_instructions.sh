@@ -12,4 +12,5 @@ count() {
 }
 small=$(count 1000)
 large=$(count 101000)
-echo "instructions per step: $(( (large - small) / 100000 ))  ($loop, $(grep -o -- '-march=native' "$build/CMakeCache.txt" | head -1 || echo baseline flags))"
+flags=baseline; grep -q "^FUZZC_NATIVE:BOOL=ON" "$build/CMakeCache.txt" && flags=-march=native
+echo "instructions per step: $(( (large - small) / 100000 )) ($loop, $flags)"

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "fuzzy/engine/pairwise.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzy {
@@ -140,7 +141,10 @@ class Writer {
     line("  static constexpr scalar splat(scalar x) noexcept {{ return x; }}");
     line("  static constexpr scalar lo(scalar a, scalar b) noexcept {{ return b < a ? b : a; }}");
     line("  static constexpr scalar hi(scalar a, scalar b) noexcept {{ return a < b ? b : a; }}");
-    line("  static constexpr scalar mu(scalar edge) noexcept {{ return hi(scalar(0), lo(edge, scalar(1))); }}");
+    line("  static constexpr scalar mu(scalar edge) noexcept {{");
+    line("    const scalar floor = hi(scalar(0), edge);  // NaN -> 0");
+    line("    return floor < scalar(1) ? floor : scalar(1);");
+    line("  }}");
     line("  /// `value` when some rule fired (den > 0), else `fallback`; both are computed.");
     line("  static constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {{");
     line("    return scalar(0) < den ? value : fallback;");
@@ -167,7 +171,10 @@ class Writer {
     line("  static V splat(scalar x) noexcept {{ return V{{}} + x; }}");
     line("  static V lo(V a, V b) noexcept {{ return b < a ? b : a; }}");
     line("  static V hi(V a, V b) noexcept {{ return a < b ? b : a; }}");
-    line("  static V mu(V edge) noexcept {{ return hi(splat(0), lo(edge, splat(1))); }}");
+    line("  static V mu(V edge) noexcept {{");
+    line("    const V floor = hi(splat(0), edge);");
+    line("    return floor < splat(1) ? floor : splat(1);");
+    line("  }}");
     line("  static V fired_or(V den, V value, V fallback) noexcept {{ return splat(0) < den ? value : fallback; }}");
     line("}};");
     line("typedef scalar lane __attribute__((vector_size(sizeof(scalar))));");
@@ -262,16 +269,16 @@ class Writer {
     const auto finish = defuzzifier_specs[p_.operators.defuzzifier].cpp;
     for (const auto& output : p_.outputs) {
       line("  {{  // {}: {}", output.name, defuzzifier_specs[p_.operators.defuzzifier].meaning);
-      std::string num = "Ops::splat(0)", den = "Ops::splat(0)";
+      std::vector<std::string> products, activations;  // summed pairwise, as every fuzzc evaluator does
       for (const auto& term : output.terms) {
         line("    // {} = {} <- {}", term.name, number(term.value),
              term.rules.empty() ? "no rule" : fmt::format("{} rule{}:", term.rules.size(), term.rules.size() == 1 ? "" : "s"));
         for (const auto& rule : term.rules) line("    //   {}", rule);
-        num += fmt::format(" + {} * {}", names_[term.activation], number(term.value));
-        den += fmt::format(" + {}", names_[term.activation]);
+        if (term.value != 0.0) products.push_back(fmt::format("{} * {}", names_[term.activation], number(term.value)));
+        activations.push_back(names_[term.activation]);
       }
-      line("    const T num = {};", num);
-      line("    const T den = {};", den);
+      line("    const T num = {};", pairwise_sum_text(products, "Ops::splat(0)"));
+      line("    const T den = {};", pairwise_sum_text(activations, "Ops::splat(0)"));
       line("    out.{} = Ops::fired_or(den, {}, Ops::splat({}));", output.name,
            fmt::format(fmt::runtime(finish), fmt::arg("num", "num"), fmt::arg("den", "den")), number(output.default_value));
       line("  }}");

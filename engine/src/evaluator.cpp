@@ -1,5 +1,7 @@
 #include "fuzzy/engine/evaluator.hpp"
 
+#include "fuzzy/engine/pairwise.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -67,6 +69,7 @@ Evaluator::Evaluator(const Program& program)
     }
     term_begin_.push_back(static_cast<std::uint32_t>(term_activation_.size()));
     output_defaults_.push_back(output.default_value);
+    sums_.resize(std::max(sums_.size(), output.terms.size()));
   }
 }
 
@@ -88,13 +91,15 @@ void Evaluator::kernel(Evaluator& e, const double* inputs, double* outputs) noex
       for (std::uint32_t s = run.begin; s < run.end; ++s) v[s] = aggregate(v[a[s]], v[b[s]]);
   }
   for (std::size_t o = 0; o + 1 < e.term_begin_.size(); ++o) {
-    double num = 0.0;
-    double den = 0.0;
+    double* sums = e.sums_.data();
+    std::size_t products = 0, count = 0;
     for (std::uint32_t t = e.term_begin_[o]; t < e.term_begin_[o + 1]; ++t) {
       const double act = v[e.term_activation_[t]];
-      num += act * e.term_value_[t];
-      den += act;
+      if (e.term_value_[t] != 0.0) sums[products++] = act * e.term_value_[t];  // fixed by the program, not the data
     }
+    const double num = pairwise_sum(std::span(sums, products));
+    for (std::uint32_t t = e.term_begin_[o]; t < e.term_begin_[o + 1]; ++t) sums[count++] = v[e.term_activation_[t]];
+    const double den = pairwise_sum(std::span(sums, count));
     outputs[o] = select(den > 0.0, finish(num, den), e.output_defaults_[o]);
   }
 }

@@ -1,5 +1,7 @@
 #include "fuzzy/engine/interpreter.hpp"
 
+#include "fuzzy/engine/pairwise.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -38,12 +40,14 @@ void evaluate(const Model& model, std::span<const double> inputs, Trace& trace) 
   trace.outputs.resize(model.outputs.size());
   for (std::size_t o = 0; o < model.outputs.size(); ++o) {
     const auto& terms = model.outputs[o].terms;
-    double num = 0.0;
-    double den = 0.0;
-    for (std::size_t t = 0; t < terms.size(); ++t) {
-      num += trace.activations[o][t] * terms[t].value;
-      den += trace.activations[o][t];
-    }
+    // Σ act·value over the terms whose value is not 0 (adding act·0 changes nothing), Σ act over all.
+    auto& sums = trace.scratch;
+    sums.clear();
+    for (std::size_t t = 0; t < terms.size(); ++t)
+      if (terms[t].value != 0.0) sums.push_back(trace.activations[o][t] * terms[t].value);
+    const double num = pairwise_sum(std::span(sums));
+    sums.assign(trace.activations[o].begin(), trace.activations[o].end());
+    const double den = pairwise_sum(std::span(sums));
     trace.outputs[o] = den > 0.0 ? finish(num, den) : model.outputs[o].default_value;
   }
 }

@@ -41,7 +41,10 @@ struct plain {  // ?: as written; what constant evaluation runs
   static constexpr scalar splat(scalar x) noexcept { return x; }
   static constexpr scalar lo(scalar a, scalar b) noexcept { return b < a ? b : a; }
   static constexpr scalar hi(scalar a, scalar b) noexcept { return a < b ? b : a; }
-  static constexpr scalar mu(scalar edge) noexcept { return hi(scalar(0), lo(edge, scalar(1))); }
+  static constexpr scalar mu(scalar edge) noexcept {
+    const scalar floor = hi(scalar(0), edge);  // NaN -> 0
+    return floor < scalar(1) ? floor : scalar(1);
+  }
   /// `value` when some rule fired (den > 0), else `fallback`; both are computed.
   static constexpr scalar fired_or(scalar den, scalar value, scalar fallback) noexcept {
     return scalar(0) < den ? value : fallback;
@@ -68,7 +71,10 @@ struct vector_ops {
   static V splat(scalar x) noexcept { return V{} + x; }
   static V lo(V a, V b) noexcept { return b < a ? b : a; }
   static V hi(V a, V b) noexcept { return a < b ? b : a; }
-  static V mu(V edge) noexcept { return hi(splat(0), lo(edge, splat(1))); }
+  static V mu(V edge) noexcept {
+    const V floor = hi(splat(0), edge);
+    return floor < splat(1) ? floor : splat(1);
+  }
   static V fired_or(V den, V value, V fallback) noexcept { return splat(0) < den ? value : fallback; }
 };
 typedef scalar lane __attribute__((vector_size(sizeof(scalar))));
@@ -410,8 +416,8 @@ FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {
     //   line 89, Table 8: phi3 is P and phi3_dot is P and vel_right is P and curv is Z
     //   line 99, Table 9: phi3 is P and phi3_dot is Z and vel_right is P and curv is N
     //   line 115, Table 11: phi3 is P and phi3_dot is P and vel_right is P and curv is N
-    const T num = Ops::splat(0) + t5 * -24.0 + t20 * -18.0 + t40 * -12.0 + t43 * -1.0 + t67 * 0.0 + t69 * 1.0 + t85 * 12.0 + t88 * 18.0 + t89 * 24.0;
-    const T den = Ops::splat(0) + t5 + t20 + t40 + t43 + t67 + t69 + t85 + t88 + t89;
+    const T num = ((t5 * -24.0 + t20 * -18.0) + (t40 * -12.0 + t43 * -1.0)) + ((t69 * 1.0 + t85 * 12.0) + (t88 * 18.0 + t89 * 24.0));
+    const T den = (((t5 + t20) + (t40 + t43)) + ((t67 + t69) + (t85 + t88))) + t89;
     out.e_right = Ops::fired_or(den, num / Ops::hi(den, Ops::splat(std::numeric_limits<scalar>::denorm_min())), Ops::splat(std::numeric_limits<scalar>::quiet_NaN()));
   }
   {  // e_left: sum(act * value) / sum(act) over the output's terms
@@ -505,8 +511,8 @@ FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {
     //   line 89, Table 8: phi3 is P and phi3_dot is P and vel_left is P and curv is Z
     //   line 173, Table 18: phi3 is P and phi3_dot is Z and vel_left is P and curv is P
     //   line 189, Table 20: phi3 is P and phi3_dot is P and vel_left is P and curv is P
-    const T num = Ops::splat(0) + t93 * -24.0 + t108 * -18.0 + t127 * -12.0 + t129 * -1.0 + t151 * 0.0 + t153 * 1.0 + t169 * 12.0 + t172 * 18.0 + t173 * 24.0;
-    const T den = Ops::splat(0) + t93 + t108 + t127 + t129 + t151 + t153 + t169 + t172 + t173;
+    const T num = ((t93 * -24.0 + t108 * -18.0) + (t127 * -12.0 + t129 * -1.0)) + ((t153 * 1.0 + t169 * 12.0) + (t172 * 18.0 + t173 * 24.0));
+    const T den = (((t93 + t108) + (t127 + t129)) + ((t151 + t153) + (t169 + t172))) + t173;
     out.e_left = Ops::fired_or(den, num / Ops::hi(den, Ops::splat(std::numeric_limits<scalar>::denorm_min())), Ops::splat(std::numeric_limits<scalar>::quiet_NaN()));
   }
   return out;

@@ -52,6 +52,7 @@ class Evaluator {
   std::vector<double> term_value_;
   std::vector<double> output_defaults_;
   std::vector<double> values_;
+  std::vector<double> sums_;  ///< working space for the defuzzifier's sums
   Kernel kernel_ = nullptr;
 };
 

@@ -6,6 +6,7 @@
 //   s[r]      = conj over the inputs r tests of μ[i][term]         strength
 //   act[o][t] = aggr over the rules concluding term t of o of s[r] (starts at 0)
 //   y[o]      = defuzz(Σ act·value, Σ act)  if Σ act > 0, else the output's default
+//               (both sums added in pairwise order, fuzzy/engine/pairwise.hpp)
 //
 // With the default operators (min, max, weighted average) every term of the
 // output counts in the denominator, a singleton at 0 included.
@@ -28,6 +29,7 @@ struct Trace {
   std::vector<double> strengths;                 ///< [rule]
   std::vector<std::vector<double>> activations;  ///< [output][term]
   std::vector<double> outputs;                   ///< [output]
+  std::vector<double> scratch;                   ///< working space for the sums
 };
 
 /// Evaluates `model` at `inputs` (one per input, declaration order) into
