@@ -7,10 +7,16 @@ set -euo pipefail
 build=${1:-build}
 loop=$build/bench/step_loop
 count() {
-  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$loop" "$1" 2>&1 >/dev/null |
-    sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+  local log
+  log=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$loop" "$1" 2>&1 >/dev/null)
+  if grep -q "SIGILL" <<<"$log"; then return 1; fi
+  sed -n 's/.*Collected : \([0-9]*\).*/\1/p' <<<"$log"
 }
-small=$(count 1000)
-large=$(count 101000)
+small=$(count 1000 || true)
+large=$(count 101000 || true)
+if [ -z "$small" ] || [ -z "$large" ]; then
+  echo "callgrind could not run $loop (valgrind does not emulate AVX-512: count a build without FUZZC_NATIVE)" >&2
+  exit 1
+fi
 flags=baseline; grep -q "^FUZZC_NATIVE:BOOL=ON" "$build/CMakeCache.txt" && flags=-march=native
 echo "instructions per step: $(( (large - small) / 100000 )) ($loop, $flags)"

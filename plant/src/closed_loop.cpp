@@ -6,8 +6,6 @@
 namespace fuzzy::plant {
 namespace {
 
-bool out_of_bounds(const Vector6& x) { return !(x.cwiseAbs().maxCoeff() <= divergence_bound); }  // NaN too
-
 void start(Trajectory& t, std::string_view controller, const Scenario& scenario) {
   t.controller = controller;
   t.scenario = scenario.name;
@@ -28,21 +26,6 @@ SampledPlant sample(const LinearModel& model, double T) {
 }
 
 Vector6 thesis_observer_error() { return (Vector6() << 0.1, -0.1, -0.1, 0.01, 0.1, 0.1).finished(); }
-
-void run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller, Trajectory& t) {
-  start(t, "fuzzy", scenario);
-  Vector6 x = Vector6::Zero();
-  for (std::size_t k = 0; k < scenario.samples(); ++k) {
-    if (out_of_bounds(x)) {
-      t.diverged_at = static_cast<double>(k) * sample_time;
-      break;
-    }
-    const auto u = controller(wheel_inputs(x, scenario.h[k], scenario.f[k]));
-    t.x.push_back(x);
-    t.u.push_back(u);
-    x = plant.G * x + plant.H * Eigen::Vector3d(u[0], u[1], scenario.M1[k]);
-  }
-}
 
 void run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K, Trajectory& t) {
   start(t, "lqr-discrete", scenario);

@@ -30,9 +30,6 @@ struct WheelInputs {
   return {x[2], x[3], x[4] - f - h, x[5] - f + h, x[4] - x[5] - 2 * h};
 }
 
-/// Voltages (eD, eE) from the wheel inputs.
-using FuzzyController = std::function<std::array<double, 2>(const WheelInputs&)>;
-
 /// A run: x[k] and what was applied at k, for the samples of its scenario (not
 /// kept here, to spare a copy per run). Passing one back in reuses its storage.
 struct Trajectory {
@@ -56,13 +53,38 @@ struct SampledPlant {
 };
 [[nodiscard]] SampledPlant sample(const LinearModel& model, double T = sample_time);
 
+[[nodiscard]] inline bool out_of_bounds(const Vector6& x) noexcept { return !(x.cwiseAbs().maxCoeff() <= divergence_bound); }  // NaN too
+
 /// Each run writes into `out`, reusing its storage (q and bd are the caller's to set).
-void run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller, Trajectory& out);
+/// The controller is any callable WheelInputs -> std::array<double, 2>; a
+/// template, so a generated header's evaluate() inlines into the loop.
+template <class Controller>
+void run_fuzzy(const SampledPlant& plant, const Scenario& scenario, Controller&& controller, Trajectory& t) {
+  t.controller = "fuzzy";
+  t.scenario = scenario.name;
+  t.x.resize(scenario.samples());
+  t.u.resize(scenario.samples());
+  t.diverged_at.reset();
+  Vector6 x = Vector6::Zero();
+  for (std::size_t k = 0; k < scenario.samples(); ++k) {
+    if (out_of_bounds(x)) {
+      t.diverged_at = static_cast<double>(k) * sample_time;
+      t.x.resize(k);
+      t.u.resize(k);
+      break;
+    }
+    const std::array<double, 2> u = controller(wheel_inputs(x, scenario.h[k], scenario.f[k]));
+    t.x[k] = x;
+    t.u[k] = u;
+    x = plant.G * x + plant.H * Eigen::Vector3d(u[0], u[1], scenario.M1[k]);
+  }
+}
 void run_lqr_observer(const LinearModel& model, const Scenario& scenario, const Matrix26& K, const Eigen::Matrix<double, 6, 4>& Ko,
                       Trajectory& out);
 void run_lqr_discrete(const SampledPlant& plant, const Scenario& scenario, const Matrix26& K, Trajectory& out);
 
-[[nodiscard]] inline Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, const FuzzyController& controller) {
+template <class Controller>
+[[nodiscard]] Trajectory run_fuzzy(const SampledPlant& plant, const Scenario& scenario, Controller&& controller) {
   Trajectory t;
   run_fuzzy(plant, scenario, controller, t);
   return t;
