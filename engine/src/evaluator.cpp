@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
@@ -12,10 +11,36 @@
 namespace fuzzy {
 namespace {
 
-/// cond ? a : b without a branch: the mask is all ones or all zeros.
-inline double select(bool cond, double a, double b) noexcept {
-  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(cond);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
+// Selects on one-lane vectors: GCC turns ?: chains over constants (the clamp)
+// into compare-and-jump, but a vector select is always min, max or a blend, so
+// the kernel has no floating-point compare feeding a branch (the
+// evaluator_branch_free test checks its disassembly). Same values as std::min,
+// std::max and shapes.hpp's membership().
+#if defined(__GNUC__)
+typedef double lane __attribute__((vector_size(sizeof(double))));
+inline double lo(double a, double b) noexcept {
+  const lane x{a}, y{b};
+  return (y < x ? y : x)[0];
+}
+inline double hi(double a, double b) noexcept {
+  const lane x{a}, y{b};
+  return (x < y ? y : x)[0];
+}
+/// zero < den ? value : fallback
+inline double fired_or(double den, double value, double fallback) noexcept {
+  const lane d{den}, zero{0.0}, x{value}, y{fallback};
+  return (zero < d ? x : y)[0];
+}
+#else
+inline double lo(double a, double b) noexcept { return min_keep_first(a, b); }
+inline double hi(double a, double b) noexcept { return std::max(a, b); }
+inline double fired_or(double den, double value, double fallback) noexcept { return 0.0 < den ? value : fallback; }
+#endif
+
+/// membership() of shapes.hpp: clamp(min(r0, r1), 0, 1), NaN -> 0.
+inline double clamped_membership(const Ramps& r, double x) noexcept {
+  const double floor = hi(0.0, lo(r[0](x), r[1](x)));
+  return lo(floor, 1.0);
 }
 
 }  // namespace
@@ -70,6 +95,9 @@ Evaluator::Evaluator(const Program& program)
     term_begin_.push_back(static_cast<std::uint32_t>(term_activation_.size()));
     output_defaults_.push_back(output.default_value);
     sums_.resize(std::max(sums_.size(), output.terms.size()));
+    auto& products = products_.emplace_back();  // act * 0 adds nothing: only the other terms
+    for (std::uint32_t t = term_begin_[term_begin_.size() - 2]; t < term_begin_.back(); ++t)
+      if (term_value_[t] != 0.0) products.push_back(t);
   }
 }
 
@@ -81,7 +109,7 @@ void Evaluator::kernel(Evaluator& e, const double* inputs, double* outputs) noex
   double* v = e.values_.data();
   const std::size_t memberships = e.membership_ramps_.size();
   for (std::size_t m = 0; m < memberships; ++m)
-    v[Program::first_membership + m] = membership(e.membership_ramps_[m], inputs[e.membership_input_[m]]);
+    v[Program::first_membership + m] = clamped_membership(e.membership_ramps_[m], inputs[e.membership_input_[m]]);
   const std::uint32_t* a = e.operand_a_.data();
   const std::uint32_t* b = e.operand_b_.data();
   for (const Run& run : e.runs_) {
@@ -92,15 +120,13 @@ void Evaluator::kernel(Evaluator& e, const double* inputs, double* outputs) noex
   }
   for (std::size_t o = 0; o + 1 < e.term_begin_.size(); ++o) {
     double* sums = e.sums_.data();
-    std::size_t products = 0, count = 0;
-    for (std::uint32_t t = e.term_begin_[o]; t < e.term_begin_[o + 1]; ++t) {
-      const double act = v[e.term_activation_[t]];
-      if (e.term_value_[t] != 0.0) sums[products++] = act * e.term_value_[t];  // fixed by the program, not the data
-    }
-    const double num = pairwise_sum(std::span(sums, products));
+    std::size_t count = 0;
+    for (const std::uint32_t t : e.products_[o]) sums[count++] = v[e.term_activation_[t]] * e.term_value_[t];
+    const double num = pairwise_sum(std::span(sums, count));
+    count = 0;
     for (std::uint32_t t = e.term_begin_[o]; t < e.term_begin_[o + 1]; ++t) sums[count++] = v[e.term_activation_[t]];
     const double den = pairwise_sum(std::span(sums, count));
-    outputs[o] = select(den > 0.0, finish(num, den), e.output_defaults_[o]);
+    outputs[o] = fired_or(den, finish(num, den), e.output_defaults_[o]);
   }
 }
 

@@ -46,3 +46,6 @@ endforeach()
 add_test(NAME codegen.consumer_project
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+
+add_test(NAME codegen.evaluator_branch_free
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:fuzzy_engine> -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluator_branch_free.cmake)

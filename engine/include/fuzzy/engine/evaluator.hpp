@@ -2,7 +2,8 @@
 // The in-process evaluator: runs a Program with no branch that depends on the
 // data. Memberships are min/max arithmetic, steps are grouped by depth and kind
 // into runs (one tight loop each, over index arrays), and "no rule fired" is a
-// bitwise select. The results equal the interpreter's bit for bit.
+// vector select; its only branches are loops over the program. The results
+// equal the interpreter's bit for bit.
 //
 // An Evaluator keeps its scratch values, so one object serves one thread at a time.
 
@@ -50,6 +51,7 @@ class Evaluator {
   std::vector<std::uint32_t> term_begin_;
   std::vector<std::uint32_t> term_activation_;
   std::vector<double> term_value_;
+  std::vector<std::vector<std::uint32_t>> products_;  ///< per output, its terms whose value is not 0
   std::vector<double> output_defaults_;
   std::vector<double> values_;
   std::vector<double> sums_;  ///< working space for the defuzzifier's sums
