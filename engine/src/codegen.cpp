@@ -288,6 +288,25 @@ class Writer {
     line("");
   }
 
+  /// The vector part of a batch form: whole vectors of states from i = 0 on;
+  /// `load` and `store` name element j of state i + j ({0}: the variable).
+  void vector_loop(std::string_view load, std::string_view store) {
+    line("  std::size_t i = 0;");
+    line("#if defined(FUZZC_VECTORS)");
+    line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
+    line("  for (; i + width <= n; i += width) {{");
+    line("    detail::In<detail::wide> x{{}};");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.inputs) line("      x.{} = {};", fmt::format("{}[j]", v.name), fmt::format(fmt::runtime(load), v.name));
+    line("    }}");
+    line("    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);");
+    line("    for (std::size_t j = 0; j < width; ++j) {{");
+    for (const auto& v : p_.outputs) line("      {} = y.{}[j];", fmt::format(fmt::runtime(store), v.name), v.name);
+    line("    }}");
+    line("  }}");
+    line("#endif");
+  }
+
   void batches() {
     const auto fields = [&](std::string_view format) {
       std::string out;
@@ -299,20 +318,7 @@ class Writer {
     line("");
     line("/// Array of structures: out[i] = evaluate(in[i]) for i < n.");
     line("inline void evaluate(const Inputs* in, Outputs* out, std::size_t n) noexcept {{");
-    line("  std::size_t i = 0;");
-    line("#if defined(FUZZC_VECTORS)");
-    line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
-    line("  for (; i + width <= n; i += width) {{");
-    line("    detail::In<detail::wide> x{{}};");
-    line("    for (std::size_t j = 0; j < width; ++j) {{");
-    for (const auto& v : p_.inputs) line("      x.{0}[j] = in[i + j].{0};", v.name);
-    line("    }}");
-    line("    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);");
-    line("    for (std::size_t j = 0; j < width; ++j) {{");
-    for (const auto& v : p_.outputs) line("      out[i + j].{0} = y.{0}[j];", v.name);
-    line("    }}");
-    line("  }}");
-    line("#endif");
+    vector_loop("in[i + j].{0}", "out[i + j].{0}");
     line("  for (; i < n; ++i) out[i] = evaluate(in[i]);");
     line("}}");
     line("");
@@ -325,20 +331,7 @@ class Writer {
     line("}};");
     line("");
     line("inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n) noexcept {{");
-    line("  std::size_t i = 0;");
-    line("#if defined(FUZZC_VECTORS)");
-    line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
-    line("  for (; i + width <= n; i += width) {{");
-    line("    detail::In<detail::wide> x{{}};");
-    line("    for (std::size_t j = 0; j < width; ++j) {{");
-    for (const auto& v : p_.inputs) line("      x.{0}[j] = in.{0}[i + j];", v.name);
-    line("    }}");
-    line("    const detail::Out<detail::wide> y = detail::evaluate<detail::batch>(x);");
-    line("    for (std::size_t j = 0; j < width; ++j) {{");
-    for (const auto& v : p_.outputs) line("      out.{0}[i + j] = y.{0}[j];", v.name);
-    line("    }}");
-    line("  }}");
-    line("#endif");
+    vector_loop("in.{0}[i + j]", "out.{0}[i + j]");
     line("  for (; i < n; ++i) {{");
     line("    const Outputs o = evaluate(Inputs{{{}}});", fields("{sep}in.{name}[i]"));
     for (const auto& v : p_.outputs) line("    out.{0}[i] = o.{0};", v.name);
