@@ -47,21 +47,19 @@ inline constexpr double bd_anexo_b = 0.0035;
 struct LinearModel {
   Matrix6 A;
   Matrix62 B;
-  Matrix63 N;  ///< columns: M1, and h, f as they enter the LQR loop (Eq. 42: B K_ot S)
+  Matrix63 N;  ///< column 1: M1; columns 2-3 (h, f) are zero here: they depend on the loop's gain (with_commands)
   Matrix46 C;
 };
 
-/// A, B, the M1 column of N and C from Anexo A's expressions (digest §3). N's
-/// h and f columns depend on the loop's gain, so they are filled by
-/// `with_commands` below and left zero here.
+/// A, B, the M1 column of N and C from Anexo A's expressions (digest §3).
 [[nodiscard]] LinearModel linearise(const Parameters& p);
 
 /// S of Eq. 42: the commands enter as offsets on the wheel-speed states,
 /// alphaD_dot - f - h and alphaE_dot - f + h.
 [[nodiscard]] Matrix62 command_offsets();
 
-/// N with columns 2-3 = B K S, for the loop u = K (x - S [h; f]) ... written
-/// u = K x + K S [h; f] as in Anexo A.
+/// N with its h and f columns for the state feedback u = K x + K S [h; f] of
+/// Anexo A: [N_h N_f] = B K S (Eq. 42).
 [[nodiscard]] Matrix63 with_commands(const LinearModel& m, const Matrix26& K);
 
 [[nodiscard]] std::vector<std::complex<double>> eigenvalues(const Matrix6& A);
