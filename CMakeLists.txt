@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FUZZC_BUILD_TESTS "Build the test suite" ON)
 option(FUZZC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, fuzzylite)" ON)
+option(FUZZC_FUZZ "Build the libFuzzer target, everything with ASan and UBSan (clang only)" OFF)
 
 find_package(fmt REQUIRED)
 find_package(pegtl 3 REQUIRED)
@@ -26,6 +27,11 @@ add_compile_options(-ffp-contract=off)
 # For this CPU only (benchmarks on the machine that runs them). It applies to
 # every target, since Eigen's fixed-size types must have one layout throughout.
 option(FUZZC_NATIVE "Compile everything with -march=native" OFF)
+if(FUZZC_FUZZ)
+  # Every library the fuzzer reaches is instrumented, so a finding points into our code.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(FUZZC_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -47,4 +53,7 @@ if(FUZZC_BUILD_TESTS)
 endif()
 if(FUZZC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(FUZZC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,56 @@
+// libFuzzer target: any bytes through the whole front end and every evaluator.
+// Parsing and lowering must never crash, hang or leak; for a file that loads,
+// the compiled evaluator must equal the interpreter bit for bit, and the header
+// generator must either write a header or refuse with CodegenError.
+//
+//   see tests/fuzz/README.md for the build and run commands
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/codegen.hpp"
+#include "fuzzy/engine/evaluator.hpp"
+#include "fuzzy/engine/interpreter.hpp"
+
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const fuzzy::dsl::Source source{"fuzz.fuzzy", std::string(reinterpret_cast<const char*>(data), size)};
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto model = fuzzy::dsl::load(source, diagnostics);
+  (void)fuzzy::dsl::format(source, diagnostics);  // printing a diagnostic must not crash either
+  if (!model || model->inputs.size() > 64 || model->rules.size() > 4096) return 0;
+
+  const auto program = fuzzy::compile(*model);
+  fuzzy::Evaluator evaluator(program);
+  // Inputs from the file's own breakpoints, a little off them, and the special values.
+  const double specials[] = {0.0, -0.0, 1e300, -1e300, INFINITY, -INFINITY, NAN};
+  std::vector<double> x(model->inputs.size()), expected, got(model->outputs.size());
+  fuzzy::Trace trace;
+  for (std::size_t round = 0; round < 12; ++round) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& terms = model->inputs[i].terms;
+      const auto& bp = terms[(round + i) % terms.size()].breakpoints;
+      x[i] = round < 5 ? (bp.empty() ? 0.0 : bp[round % bp.size()] * (1 + 1e-9 * static_cast<double>(round)))
+                       : specials[(round + i) % 7];
+    }
+    fuzzy::evaluate(*model, x, trace);
+    evaluator.evaluate(x, got);
+    for (std::size_t o = 0; o < got.size(); ++o)
+      if (!same_bits(got[o], trace.outputs[o])) std::abort();
+  }
+  try {
+    (void)fuzzy::generate_header(program, fuzzy::CodegenOptions{"", "double", "fuzz"});
+  } catch (const fuzzy::CodegenError&) {
+  }
+  return 0;
+}
