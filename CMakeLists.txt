@@ -27,6 +27,11 @@ add_compile_options(-ffp-contract=off)
 # For this CPU only (benchmarks on the machine that runs them). It applies to
 # every target, since Eigen's fixed-size types must have one layout throughout.
 option(FUZZC_NATIVE "Compile everything with -march=native" OFF)
+option(FUZZC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FUZZC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(FUZZC_FUZZ)
   # Every library the fuzzer reaches is instrumented, so a finding points into our code.
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
