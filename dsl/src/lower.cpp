@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
 
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/shortest.hpp"
 #include "fuzzy/engine/spec_list.hpp"
 
 namespace fuzzy::dsl {
@@ -77,6 +79,7 @@ class Lowering {
     }
     if (diag_.has_errors()) return std::nullopt;
     warn_unused();
+    warn_partitions();
     warn_uncovered();
     return std::move(model_);
   }
@@ -464,6 +467,54 @@ class Lowering {
     report(model_.inputs, input_used, input_terms_declared_, "input", "is tested by no rule", "is tested by no rule");
     report(model_.outputs, output_used, output_terms_declared_, "output", "is concluded by no rule; it always takes its default",
            "is concluded by no rule");
+  }
+
+  /// The interval an input is judged over: its range, else its breakpoints' span.
+  static Range span_of(const InputVariable& input) {
+    if (input.range) return *input.range;
+    Range r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const auto& t : input.terms)
+      for (const double b : t.breakpoints) r.low = std::min(r.low, b), r.high = std::max(r.high, b);
+    return r;
+  }
+
+  /// Two checks per input over its range: a term that is 0 all over it (its
+  /// rules can never fire there), and memberships that do not add up to 1.
+  /// Memberships are piecewise linear with kinks only at breakpoints, so their
+  /// sum is checked at every breakpoint in the range and at its ends.
+  void warn_partitions() {
+    for (std::size_t i = 0; i < model_.inputs.size(); ++i) {
+      const auto& input = model_.inputs[i];
+      const Range range = span_of(input);
+      std::vector<double> points{range.low, range.high};
+      for (const auto& t : input.terms)
+        for (const double b : t.breakpoints)
+          if (b > range.low && b < range.high) points.push_back(b);
+      std::sort(points.begin(), points.end());
+      points.erase(std::unique(points.begin(), points.end()), points.end());
+      // Midpoints too: a term whose support falls between two points shows there.
+      const std::size_t corners = points.size();
+      for (std::size_t k = 0; k + 1 < corners; ++k) points.push_back((points[k] + points[k + 1]) / 2);
+
+      for (std::size_t t = 0; t < input.terms.size(); ++t) {
+        const bool somewhere = std::any_of(points.begin(), points.end(), [&](double x) { return membership(input.terms[t].ramps, x) > 0; });
+        if (somewhere) continue;
+        const auto rules = std::count_if(model_.rules.begin(), model_.rules.end(), [&](const Rule& r) { return r.conditions[i] == t; });
+        diag_.warning(input_terms_declared_[i][t],
+                      fmt::format("term '{}' of input '{}' is 0 all over {} .. {}, so the {} testing it never {} there",
+                                  input.terms[t].name, input.name, shortest(range.low), shortest(range.high),
+                                  rules == 1 ? "rule" : fmt::format("{} rules", rules), rules == 1 ? "fires" : "fire"));
+      }
+      for (std::size_t k = 0; k < corners; ++k) {
+        double sum = 0;
+        for (const auto& term : input.terms) sum += membership(term.ramps, points[k]);
+        if (std::abs(sum - 1) <= 1e-9) continue;
+        diag_.warning(variables_.at(input.name).declared,
+                      fmt::format("the memberships of '{}' add up to {} at {}, not 1 (checked at every breakpoint in {} .. {})",
+                                  input.name, shortest(sum), shortest(points[k]), shortest(range.low), shortest(range.high)));
+        break;
+      }
+    }
   }
 
   /// Every combination of the terms of the inputs an output's rules test should
