@@ -39,6 +39,7 @@ fuzzy::Model load_model(const std::string& path);
 /// True for -h / --help.
 bool wants_help(Args args);
 
+int run_check(Args args);
 int run_eval(Args args);
 int run_compile(Args args);
 int run_ir(Args args);

@@ -93,3 +93,13 @@ fuzzc_cli_test(sim_model EXIT 0 WORKDIR ${sim_dir}
   STDOUT "open-loop eigenvalues:  4.7221205 .*rank of controllability 6, of observability 6"
   COMMAND $<TARGET_FILE:segway-sim> model)
 fuzzc_cli_test(sim_help EXIT 0 WORKDIR ${sim_dir} STDOUT "usage: segway-sim" COMMAND $<TARGET_FILE:segway-sim> --help)
+
+# fuzzc check
+fuzzc_cli_test(check_clean EXIT 0 STDOUT "segway.fuzzy: 0 errors, 0 warnings; 162 rules, 5 inputs, 2 outputs"
+  COMMAND $<TARGET_FILE:fuzzc> check ${segway})
+fuzzc_cli_test(check_warnings EXIT 0 STDOUT "out_of_range.fuzzy: 0 errors, 2 warnings; 3 rules"
+  STDERR "out_of_range.fuzzy:7:3: warning: term 'far' of input 'x' is 0 all over 0 .. 10"
+  COMMAND $<TARGET_FILE:fuzzc> check tests/dsl/cases/good/out_of_range.fuzzy)
+fuzzc_cli_test(check_errors EXIT 1 STDOUT "segway.fuzzy: 0 errors.*conflicting_rules.fuzzy: 1 error, 0 warnings\n$"
+  STDERR "conflicting_rules.fuzzy:7:27: error: 'y' is given two values"
+  COMMAND $<TARGET_FILE:fuzzc> check ${segway} tests/dsl/cases/bad/conflicting_rules.fuzzy)

@@ -1,0 +1,58 @@
+// fuzzc check FILE...: every error and warning, and a count.
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "cli.hpp"
+#include "fuzzy/dsl/parse.hpp"
+
+namespace fuzzc {
+namespace {
+
+constexpr std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy...
+
+Reports every error and warning in each file, then a line with the counts:
+syntax errors; unknown, duplicate or misplaced names; wrong or unordered
+breakpoints; grids of the wrong size; a cell or rule given two values. Warnings:
+terms no rule uses, rules repeated, input combinations that fire no rule,
+terms that are 0 all over their range, memberships that do not add up to 1.
+Exit status 1 when a file has an error, 0 otherwise (warnings included).
+)";
+
+}  // namespace
+
+int run_check(Args args) {
+  if (wants_help(args)) {
+    fmt::print("{}", check_help);
+    return exit_ok;
+  }
+  if (args.empty()) throw UsageError("check: which .fuzzy file?");
+  for (const auto a : args)
+    if (a.starts_with("-")) throw UsageError(fmt::format("check: unknown option '{}'", a));
+  int status = exit_ok;
+  for (const auto a : args) {
+    const std::string path(a);
+    fuzzy::dsl::Source source;
+    try {
+      source = fuzzy::dsl::read_source(path);
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      status = exit_bad_input;
+      continue;
+    }
+    fuzzy::dsl::Diagnostics diagnostics;
+    const auto model = fuzzy::dsl::load(source, diagnostics);
+    fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
+    std::size_t warnings = 0;
+    for (const auto& d : diagnostics.items()) warnings += d.severity == fuzzy::dsl::Severity::warning;
+    const std::size_t errors = diagnostics.error_count();
+    fmt::print("{}: {} error{}, {} warning{}{}\n", path, errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s",
+               model ? fmt::format("; {} rules, {} inputs, {} outputs", model->rules.size(), model->inputs.size(), model->outputs.size())
+                     : "");
+    if (errors > 0) status = exit_bad_input;
+  }
+  return status;
+}
+
+}  // namespace fuzzc
