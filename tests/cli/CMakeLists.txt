@@ -103,3 +103,10 @@ fuzzc_cli_test(check_warnings EXIT 0 STDOUT "out_of_range.fuzzy: 0 errors, 2 war
 fuzzc_cli_test(check_errors EXIT 1 STDOUT "segway.fuzzy: 0 errors.*conflicting_rules.fuzzy: 1 error, 0 warnings\n$"
   STDERR "conflicting_rules.fuzzy:7:27: error: 'y' is given two values"
   COMMAND $<TARGET_FILE:fuzzc> check ${segway} tests/dsl/cases/bad/conflicting_rules.fuzzy)
+
+# fuzzc explain: phi3 = L/2 with the rest at rest is Table 6, row Z: Z and PS at 0.5 each, 6 V.
+fuzzc_cli_test(explain EXIT 0
+  STDOUT "phi3 = 0.0055 \\[rad\\]:  N 0  Z 0.5  P 0.5.*4 of 162 rules fired.*line 72, Table 6: phi3 is P and phi3_dot is Z and vel_right is Z and curv is Z -> e_right is PS.*e_right = 6 \\(sum"
+  COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0.0055 --set phi3_dot=0 --set vel_right=0 --set vel_left=0 --set curv=0)
+fuzzc_cli_test(explain_missing_input EXIT 2 STDERR "give every input; missing --set curv=..."
+  COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0 --set phi3_dot=0 --set vel_right=0 --set vel_left=0)

@@ -1,0 +1,105 @@
+// fuzzc explain FILE.fuzzy --set NAME=VALUE ...: one evaluation, step by step.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+
+#include "cli.hpp"
+#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/engine/shortest.hpp"
+
+namespace fuzzc {
+namespace {
+
+constexpr std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy --set INPUT=VALUE ...
+
+Evaluates the rules once, with the reference interpreter, and shows each step:
+every input's memberships, the rules that fired with their strengths (strongest
+first), each output term's activation (to 6 digits), and the defuzzified value
+(in full). Give every input with --set (nan and inf are accepted).
+)";
+
+std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::format(" [{}]", unit); }
+
+}  // namespace
+
+int run_explain(Args args) {
+  if (wants_help(args)) {
+    fmt::print("{}", explain_help);
+    return exit_ok;
+  }
+  std::string rules;
+  std::vector<std::pair<std::string, double>> settings;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set") {
+      if (i + 1 == args.size()) throw UsageError("explain: --set needs INPUT=VALUE");
+      const std::string setting(args[++i]);
+      const auto eq = setting.find('=');
+      char* end = nullptr;
+      const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
+      const double v = std::strtod(value.c_str(), &end);
+      if (eq == std::string::npos || value.empty() || end != value.c_str() + value.size())
+        throw UsageError(fmt::format("explain: --set takes INPUT=NUMBER, not '{}'", setting));
+      settings.emplace_back(setting.substr(0, eq), v);
+    } else if (args[i].starts_with("-")) {
+      throw UsageError(fmt::format("explain: unknown option '{}'", args[i]));
+    } else if (rules.empty()) {
+      rules = args[i];
+    } else {
+      throw UsageError(fmt::format("explain: unexpected argument '{}'", args[i]));
+    }
+  }
+  if (rules.empty()) throw UsageError("explain: which .fuzzy file?");
+  const fuzzy::Model model = load_model(rules);
+
+  std::vector<double> x(model.inputs.size(), std::nan(""));
+  std::vector<bool> given(model.inputs.size(), false);
+  for (const auto& [name, value] : settings) {
+    const auto index = model.input_index(name);
+    if (!index) throw UsageError(fmt::format("explain: '{}' is not an input of {}", name, model.system));
+    x[*index] = value;
+    given[*index] = true;
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!given[i]) missing += fmt::format(" --set {}=...", model.inputs[i].name);
+  if (!missing.empty()) throw UsageError(fmt::format("explain: give every input; missing{}", missing));
+
+  fuzzy::Trace trace;
+  fuzzy::evaluate(model, x, trace);
+  fmt::print("memberships\n");
+  for (std::size_t i = 0; i < model.inputs.size(); ++i) {
+    const auto& input = model.inputs[i];
+    std::string terms;
+    for (std::size_t t = 0; t < input.terms.size(); ++t)
+      terms += fmt::format("  {} {:.6g}", input.terms[t].name, trace.memberships[i][t]);
+    fmt::print("  {} = {}{}:{}\n", input.name, fuzzy::shortest(x[i]), unit_of(input.unit), terms);
+  }
+  std::vector<std::size_t> fired(model.rules.size());
+  std::iota(fired.begin(), fired.end(), 0);
+  fired.erase(std::remove_if(fired.begin(), fired.end(), [&](std::size_t r) { return !(trace.strengths[r] > 0); }), fired.end());
+  std::stable_sort(fired.begin(), fired.end(), [&](std::size_t a, std::size_t b) { return trace.strengths[a] > trace.strengths[b]; });
+  fmt::print("\n{} of {} rules fired ({})\n", fired.size(), model.rules.size(),
+             fuzzy::conjunction_specs[model.operators.conjunction].keyword);
+  for (const std::size_t r : fired) {
+    const auto& rule = model.rules[r];
+    fmt::print("  {:<9.6g} {} -> {} is {}\n", trace.strengths[r], rule.origin, model.outputs[rule.output].name,
+               model.outputs[rule.output].terms[rule.term].name);
+  }
+  for (std::size_t o = 0; o < model.outputs.size(); ++o) {
+    const auto& output = model.outputs[o];
+    fmt::print("\n{}{}: activations ({})\n", output.name, unit_of(output.unit), fuzzy::aggregation_specs[model.operators.aggregation].keyword);
+    for (std::size_t t = 0; t < output.terms.size(); ++t)
+      fmt::print("  {:<6} = {:<8} {:.6g}\n", output.terms[t].name, fuzzy::shortest(output.terms[t].value), trace.activations[o][t]);
+    const bool fired_any = std::any_of(trace.activations[o].begin(), trace.activations[o].end(), [](double a) { return a > 0; });
+    fmt::print("  {} = {}{}\n", output.name, fuzzy::shortest(trace.outputs[o]),
+               fired_any ? fmt::format(" ({})", fuzzy::defuzzifier_specs[model.operators.defuzzifier].meaning)
+                         : " (no rule fired: the default)");
+  }
+  return exit_ok;
+}
+
+}  // namespace fuzzc
