@@ -42,6 +42,7 @@ bool wants_help(Args args);
 int run_check(Args args);
 int run_eval(Args args);
 int run_explain(Args args);
+int run_table(Args args);
 int run_compile(Args args);
 int run_ir(Args args);
 

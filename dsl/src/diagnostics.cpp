@@ -17,6 +17,21 @@ Source read_source(const std::string& path) {
   return {path, std::move(text).str()};
 }
 
+std::string comment_above(const Source& source, Position at) {
+  const std::string_view text = source.text;
+  const std::size_t line_start = text.rfind('\n', at.byte == 0 ? 0 : at.byte - 1);
+  if (line_start == std::string_view::npos || line_start == 0) return {};
+  const std::size_t above = text.rfind('\n', line_start - 1);
+  const std::size_t first = above == std::string_view::npos ? 0 : above + 1;
+  std::string_view line = text.substr(first, line_start - first);
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+  while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+  if (!line.starts_with('#')) return {};
+  line.remove_prefix(1);
+  while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+  return std::string(line);
+}
+
 void Diagnostics::add(Severity severity, Position at, std::string message) {
   if (severity == Severity::error) ++errors_;
   items_.push_back({severity, at, std::move(message)});

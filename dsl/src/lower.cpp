@@ -396,7 +396,7 @@ class Lowering {
     ok = distinct(labels, "row") && ok;
     if (!ok) return;
 
-    const std::string title = comment_above(map.position);
+    const std::string title = comment_above(source_, map.position);
     for (const auto& row : map.rows) {
       std::vector<std::size_t> row_terms;
       for (const std::size_t r : rows)
@@ -422,22 +422,6 @@ class Lowering {
         }
       }
     }
-  }
-
-  /// The text of a '#' comment on the line right above `at`, which names a map
-  /// ("# Table 9") in the origins the generated code cites; empty if none.
-  std::string comment_above(Position at) const {
-    const std::string_view text = source_.text;
-    const std::size_t line_start = text.rfind('\n', at.byte == 0 ? 0 : at.byte - 1);
-    if (line_start == std::string_view::npos || line_start == 0) return {};
-    const std::size_t above = text.rfind('\n', line_start - 1);
-    std::string_view line = text.substr(above == std::string_view::npos ? 0 : above + 1, line_start - (above == std::string_view::npos ? 0 : above + 1));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
-    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
-    if (!line.starts_with('#')) return {};
-    line.remove_prefix(1);
-    while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
-    return std::string(line);
   }
 
   // ---- warnings -----------------------------------------------------------

@@ -110,3 +110,11 @@ fuzzc_cli_test(explain EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0.0055 --set phi3_dot=0 --set vel_right=0 --set vel_left=0 --set curv=0)
 fuzzc_cli_test(explain_missing_input EXIT 2 STDERR "give every input; missing --set curv=..."
   COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0 --set phi3_dot=0 --set vel_right=0 --set vel_left=0)
+
+# fuzzc table: Table 9 as the thesis prints it
+fuzzc_cli_test(table EXIT 0
+  STDOUT "Table 9: e_right when curv is N and phi3_dot is Z \\(line 95\\)\n  vel_right \\\\ phi3  N   Z    P\n  N                 NS  PSZ  PS\n  Z                 Z   PS   PM\n  P                 PS  PM   PB\n"
+  COMMAND $<TARGET_FILE:fuzzc> table ${segway})
+fuzzc_cli_test(table_markdown EXIT 0
+  STDOUT "\\*\\*Table 12: e_right when curv is P and phi3_dot is Z \\(line 119\\)\\*\\*\n\n\\| vel_right \\\\ phi3 \\| N \\| Z \\| P \\|\n\\|---\\|:---:\\|:---:\\|:---:\\|\n\\| N \\| NB \\| NM \\| NS \\|\n\\| Z \\| NM \\| NS \\| Z \\|\n\\| P \\| NS \\| NSZ \\| PS \\|"
+  COMMAND $<TARGET_FILE:fuzzc> table ${segway} --markdown)
