@@ -12,9 +12,10 @@ add_executable(fuzzc_tests
   dsl/cases_test.cpp
   dsl/diagnostics_test.cpp
   dsl/segway_test.cpp
+  dsl/fll_interop_test.cpp
 
 )
-target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzy::dsl fuzzy::engine anexo_b_oracle fmt::fmt)
+target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzy::dsl fuzzy::engine fuzzy::codegen anexo_b_oracle fmt::fmt)
 target_compile_definitions(fuzzc_tests PRIVATE
   FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FUZZC_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/dsl/cases")

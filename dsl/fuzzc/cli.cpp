@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +33,35 @@ fuzzy::Model load_model(const std::string& path) {
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
   if (!model) throw InputError(path);
   return std::move(*model);
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return;
+  }
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string temp = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(temp.data());
+  if (fd < 0) throw std::runtime_error(fmt::format("{}: error: cannot write: {}", path, std::strerror(errno)));
+  FILE* f = fdopen(fd, "wb");
+  const bool written = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+                       fsync(fd) == 0;
+  const bool closed = f != nullptr ? std::fclose(f) == 0 : ::close(fd) == 0;
+  std::error_code ec;
+  if (!written || !closed) {
+    fs::remove(temp, ec);
+    throw std::runtime_error(fmt::format("{}: error: cannot write", path));
+  }
+  // mkstemp makes the file 0600; a header should be readable like any other.
+  fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw std::runtime_error(fmt::format("{}: error: cannot replace: {}", path, ec.message()));
+  }
 }
 
 bool wants_help(Args args) {

@@ -36,11 +36,17 @@ bool colour_stderr();
 /// there was an error (warnings alone do not stop it).
 fuzzy::Model load_model(const std::string& path);
 
+/// Writes `text` to `path` through a temporary file in the same folder and a
+/// rename, so readers see the old file or the new one, never a part; on an
+/// error throws std::runtime_error and leaves `path` as it was. "-" is stdout.
+void write_output(const std::string& path, const std::string& text);
+
 /// True for -h / --help.
 bool wants_help(Args args);
 
 int run_check(Args args);
 int run_eval(Args args);
+int run_export(Args args);
 int run_explain(Args args);
 int run_table(Args args);
 int run_compile(Args args);

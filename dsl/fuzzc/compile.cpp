@@ -1,12 +1,8 @@
 // fuzzc compile FILE.fuzzy -o OUT.hpp: the standalone header; fuzzc ir FILE.fuzzy: the flat IR.
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 
 #include "cli.hpp"
 #include "fuzzy/engine/codegen.hpp"
@@ -39,33 +35,6 @@ Prints the flat IR that evaluators and the header generator read: one line per
 slot (memberships, then shared conjunction and aggregation steps), then each
 output term's activation slot.
 )";
-
-/// Writes `text` to `path` through a temporary file in the same folder and a
-/// rename, so readers see the old file or the new one, never a part.
-void write_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temp = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw std::runtime_error(fmt::format("{}: error: cannot write: {}", path, std::strerror(errno)));
-  FILE* f = fdopen(fd, "wb");
-  const bool written = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                       fsync(fd) == 0;
-  const bool closed = f != nullptr ? std::fclose(f) == 0 : ::close(fd) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    fs::remove(temp, ec);
-    throw std::runtime_error(fmt::format("{}: error: cannot write", path));
-  }
-  // mkstemp makes the file 0600; a header should be readable like any other.
-  fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw std::runtime_error(fmt::format("{}: error: cannot replace: {}", path, ec.message()));
-  }
-}
 
 }  // namespace
 
@@ -108,12 +77,8 @@ int run_compile(Args args) {
     fmt::print(stderr, "{}: error: {}\n", rules, e.what());
     return exit_bad_input;
   }
-  if (out_path == "-") {
-    std::fwrite(header.data(), 1, header.size(), stdout);
-    return exit_ok;
-  }
   try {
-    write_atomically(out_path, header);
+    write_output(out_path, header);
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_bad_input;

@@ -20,6 +20,7 @@ constexpr std::array commands{
     Command{"check", "report every error and warning in .fuzzy files", fuzzc::run_check},
     Command{"compile", "write a standalone C++ header with a branch-free evaluator", fuzzc::run_compile},
     Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval},
+    Command{"export", "write the rules in another tool's format (fuzzylite FLL)", fuzzc::run_export},
     Command{"explain", "one evaluation step by step: memberships, rules fired, activations", fuzzc::run_explain},
     Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table},
     Command{"ir", "print the flat IR the evaluators and generators read", fuzzc::run_ir},

@@ -16,6 +16,7 @@ struct ConjunctionSpec {
   std::string_view keyword;
   double (*combine)(double strength, double membership);
   std::string_view cpp;  ///< generated C++ over {a} and {b}; Ops is the header's arithmetic (lo, hi, splat)
+  std::string_view fll;  ///< fuzzylite's T-norm
 };
 
 /// Combines the strengths of the rules concluding one output term.
@@ -23,6 +24,9 @@ struct AggregationSpec {
   std::string_view keyword;
   double (*combine)(double activation, double strength);
   std::string_view cpp;  ///< generated C++ over {a} and {b}
+  /// How fuzzylite (whose Takagi–Sugeno average runs over rules) keeps it: the
+  /// S-norm joining one term's rules into one, or empty to export rule by rule.
+  std::string_view fll_disjunction;
 };
 
 /// Turns the activations of an output's terms into one value, given
@@ -33,23 +37,24 @@ struct DefuzzifierSpec {
   double (*finish)(double num, double den);
   std::string_view cpp;  ///< generated C++ over {num} and {den}
   std::string_view meaning;
+  std::string_view fll;  ///< fuzzylite's defuzzifier
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})"},
-    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})", "Minimum"},
+    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "AlgebraicProduct"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})"},
-    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}"},
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})", "Maximum"},
+    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", ""},  // Σ over a term's rules is Σ over rules
 };
 
 inline constexpr std::array defuzzifier_specs{
     DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / Ops::hi({den}, Ops::splat(std::numeric_limits<scalar>::denorm_min()))",
-                    "sum(act * value) / sum(act) over the output's terms"},
+                    "sum(act * value) / sum(act) over the output's terms", "WeightedAverage TakagiSugeno"},
     DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
-                    "sum(act * value) over the output's terms"},
+                    "sum(act * value) over the output's terms", "WeightedSum TakagiSugeno"},
 };
 
 /// Indices into the lists above.

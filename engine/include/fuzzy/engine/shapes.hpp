@@ -34,6 +34,9 @@ struct ShapeSpec {
   bool (*ordered)(std::span<const double> p);
   Ramps (*ramps)(std::span<const double> p);
   std::string_view meaning;     ///< one line for `fuzzc --help` and the docs
+  /// fuzzylite's term for it: class name and the breakpoints in its order ("Ramp", {1, 0}).
+  std::string_view fll_class;
+  std::array<std::size_t, 4> fll_order;
 };
 
 namespace detail {
@@ -45,19 +48,19 @@ inline constexpr std::array shape_specs{
     ShapeSpec{"triangle", "a, b, c", "a < b < c", 3,
               [](std::span<const double> p) { return p[0] < p[1] && p[1] < p[2]; },
               [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::falling(p[1], p[2])}; },
-              "0 outside (a, c), 1 at b, linear in between"},
+              "0 outside (a, c), 1 at b, linear in between", "Triangle", {0, 1, 2, 0}},
     ShapeSpec{"trapezoid", "a, b, c, d", "a < b <= c < d", 4,
               [](std::span<const double> p) { return p[0] < p[1] && p[1] <= p[2] && p[2] < p[3]; },
               [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::falling(p[2], p[3])}; },
-              "0 outside (a, d), 1 on [b, c], linear on the edges"},
+              "0 outside (a, d), 1 on [b, c], linear on the edges", "Trapezoid", {0, 1, 2, 3}},
     ShapeSpec{"shoulder_left", "a, b", "a < b", 2,
               [](std::span<const double> p) { return p[0] < p[1]; },
               [](std::span<const double> p) { return Ramps{detail::falling(p[0], p[1]), detail::falling(p[0], p[1])}; },
-              "1 up to a, 0 from b on, linear in between"},
+              "1 up to a, 0 from b on, linear in between", "Ramp", {1, 0, 0, 0}},  // Ramp(start = b, end = a) falls
     ShapeSpec{"shoulder_right", "a, b", "a < b", 2,
               [](std::span<const double> p) { return p[0] < p[1]; },
               [](std::span<const double> p) { return Ramps{detail::rising(p[0], p[1]), detail::rising(p[0], p[1])}; },
-              "0 up to a, 1 from b on, linear in between"},
+              "0 up to a, 1 from b on, linear in between", "Ramp", {0, 1, 0, 0}},
 };
 
 /// min that keeps NaN when `a` is NaN (std::min returns its first argument
