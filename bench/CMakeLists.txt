@@ -13,7 +13,7 @@ endif()
 
 add_executable(segway_bench segway_bench.cpp fuzzylite_engine.cpp)
 target_include_directories(segway_bench PRIVATE ${FUZZYLITE_INCLUDE_DIR})
-target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzy::dsl fuzzy::engine fuzzy::plant anexo_b_oracle
+target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzy::dsl fuzzy::engine fuzzy::codegen fuzzy::plant anexo_b_oracle
                                            ${FUZZYLITE_LIBRARY} fmt::fmt)
 target_compile_definitions(segway_bench PRIVATE
   FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy"

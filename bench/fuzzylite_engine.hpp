@@ -1,12 +1,8 @@
 #pragma once
-// fuzzylite 6 running the same rules as a fuzzy::Model, for side-by-side timing.
-//
-// fuzzylite's Takagi–Sugeno weighted average sums over *rules*, while fuzzc
-// takes each output term's maximum over its rules first. To keep fuzzc's
-// meaning, each output term becomes one fuzzylite rule whose antecedent joins
-// that term's rules with `or` (maximum): its activation is then exactly the
-// term's activation, and the weighted average over those rules is fuzzc's.
-// Constructing one sets fuzzylite's global comparison tolerance (see the .cpp).
+// fuzzylite 6 running the same rules as a fuzzy::Model, for side-by-side
+// timing: the engine is fuzzc's FLL export (fuzzy/engine/export.hpp, which
+// keeps fuzzc's meaning) read by fuzzylite's own importer. Constructing one
+// sets fuzzylite's global comparison tolerance (see the .cpp).
 
 #include <fl/Headers.h>
 
@@ -20,7 +16,6 @@ namespace bench {
 
 class FuzzyliteEngine {
  public:
-  /// Supports min conjunction, max aggregation and weighted_average, the thesis's operators.
   explicit FuzzyliteEngine(const fuzzy::Model& model);
   /// fl::Engine::process on `inputs` (declaration order); the outputs in `outputs`.
   void process(std::span<const double> inputs, std::span<double> outputs);
