@@ -27,12 +27,10 @@ int run_check(Args args) {
     fmt::print("{}", check_help);
     return exit_ok;
   }
-  if (args.empty()) throw UsageError("check: which .fuzzy file?");
-  for (const auto a : args)
-    if (a.starts_with("-")) throw UsageError(fmt::format("check: unknown option '{}'", a));
+  const CommandLine line("check", args, {});
+  if (line.positional().empty()) throw UsageError("check: which .fuzzy file?");
   int status = exit_ok;
-  for (const auto a : args) {
-    const std::string path(a);
+  for (const auto& path : line.positional()) {
     fuzzy::dsl::Source source;
     try {
       source = fuzzy::dsl::read_source(path);

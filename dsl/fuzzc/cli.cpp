@@ -43,7 +43,7 @@ void write_output(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temp = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
+  std::string temp = (folder / fmt::format(".{}.XXXXXX", target.filename().string())).string();
   const int fd = mkstemp(temp.data());
   if (fd < 0) throw std::runtime_error(fmt::format("{}: error: cannot write: {}", path, std::strerror(errno)));
   FILE* f = fdopen(fd, "wb");
@@ -66,6 +66,47 @@ void write_output(const std::string& path, const std::string& text) {
 
 bool wants_help(Args args) {
   return std::any_of(args.begin(), args.end(), [](std::string_view a) { return a == "-h" || a == "--help"; });
+}
+
+CommandLine::CommandLine(std::string_view command, Args args, std::initializer_list<std::string_view> valued,
+                         std::initializer_list<std::string_view> flags)
+    : command_(command) {
+  const auto among = [](std::initializer_list<std::string_view> list, std::string_view a) {
+    return std::find(list.begin(), list.end(), a) != list.end();
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (among(valued, a)) {
+      if (i + 1 == args.size()) throw UsageError(fmt::format("{}: {} needs a value", command_, a));
+      values_.emplace_back(a, args[++i]);
+    } else if (among(flags, a)) {
+      flags_.emplace_back(a);
+    } else if (a.starts_with("-") && a != "-") {
+      throw UsageError(fmt::format("{}: unknown option '{}'", command_, a));
+    } else {
+      positional_.emplace_back(a);
+    }
+  }
+}
+
+std::string CommandLine::value(std::string_view option) const {
+  const auto all = values(option);
+  return all.empty() ? std::string() : all.back();
+}
+
+std::vector<std::string> CommandLine::values(std::string_view option) const {
+  std::vector<std::string> out;
+  for (const auto& [name, value] : values_)
+    if (name == option) out.push_back(value);
+  return out;
+}
+
+bool CommandLine::flag(std::string_view option) const { return std::find(flags_.begin(), flags_.end(), option) != flags_.end(); }
+
+std::string CommandLine::file() const {
+  if (positional_.empty()) throw UsageError(fmt::format("{}: which .fuzzy file?", command_));
+  if (positional_.size() > 1) throw UsageError(fmt::format("{}: unexpected argument '{}'", command_, positional_[1]));
+  return positional_.front();
 }
 
 }  // namespace fuzzc

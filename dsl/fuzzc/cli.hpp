@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "fuzzy/dsl/diagnostics.hpp"
 #include "fuzzy/engine/model.hpp"
@@ -43,6 +45,28 @@ void write_output(const std::string& path, const std::string& text);
 
 /// True for -h / --help.
 bool wants_help(Args args);
+
+/// One subcommand's command line, read against the options it takes: those
+/// followed by a value (repeatable) and flags. Unknown options and options
+/// missing their value throw UsageError naming the command.
+class CommandLine {
+ public:
+  CommandLine(std::string_view command, Args args, std::initializer_list<std::string_view> valued,
+              std::initializer_list<std::string_view> flags = {});
+  /// The option's last value, "" when it was not given.
+  [[nodiscard]] std::string value(std::string_view option) const;
+  [[nodiscard]] std::vector<std::string> values(std::string_view option) const;
+  [[nodiscard]] bool flag(std::string_view option) const;
+  [[nodiscard]] const std::vector<std::string>& positional() const noexcept { return positional_; }
+  /// The one .fuzzy file the command works on.
+  [[nodiscard]] std::string file() const;
+
+ private:
+  std::string command_;
+  std::vector<std::pair<std::string, std::string>> values_;
+  std::vector<std::string> flags_;
+  std::vector<std::string> positional_;
+};
 
 int run_check(Args args);
 int run_eval(Args args);

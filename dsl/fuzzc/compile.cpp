@@ -43,29 +43,14 @@ int run_compile(Args args) {
     fmt::print("{}", compile_help);
     return exit_ok;
   }
-  std::string rules, out_path;
+  const CommandLine line("compile", args, {"-o", "--namespace", "--scalar"});
+  const std::string rules = line.file();
+  const std::string out_path = line.value("-o");
+  if (out_path.empty()) throw UsageError("compile: name the header with -o OUT.hpp");
   fuzzy::CodegenOptions options;
   options.version = FUZZC_VERSION;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const auto value = [&](std::string_view option) {
-      if (i + 1 == args.size()) throw UsageError(fmt::format("compile: {} needs a value", option));
-      return std::string(args[++i]);
-    };
-    if (args[i] == "-o")
-      out_path = value("-o");
-    else if (args[i] == "--namespace")
-      options.name_space = value("--namespace");
-    else if (args[i] == "--scalar")
-      options.scalar = value("--scalar");
-    else if (args[i].starts_with("-"))
-      throw UsageError(fmt::format("compile: unknown option '{}'", args[i]));
-    else if (rules.empty())
-      rules = args[i];
-    else
-      throw UsageError(fmt::format("compile: unexpected argument '{}'", args[i]));
-  }
-  if (rules.empty()) throw UsageError("compile: which .fuzzy file?");
-  if (out_path.empty()) throw UsageError("compile: name the header with -o OUT.hpp");
+  options.name_space = line.value("--namespace");
+  if (!line.value("--scalar").empty()) options.scalar = line.value("--scalar");
   if (options.scalar != "double" && options.scalar != "float")
     throw UsageError(fmt::format("compile: --scalar is double or float, not '{}'", options.scalar));
 
@@ -91,8 +76,7 @@ int run_ir(Args args) {
     fmt::print("{}", ir_help);
     return exit_ok;
   }
-  if (args.size() != 1 || args[0].starts_with("-")) throw UsageError("ir: give one .fuzzy file");
-  const std::string text = fuzzy::dump(fuzzy::compile(load_model(std::string(args[0]))));
+  const std::string text = fuzzy::dump(fuzzy::compile(load_model(CommandLine("ir", args, {}).file())));
   std::fwrite(text.data(), 1, text.size(), stdout);
   return exit_ok;
 }

@@ -31,21 +31,9 @@ int run_eval(Args args) {
     fmt::print("{}", eval_help);
     return exit_ok;
   }
-  std::string rules;
-  std::string table_path;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--csv") {
-      if (i + 1 == args.size()) throw UsageError("--csv needs a file name");
-      table_path = args[++i];
-    } else if (args[i].starts_with("-") && args[i] != "-") {
-      throw UsageError(fmt::format("eval: unknown option '{}'", args[i]));
-    } else if (rules.empty()) {
-      rules = args[i];
-    } else {
-      throw UsageError(fmt::format("eval: unexpected argument '{}'", args[i]));
-    }
-  }
-  if (rules.empty()) throw UsageError("eval: which .fuzzy file?");
+  const CommandLine line("eval", args, {"--csv"});
+  const std::string rules = line.file();
+  const std::string table_path = line.value("--csv");
   if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
 
   const fuzzy::Model model = load_model(rules);

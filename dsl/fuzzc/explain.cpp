@@ -31,28 +31,18 @@ int run_explain(Args args) {
     fmt::print("{}", explain_help);
     return exit_ok;
   }
-  std::string rules;
+  const CommandLine line("explain", args, {"--set"});
+  const std::string rules = line.file();
   std::vector<std::pair<std::string, double>> settings;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set") {
-      if (i + 1 == args.size()) throw UsageError("explain: --set needs INPUT=VALUE");
-      const std::string setting(args[++i]);
-      const auto eq = setting.find('=');
-      char* end = nullptr;
-      const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
-      const double v = std::strtod(value.c_str(), &end);
-      if (eq == std::string::npos || value.empty() || end != value.c_str() + value.size())
-        throw UsageError(fmt::format("explain: --set takes INPUT=NUMBER, not '{}'", setting));
-      settings.emplace_back(setting.substr(0, eq), v);
-    } else if (args[i].starts_with("-")) {
-      throw UsageError(fmt::format("explain: unknown option '{}'", args[i]));
-    } else if (rules.empty()) {
-      rules = args[i];
-    } else {
-      throw UsageError(fmt::format("explain: unexpected argument '{}'", args[i]));
-    }
+  for (const auto& setting : line.values("--set")) {
+    const auto eq = setting.find('=');
+    const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size())
+      throw UsageError(fmt::format("explain: --set takes INPUT=NUMBER, not '{}'", setting));
+    settings.emplace_back(setting.substr(0, eq), v);
   }
-  if (rules.empty()) throw UsageError("explain: which .fuzzy file?");
   const fuzzy::Model model = load_model(rules);
 
   std::vector<double> x(model.inputs.size(), std::nan(""));

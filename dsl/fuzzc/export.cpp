@@ -26,19 +26,10 @@ int run_export(Args args) {
     fmt::print("{}", export_help);
     return exit_ok;
   }
-  std::string rules, format, out_path;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const auto value = [&](std::string_view option) {
-      if (i + 1 == args.size()) throw UsageError(fmt::format("export: {} needs a value", option));
-      return std::string(args[++i]);
-    };
-    if (args[i] == "--to") format = value("--to");
-    else if (args[i] == "-o") out_path = value("-o");
-    else if (args[i].starts_with("-")) throw UsageError(fmt::format("export: unknown option '{}'", args[i]));
-    else if (rules.empty()) rules = args[i];
-    else throw UsageError(fmt::format("export: unexpected argument '{}'", args[i]));
-  }
-  if (rules.empty()) throw UsageError("export: which .fuzzy file?");
+  const CommandLine line("export", args, {"--to", "-o"});
+  const std::string rules = line.file();
+  const std::string format = line.value("--to");
+  const std::string out_path = line.value("-o");
   if (format != "fll") throw UsageError(format.empty() ? "export: give the format with --to fll" : fmt::format("export: unknown format '{}'; fll is supported", format));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
   const std::string text = fuzzy::export_fll(load_model(rules));

@@ -44,15 +44,9 @@ int run_table(Args args) {
     fmt::print("{}", table_help);
     return exit_ok;
   }
-  bool markdown = false;
-  std::string path;
-  for (const auto a : args) {
-    if (a == "--markdown") markdown = true;
-    else if (a.starts_with("-")) throw UsageError(fmt::format("table: unknown option '{}'", a));
-    else if (path.empty()) path = a;
-    else throw UsageError(fmt::format("table: unexpected argument '{}'", a));
-  }
-  if (path.empty()) throw UsageError("table: which .fuzzy file?");
+  const CommandLine command_line("table", args, {}, {"--markdown"});
+  const std::string path = command_line.file();
+  const bool markdown = command_line.flag("--markdown");
   (void)load_model(path);  // the maps are printed only from a file that is right
   const auto source = fuzzy::dsl::read_source(path);
   fuzzy::dsl::Diagnostics ignored;
