@@ -136,5 +136,8 @@ struct map_decl : seq<map_start, skip, must<map_outputs>, opt<when_clause>, must
 struct declaration : sor<input_decl, output_decl, operator_decl, map_decl, rule_decl> {};
 struct end_of_file : eof {};
 struct file : seq<opt<byte_order_mark>, skip, must<system_decl>, star<declaration>, must<end_of_file>> {};
+// Where parsing resumes after a syntax error: at a line that starts a declaration.
+struct declaration_start : sor<kw_input, kw_output, kw_map, kw_if, kw_conjunction, kw_aggregation, kw_defuzzifier> {};
+struct rest_of_file : seq<star<declaration>, must<end_of_file>> {};
 
 }  // namespace fuzzy::dsl::grammar

@@ -1,4 +1,7 @@
+#include <fmt/format.h>
 #include <tao/pegtl.hpp>
+
+#include <algorithm>
 
 #include "actions.hpp"
 #include "errors.hpp"
@@ -7,17 +10,63 @@
 
 namespace fuzzy::dsl {
 
-std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
-  tao::pegtl::memory_input in(source.text, source.name);
-  Builder builder;
-  try {
-    tao::pegtl::parse<grammar::file, action, control>(in, builder);
-  } catch (const tao::pegtl::parse_error& e) {
-    const auto& p = e.positions().front();
-    diagnostics.error({p.line, p.column, p.byte}, std::string(e.message()));
-    return std::nullopt;
+namespace {
+
+/// Syntax errors reported per file at most; past that, a note says how many more.
+constexpr std::size_t syntax_error_limit = 20;
+
+/// The byte where the first line after `byte` that starts a declaration begins
+/// (its keyword, past any indentation), or npos.
+std::size_t next_declaration(const std::string& text, std::size_t byte) {
+  for (std::size_t line = text.find('\n', byte); line != std::string::npos; line = text.find('\n', line + 1)) {
+    const std::size_t first = text.find_first_not_of(" \t", line + 1);
+    if (first == std::string::npos) return std::string::npos;
+    tao::pegtl::memory_input probe(text.data() + first, text.data() + text.size(), "");
+    if (tao::pegtl::parse<grammar::declaration_start>(probe)) return first;
   }
-  return std::move(builder.file);
+  return std::string::npos;
+}
+
+Position position_at(const std::string& text, std::size_t byte) {
+  const std::size_t line_start = byte == 0 ? 0 : text.rfind('\n', byte - 1) + 1;
+  return {static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n')) + 1,
+          byte - line_start + 1, byte};
+}
+
+}  // namespace
+
+// After a syntax error the parser resumes at the next line that starts a
+// declaration, so one run reports the errors of independent declarations; the
+// file then does not load (a half-read declaration would only add false errors).
+std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
+  Builder builder;
+  std::size_t errors = 0;
+  std::size_t resume = std::string::npos;
+  const auto record = [&](const tao::pegtl::parse_error& e) {
+    const auto& p = e.positions().front();
+    if (++errors <= syntax_error_limit) diagnostics.error({p.line, p.column, p.byte}, std::string(e.message()));
+    resume = next_declaration(source.text, p.byte);
+  };
+  try {
+    tao::pegtl::memory_input in(source.text, source.name);
+    tao::pegtl::parse<grammar::file, action, control>(in, builder);
+    return std::move(builder.file);
+  } catch (const tao::pegtl::parse_error& e) {
+    record(e);
+  }
+  while (resume != std::string::npos) {
+    const Position at = position_at(source.text, resume);
+    tao::pegtl::memory_input in(source.text.data() + resume, source.text.data() + source.text.size(), source.name, at.byte, at.line,
+                                at.column);
+    try {
+      tao::pegtl::parse<grammar::rest_of_file, action, control>(in, builder);
+      break;
+    } catch (const tao::pegtl::parse_error& e) {
+      record(e);
+    }
+  }
+  if (errors > syntax_error_limit) diagnostics.note({}, fmt::format("and {} more syntax errors", errors - syntax_error_limit));
+  return std::nullopt;
 }
 
 std::optional<Model> load(const Source& source, Diagnostics& diagnostics) {
