@@ -8,9 +8,8 @@
 #include "fuzzy/dsl/parse.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy...
+const std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy...
 
 Reports every error and warning in each file, then a line with the counts:
 syntax errors; unknown, duplicate or misplaced names; wrong or unordered
@@ -19,14 +18,7 @@ terms no rule uses, rules repeated, input combinations that fire no rule,
 terms that are 0 all over their range, memberships that do not add up to 1.
 Exit status 1 when a file has an error, 0 otherwise (warnings included).
 )";
-
-}  // namespace
-
 int run_check(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", check_help);
-    return exit_ok;
-  }
   const CommandLine line("check", args, {});
   if (line.positional().empty()) throw UsageError("check: which .fuzzy file?");
   int status = exit_ok;

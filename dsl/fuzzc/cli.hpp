@@ -68,6 +68,8 @@ class CommandLine {
   std::vector<std::string> positional_;
 };
 
+// Each subcommand: its entry point and its --help text (main prints it).
+extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, ir_help, table_help;
 int run_check(Args args);
 int run_eval(Args args);
 int run_export(Args args);

@@ -9,9 +9,15 @@
 #include "fuzzy/engine/program.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--namespace NS] [--scalar double|float]
+const std::string_view ir_help = R"(usage: fuzzc ir FILE.fuzzy
+
+Prints the flat IR that evaluators and the header generator read: one line per
+slot (memberships, then shared conjunction and aggregation steps), then each
+output term's activation slot.
+)";
+
+const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--namespace NS] [--scalar double|float]
 
 Writes a standalone C++17 header with the rules of FILE.fuzzy compiled into a
 branch-free evaluator:
@@ -28,21 +34,7 @@ The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.
 '-o -' writes to standard output.
 )";
-
-constexpr std::string_view ir_help = R"(usage: fuzzc ir FILE.fuzzy
-
-Prints the flat IR that evaluators and the header generator read: one line per
-slot (memberships, then shared conjunction and aggregation steps), then each
-output term's activation slot.
-)";
-
-}  // namespace
-
 int run_compile(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", compile_help);
-    return exit_ok;
-  }
   const CommandLine line("compile", args, {"-o", "--namespace", "--scalar"});
   const std::string rules = line.file();
   const std::string out_path = line.value("-o");
@@ -72,10 +64,6 @@ int run_compile(Args args) {
 }
 
 int run_ir(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", ir_help);
-    return exit_ok;
-  }
   const std::string text = fuzzy::dump(fuzzy::compile(load_model(CommandLine("ir", args, {}).file())));
   std::fwrite(text.data(), 1, text.size(), stdout);
   return exit_ok;

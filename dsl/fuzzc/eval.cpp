@@ -11,9 +11,8 @@
 #include "fuzzy/engine/interpreter.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy --csv IN.csv
+const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy --csv IN.csv
 
 Evaluates the rules of FILE.fuzzy with the reference interpreter at every row
 of IN.csv ('-' reads standard input) and writes a CSV to standard output.
@@ -23,14 +22,7 @@ ignored. The output has the inputs (in the file's declaration order) followed
 by one column per output, each number the shortest text that reads back to
 the same double.
 )";
-
-}  // namespace
-
 int run_eval(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", eval_help);
-    return exit_ok;
-  }
   const CommandLine line("eval", args, {"--csv"});
   const std::string rules = line.file();
   const std::string table_path = line.value("--csv");

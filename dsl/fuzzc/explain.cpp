@@ -12,25 +12,23 @@
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy --set INPUT=VALUE ...
+const std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy --set INPUT=VALUE ...
 
 Evaluates the rules once, with the reference interpreter, and shows each step:
 every input's memberships, the rules that fired with their strengths (strongest
 first), each output term's activation (to 6 digits), and the defuzzified value
 (in full). Give every input with --set (nan and inf are accepted).
 )";
+namespace {
+
+
 
 std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::format(" [{}]", unit); }
 
 }  // namespace
 
 int run_explain(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", explain_help);
-    return exit_ok;
-  }
   const CommandLine line("explain", args, {"--set"});
   const std::string rules = line.file();
   std::vector<std::pair<std::string, double>> settings;

@@ -6,9 +6,8 @@
 #include "fuzzy/engine/export.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy --to fll -o OUT
+const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy --to fll -o OUT
 
 Writes the rules in fuzzylite 6's FLL, meaning what they mean in fuzzc: each
 output term becomes one rule whose antecedent joins that term's rules with
@@ -18,14 +17,7 @@ activations below its tolerance (1e-6 by default) as 0, so its outputs can
 differ from fuzzc's by up to about 1e-5. '-o -' writes to standard output; OUT
 is replaced only once complete.
 )";
-
-}  // namespace
-
 int run_export(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", export_help);
-    return exit_ok;
-  }
   const CommandLine line("export", args, {"--to", "-o"});
   const std::string rules = line.file();
   const std::string format = line.value("--to");

@@ -14,16 +14,17 @@ struct Command {
   std::string_view name;
   std::string_view summary;
   int (*run)(fuzzc::Args);
+  const std::string_view& help;  ///< what `fuzzc NAME --help` prints
 };
 
 constexpr std::array commands{
-    Command{"check", "report every error and warning in .fuzzy files", fuzzc::run_check},
-    Command{"compile", "write a standalone C++ header with a branch-free evaluator", fuzzc::run_compile},
-    Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval},
-    Command{"export", "write the rules in another tool's format (fuzzylite FLL)", fuzzc::run_export},
-    Command{"explain", "one evaluation step by step: memberships, rules fired, activations", fuzzc::run_explain},
-    Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table},
-    Command{"ir", "print the flat IR the evaluators and generators read", fuzzc::run_ir},
+    Command{"check", "report every error and warning in .fuzzy files", fuzzc::run_check, fuzzc::check_help},
+    Command{"compile", "write a standalone C++ header with a branch-free evaluator", fuzzc::run_compile, fuzzc::compile_help},
+    Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval, fuzzc::eval_help},
+    Command{"export", "write the rules in another tool's format (fuzzylite FLL)", fuzzc::run_export, fuzzc::export_help},
+    Command{"explain", "one evaluation step by step: memberships, rules fired, activations", fuzzc::run_explain, fuzzc::explain_help},
+    Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table, fuzzc::table_help},
+    Command{"ir", "print the flat IR the evaluators and generators read", fuzzc::run_ir, fuzzc::ir_help},
 };
 
 void print_help() {
@@ -49,8 +50,13 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : commands) {
     if (c.name != args[0]) continue;
+    const auto rest = fuzzc::Args(args).subspan(1);
+    if (fuzzc::wants_help(rest)) {
+      fmt::print("{}", c.help);
+      return fuzzc::exit_ok;
+    }
     try {
-      return c.run(fuzzc::Args(args).subspan(1));
+      return c.run(rest);
     } catch (const fuzzc::UsageError& e) {
       fmt::print(stderr, "fuzzc: {}\n(see 'fuzzc {} --help')\n", e.what(), c.name);
       return fuzzc::exit_usage;

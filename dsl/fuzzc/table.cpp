@@ -8,15 +8,17 @@
 #include "fuzzy/dsl/parse.hpp"
 
 namespace fuzzc {
-namespace {
 
-constexpr std::string_view table_help = R"(usage: fuzzc table FILE.fuzzy [--markdown]
+const std::string_view table_help = R"(usage: fuzzc table FILE.fuzzy [--markdown]
 
 Prints each rule map of FILE.fuzzy as a grid: its title (the comment above it),
 the outputs and the 'when' clause, then the row terms down and the column terms
 across, each cell the output term ('-' for none). --markdown writes Markdown
 tables instead of aligned text.
 )";
+namespace {
+
+
 
 std::string heading(const fuzzy::dsl::ast::MapDecl& map, const std::string& title) {
   std::string outputs, when;
@@ -40,10 +42,6 @@ std::vector<std::vector<std::string>> grid_of(const fuzzy::dsl::ast::MapDecl& ma
 }  // namespace
 
 int run_table(Args args) {
-  if (wants_help(args)) {
-    fmt::print("{}", table_help);
-    return exit_ok;
-  }
   const CommandLine command_line("table", args, {}, {"--markdown"});
   const std::string path = command_line.file();
   const bool markdown = command_line.flag("--markdown");
