@@ -4,6 +4,7 @@ add_library(fuzzy_dsl
   src/diagnostics.cpp
   src/parse.cpp
   src/lower.cpp
+  src/formatter.cpp
 )
 add_library(fuzzy::dsl ALIAS fuzzy_dsl)
 target_include_directories(fuzzy_dsl PUBLIC include PRIVATE src)

@@ -14,6 +14,7 @@ add_executable(fuzzc_tests
   dsl/segway_test.cpp
   dsl/fll_interop_test.cpp
   dsl/stress_test.cpp
+  dsl/formatter_test.cpp
 
 )
 target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzy::dsl fuzzy::engine fuzzy::codegen anexo_b_oracle fmt::fmt)

@@ -56,7 +56,11 @@ void write_output(const std::string& path, const std::string& text) {
     throw std::runtime_error(fmt::format("{}: error: cannot write", path));
   }
   // mkstemp makes the file 0600; a header should be readable like any other.
-  fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
+  const auto existing = fs::status(target, ec);
+  fs::permissions(temp,
+                  fs::exists(existing) ? existing.permissions()
+                                       : fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
+                  ec);
   fs::rename(temp, target, ec);
   if (ec) {
     fs::remove(temp, ec);

@@ -40,7 +40,8 @@ fuzzy::Model load_model(const std::string& path);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a
 /// rename, so readers see the old file or the new one, never a part; on an
-/// error throws std::runtime_error and leaves `path` as it was. "-" is stdout.
+/// error throws std::runtime_error and leaves `path` as it was. A file replaced
+/// keeps its permissions; a new one is readable by all. "-" is stdout.
 void write_output(const std::string& path, const std::string& text);
 
 /// True for -h / --help.
@@ -69,11 +70,12 @@ class CommandLine {
 };
 
 // Each subcommand: its entry point and its --help text (main prints it).
-extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, ir_help, table_help;
+extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, ir_help, table_help;
 int run_check(Args args);
 int run_eval(Args args);
 int run_export(Args args);
 int run_explain(Args args);
+int run_fmt(Args args);
 int run_table(Args args);
 int run_compile(Args args);
 int run_ir(Args args);

@@ -41,6 +41,30 @@ ast::Number number_of(const Input& in) {
 template <typename Rule>
 struct action : tao::pegtl::nothing<Rule> {};
 
+// Comments are matched only in layout, which no enclosing rule backtracks
+// over (actions are off inside at<>/not_at<>), so each is seen once.
+template <> struct action<grammar::comment> {
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    std::string text = in.string();
+    text.erase(text.find_last_not_of(" \t\r\n") + 1);
+    b.file.comments.push_back({std::move(text), position_of(in)});
+  }
+};
+
+/// Records where a declaration's braces stand.
+template <class Decl, bool opening>
+struct brace_action {
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    (opening ? b.current<Decl>().open : b.current<Decl>().close) = position_of(in);
+  }
+};
+template <> struct action<grammar::input_open> : brace_action<ast::InputDecl, true> {};
+template <> struct action<grammar::input_close> : brace_action<ast::InputDecl, false> {};
+template <> struct action<grammar::output_open> : brace_action<ast::OutputDecl, true> {};
+template <> struct action<grammar::output_close> : brace_action<ast::OutputDecl, false> {};
+template <> struct action<grammar::map_open> : brace_action<ast::MapDecl, true> {};
+template <> struct action<grammar::map_close> : brace_action<ast::MapDecl, false> {};
+
 // system
 template <> struct action<grammar::system_name> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.file.system = name_of(in); }

@@ -118,3 +118,21 @@ fuzzc_cli_test(table EXIT 0
 fuzzc_cli_test(table_markdown EXIT 0
   STDOUT "\\*\\*Table 12: e_right when curv is P and phi3_dot is Z \\(line 119\\)\\*\\*\n\n\\| vel_right \\\\ phi3 \\| N \\| Z \\| P \\|\n\\|---\\|:---:\\|:---:\\|:---:\\|\n\\| N \\| NB \\| NM \\| NS \\|\n\\| Z \\| NM \\| NS \\| Z \\|\n\\| P \\| NS \\| NSZ \\| PS \\|"
   COMMAND $<TARGET_FILE:fuzzc> table ${segway} --markdown)
+
+# fuzzc fmt
+fuzzc_cli_test(fmt_check_rules EXIT 0 COMMAND $<TARGET_FILE:fuzzc> fmt --check ${segway})
+fuzzc_cli_test(fmt_check_unformatted EXIT 1
+  STDERR "everything.fuzzy:4:20: error: not in the canonical layout from here on \\('fuzzc fmt -i .*everything.fuzzy' rewrites it\\)\n    4 \\| system everything   # trailing comment\n      \\|                    \\^"
+  COMMAND $<TARGET_FILE:fuzzc> fmt --check ${segway} tests/dsl/cases/good/everything.fuzzy)
+fuzzc_cli_test(fmt_check_byte_order_mark EXIT 1 STDERR "crlf_bom.fuzzy:1:1: error: starts with a byte-order mark"
+  COMMAND $<TARGET_FILE:fuzzc> fmt --check tests/dsl/cases/good/crlf_bom.fuzzy)
+fuzzc_cli_test(fmt_prints EXIT 0
+  STDOUT "map y {\n  a \\\\ b :  lo    hi\n  lo    :  neg   -\n  hi    :  zero  pos\n}\n"
+  COMMAND $<TARGET_FILE:fuzzc> fmt tests/dsl/cases/good/partial.fuzzy)
+fuzzc_cli_test(fmt_syntax_error EXIT 1 STDERR "missing_then.fuzzy:[0-9]+:[0-9]+: error: "
+  COMMAND $<TARGET_FILE:fuzzc> fmt tests/dsl/cases/bad/missing_then.fuzzy)
+fuzzc_cli_test(fmt_two_modes EXIT 2 STDERR "give one of them" COMMAND $<TARGET_FILE:fuzzc> fmt --in-place --check ${segway})
+fuzzc_cli_test(fmt_two_files_to_stdout EXIT 2 STDERR "unexpected argument" COMMAND $<TARGET_FILE:fuzzc> fmt ${segway} ${segway})
+add_test(NAME cli.fmt_in_place
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fmt_in_place
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/fmt_in_place.cmake)

@@ -1,5 +1,6 @@
 // libFuzzer target: any bytes through the whole front end and every evaluator.
-// Parsing and lowering must never crash, hang or leak; for a file that loads,
+// Parsing and lowering must never crash, hang or leak; a file that parses must
+// format into text that parses and formats to itself; for a file that loads,
 // the compiled evaluator must equal the interpreter bit for bit, and the header
 // generator must either write a header or refuse with CodegenError.
 //
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <string>
 
+#include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/evaluator.hpp"
@@ -21,12 +23,21 @@ namespace {
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
+void check_formatting(const fuzzy::dsl::ast::File& file, const fuzzy::dsl::Source& source) {
+  const fuzzy::dsl::Source once{source.name, fuzzy::dsl::formatted(file, source)};
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto reparsed = fuzzy::dsl::parse(once, diagnostics);
+  if (!reparsed || fuzzy::dsl::formatted(*reparsed, once) != once.text || reparsed->comments.size() != file.comments.size()) std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzzy::dsl::Source source{"fuzz.fuzzy", std::string(reinterpret_cast<const char*>(data), size)};
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto model = fuzzy::dsl::load(source, diagnostics);
+  const auto file = fuzzy::dsl::parse(source, diagnostics);
+  if (file) check_formatting(*file, source);
+  const auto model = file ? fuzzy::dsl::lower(*file, source, diagnostics) : std::nullopt;
   (void)fuzzy::dsl::format(source, diagnostics);  // printing a diagnostic must not crash either
   if (!model || model->inputs.size() > 64 || model->rules.size() > 4096) return 0;
 

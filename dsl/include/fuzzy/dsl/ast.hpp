@@ -34,6 +34,7 @@ struct InputDecl {
   std::optional<Number> range_low;
   std::optional<Number> range_high;
   std::vector<InputTerm> terms;
+  Position open, close;  ///< the braces
 };
 
 struct OutputTerm {
@@ -46,6 +47,7 @@ struct OutputDecl {
   std::optional<std::string> unit;
   std::vector<OutputTerm> terms;
   std::optional<Number> default_value;
+  Position open, close;  ///< the braces
 };
 
 /// `conjunction min`, `aggregation max`, `defuzzifier weighted_average`.
@@ -82,13 +84,21 @@ struct MapDecl {
   Name column_variable;
   std::vector<Name> columns;
   std::vector<GridRow> rows;
+  Position open, close;  ///< the braces
 };
 
 using Declaration = std::variant<InputDecl, OutputDecl, OperatorDecl, RuleDecl, MapDecl>;
 
+/// A '#' comment: nothing to the meaning, kept so `fuzzc fmt` can put it back.
+struct Comment {
+  std::string text;  ///< from '#' to the end of the line, trailing blanks dropped
+  Position position;
+};
+
 struct File {
   Name system;
   std::vector<Declaration> declarations;  ///< in source order
+  std::vector<Comment> comments;          ///< in source order
 };
 
 }  // namespace fuzzy::dsl::ast

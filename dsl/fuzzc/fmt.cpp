@@ -1,0 +1,95 @@
+// fuzzc fmt FILE.fuzzy [-i | --check]: the canonical layout.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cli.hpp"
+#include "fuzzy/dsl/formatter.hpp"
+#include "fuzzy/dsl/parse.hpp"
+
+namespace fuzzc {
+
+const std::string_view fmt_help = R"(usage: fuzzc fmt FILE.fuzzy
+       fuzzc fmt -i|--check FILE.fuzzy...
+
+Prints the file in the canonical layout: one declaration, term, rule or grid
+row per line, grid columns aligned, comments kept, runs of blank lines made
+one, numbers and units as written, LF line ends. Only the syntax has to be
+right (names and meaning are 'fuzzc check's business). Formatting a formatted
+file changes nothing.
+  -i, --in-place  rewrite each file in place (through a temporary file and
+                  a rename); files already formatted are not touched
+  --check         write nothing; for each file not formatted, point at the
+                  first line that differs; exit status 1 if there is one
+Exit status 1 when a file does not parse (it is left as it was).
+)";
+
+namespace {
+
+/// Why `source` is not `canonical`, at the first byte where they part.
+fuzzy::dsl::Diagnostic difference(const fuzzy::dsl::Source& source, const std::string& canonical) {
+  const std::string& text = source.text;
+  const auto [at, _] = std::mismatch(text.begin(), text.end(), canonical.begin(), canonical.end());
+  const auto byte = static_cast<std::size_t>(at - text.begin());
+  const std::size_t line_start = byte == 0 ? 0 : text.rfind('\n', byte - 1) + 1;
+  const fuzzy::dsl::Position where{static_cast<std::size_t>(std::count(text.begin(), at, '\n')) + 1, byte - line_start + 1, byte};
+  std::string why = "not in the canonical layout from here on";
+  if (text.starts_with("\xEF\xBB\xBF"))
+    why = "starts with a byte-order mark, which the canonical layout leaves out";
+  else if (at != text.end() && *at == '\r')
+    why = "CRLF line ends; the canonical layout uses LF";
+  else if (at == text.end())
+    why = "ends without the newline the canonical layout ends with";
+  return {fuzzy::dsl::Severity::error, where, fmt::format("{} ('fuzzc fmt -i {}' rewrites it)", why, source.name)};
+}
+
+}  // namespace
+
+int run_fmt(Args args) {
+  const CommandLine line("fmt", args, {}, {"-i", "--in-place", "--check"});
+  const bool in_place = line.flag("-i") || line.flag("--in-place");
+  const bool check = line.flag("--check");
+  if (in_place && check) throw UsageError("fmt: -i rewrites files and --check only reports; give one of them");
+  const std::vector<std::string> files = in_place || check ? line.positional() : std::vector{line.file()};
+  if (files.empty()) throw UsageError("fmt: which .fuzzy file?");
+
+  int status = exit_ok;
+  for (const auto& path : files) {
+    fuzzy::dsl::Source source;
+    try {
+      source = fuzzy::dsl::read_source(path);
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      status = exit_bad_input;
+      continue;
+    }
+    fuzzy::dsl::Diagnostics diagnostics;
+    const auto file = fuzzy::dsl::parse(source, diagnostics);
+    fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
+    if (!file) {
+      status = exit_bad_input;
+      continue;
+    }
+    const std::string canonical = fuzzy::dsl::formatted(*file, source);
+    if (check) {
+      if (canonical != source.text) {
+        fmt::print(stderr, "{}", fuzzy::dsl::format(source, difference(source, canonical), colour_stderr()));
+        status = exit_bad_input;
+      }
+    } else if (!in_place) {
+      write_output("-", canonical);
+    } else if (canonical != source.text) {
+      try {
+        write_output(path, canonical);
+      } catch (const std::runtime_error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        status = exit_bad_input;
+      }
+    }
+  }
+  return status;
+}
+
+}  // namespace fuzzc

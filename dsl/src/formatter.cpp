@@ -1,0 +1,281 @@
+// fuzzc fmt: the syntax tree back to text in one layout (see formatter.hpp).
+// Code lines are laid out first, each remembering the source lines its tokens
+// came from; comments are then merged in by byte offset, and blank lines are
+// kept where the source had one between two elements.
+
+#include "fuzzy/dsl/formatter.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <variant>
+
+namespace fuzzy::dsl {
+
+namespace {
+
+enum class Kind { code, opens, closes, comment };
+
+struct Line {
+  Kind kind = Kind::code;
+  std::size_t depth = 0;
+  std::string text;  ///< without the indent
+  std::size_t first_byte = 0;
+  std::size_t first_line = 0;
+  std::size_t last_line = 0;
+  std::string trailing;  ///< trailing comment, "" if none
+};
+
+/// The source lines and first byte a line's tokens come from.
+class Extent {
+ public:
+  explicit Extent(const Position& first) : first_(first), last_line_(first.line) {}
+  Extent& cover(const Position& p) {
+    last_line_ = std::max(last_line_, p.line);
+    return *this;
+  }
+  [[nodiscard]] Line line(Kind kind, std::size_t depth, std::string text) const {
+    return {kind, depth, std::move(text), first_.byte, first_.line, last_line_, {}};
+  }
+
+ private:
+  Position first_;
+  std::size_t last_line_;
+};
+
+/// A term of an input or output block: `name = rest`.
+struct Term {
+  std::string name;
+  std::string rest;
+  Position at;
+  std::size_t last_line;
+};
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  return first == std::string::npos ? std::string() : s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+std::string unit_suffix(const std::optional<std::string>& unit) { return unit ? fmt::format(" [{}]", trimmed(*unit)) : ""; }
+
+std::string clauses(const std::vector<ast::Clause>& list) {
+  std::string out;
+  for (const auto& c : list) out += fmt::format("{}{} is {}", out.empty() ? "" : " and ", c.variable.text, c.term.text);
+  return out;
+}
+
+void cover_clauses(Extent& extent, const std::vector<ast::Clause>& list) {
+  for (const auto& c : list) extent.cover(c.term.position);
+}
+
+class Layout {
+ public:
+  explicit Layout(const ast::File& file) : file_(file) {}
+
+  std::vector<Line> lines() {
+    Extent system(file_.system.position);
+    out_.push_back(system.line(Kind::code, 0, "system " + file_.system.text));
+    for (const auto& d : file_.declarations) std::visit([this](const auto& decl) { add(decl); }, d);
+    return std::move(out_);
+  }
+
+ private:
+  void add(const ast::InputDecl& d) {
+    std::string header = "input " + d.name.text + unit_suffix(d.unit);
+    if (d.range_low && d.range_high) header += fmt::format(" range {} .. {}", d.range_low->text, d.range_high->text);
+    std::vector<Term> terms;
+    for (const auto& t : d.terms) {
+      std::string call = t.shape.text + "(";
+      std::size_t last_line = t.shape.position.line;
+      for (const auto& b : t.breakpoints) {
+        call += fmt::format("{}{}", &b == t.breakpoints.data() ? "" : ", ", b.text);
+        last_line = b.position.line;
+      }
+      terms.push_back({t.name.text, "= " + call + ")", t.name.position, last_line});
+    }
+    block(header, d.name.position, d.open, d.close, terms);
+  }
+
+  void add(const ast::OutputDecl& d) {
+    std::vector<Term> terms;
+    for (const auto& t : d.terms) terms.push_back({t.name.text, "= " + t.value.text, t.name.position, t.value.position.line});
+    if (d.default_value) {
+      // The default can stand anywhere among the terms; it keeps its place.
+      const auto& v = *d.default_value;
+      const auto after = std::find_if(terms.begin(), terms.end(), [&](const Term& t) { return t.at.byte > v.position.byte; });
+      terms.insert(after, {"default", "= " + v.text, v.position, v.position.line});
+    }
+    block("output " + d.name.text + unit_suffix(d.unit), d.name.position, d.open, d.close, terms);
+  }
+
+  void add(const ast::OperatorDecl& d) {
+    out_.push_back(Extent(d.keyword.position).cover(d.value.position).line(Kind::code, 0, d.keyword.text + " " + d.value.text));
+  }
+
+  void add(const ast::RuleDecl& d) {
+    Extent extent(d.position);
+    cover_clauses(extent, d.conditions);
+    cover_clauses(extent, d.conclusions);
+    out_.push_back(extent.line(Kind::code, 0, fmt::format("if {} then {}", clauses(d.conditions), clauses(d.conclusions))));
+  }
+
+  void add(const ast::MapDecl& d) {
+    Extent header(d.position);
+    std::string text = "map";
+    for (const auto& o : d.outputs) text += fmt::format("{} {}", &o == d.outputs.data() ? "" : ",", o.text);
+    if (!d.when.empty()) text += " when " + clauses(d.when);
+    cover_clauses(header, d.when);
+    out_.push_back(header.cover(d.open).line(Kind::opens, 0, text + " {"));
+
+    std::string corner;
+    for (const auto& v : d.row_variables) corner += fmt::format("{}{}", corner.empty() ? "" : ", ", v.text);
+    corner += " \\ " + d.column_variable.text;
+    std::size_t label_width = corner.size();
+    for (const auto& r : d.rows) label_width = std::max(label_width, r.label.text.size());
+    const std::size_t cell_width = widest_word(d);
+
+    const auto grid_line = [&](const std::string& label, const std::vector<ast::Name>& words) {
+      std::string line = fmt::format("{:<{}} :", label, label_width);
+      for (const auto& w : words) line += fmt::format("  {:<{}}", w.text, cell_width);
+      line.erase(line.find_last_not_of(' ') + 1);
+      return line;
+    };
+    Extent columns(d.row_variables.front().position);
+    for (const auto& c : d.columns) columns.cover(c.position);
+    out_.push_back(columns.cover(d.column_variable.position).line(Kind::code, 1, grid_line(corner, d.columns)));
+    for (const auto& r : d.rows) {
+      Extent row(r.label.position);
+      for (const auto& c : r.cells) row.cover(c.position);
+      out_.push_back(row.line(Kind::code, 1, grid_line(r.label.text, r.cells)));
+    }
+    out_.push_back(Extent(d.close).line(Kind::closes, 0, "}"));
+  }
+
+  /// The width of a grid's cells: its widest column label or cell, or term of
+  /// the map's outputs, so writing another term in a cell keeps the columns.
+  [[nodiscard]] std::size_t widest_word(const ast::MapDecl& d) const {
+    std::size_t width = 0;
+    for (const auto& c : d.columns) width = std::max(width, c.text.size());
+    for (const auto& r : d.rows)
+      for (const auto& c : r.cells) width = std::max(width, c.text.size());
+    for (const auto& decl : file_.declarations) {
+      const auto* output = std::get_if<ast::OutputDecl>(&decl);
+      if (output == nullptr) continue;
+      const bool in_map = std::any_of(d.outputs.begin(), d.outputs.end(), [&](const ast::Name& o) { return o.text == output->name.text; });
+      for (const auto& t : output->terms)
+        if (in_map) width = std::max(width, t.name.text.size());
+    }
+    return width;
+  }
+
+  /// An input or output block: on one line if it was written on one, else one
+  /// line per source line of terms.
+  void block(const std::string& header, const Position& start, const Position& open, const Position& close, const std::vector<Term>& terms) {
+    if (open.line == close.line) {
+      std::string text = header + " {";
+      for (const auto& t : terms) text += fmt::format("{}{} {}", &t == terms.data() ? " " : "  ", t.name, t.rest);
+      out_.push_back(Extent(start).cover(close).line(Kind::code, 0, text + (terms.empty() ? "}" : " }")));
+      return;
+    }
+    out_.push_back(Extent(start).cover(open).line(Kind::opens, 0, header + " {"));
+    const bool one_per_line = std::adjacent_find(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+                                return a.at.line == b.at.line;
+                              }) == terms.end();
+    std::size_t name_width = 0;
+    if (one_per_line)
+      for (const auto& t : terms) name_width = std::max(name_width, t.name.size());
+    for (auto t = terms.begin(); t != terms.end();) {
+      Extent extent(t->at);
+      std::string text;
+      const std::size_t line = t->at.line;
+      for (; t != terms.end() && t->at.line == line; ++t) {
+        text += fmt::format("{}{:<{}} {}", text.empty() ? "" : "  ", t->name, name_width, t->rest);
+        extent.cover({t->last_line, 0, 0});
+      }
+      out_.push_back(extent.line(Kind::code, 1, std::move(text)));
+    }
+    out_.push_back(Extent(close).line(Kind::closes, 0, "}"));
+  }
+
+  const ast::File& file_;
+  std::vector<Line> out_;
+};
+
+/// Whether only blanks (or the byte-order mark) come before `at` on its line.
+bool on_own_line(const std::string& text, const Position& at) {
+  std::string_view before(text.data() + at.byte - (at.column - 1), at.column - 1);
+  if (at.line == 1 && before.starts_with("\xEF\xBB\xBF")) before.remove_prefix(3);
+  return before.find_first_not_of(" \t") == std::string_view::npos;
+}
+
+/// Puts each comment before the line that follows it, or at the end of the
+/// line it trails.
+std::vector<Line> with_comments(std::vector<Line> code, const std::vector<ast::Comment>& comments, const std::string& text) {
+  std::vector<Line> out;
+  Line* last_code = nullptr;
+  auto comment = comments.begin();
+  const auto take_comments_before = [&](std::size_t byte, std::size_t depth) {
+    for (; comment != comments.end() && comment->position.byte < byte; ++comment) {
+      if (last_code != nullptr && !on_own_line(text, comment->position)) {
+        last_code->trailing += (last_code->trailing.empty() ? "" : "  ") + comment->text;
+        last_code->last_line = std::max(last_code->last_line, comment->position.line);
+      } else {
+        out.push_back({Kind::comment, depth, comment->text, comment->position.byte, comment->position.line, comment->position.line, {}});
+      }
+    }
+  };
+  out.reserve(code.size() + comments.size());  // keeps last_code valid
+  for (auto& line : code) {
+    take_comments_before(line.first_byte, line.kind == Kind::closes ? line.depth + 1 : line.depth);
+    out.push_back(std::move(line));
+    last_code = &out.back();
+  }
+  take_comments_before(text.size() + 1, 0);
+  return out;
+}
+
+std::vector<bool> blank_source_lines(const std::string& text) {
+  std::vector<bool> blank{false};  // line 0 does not exist
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    blank.push_back(text.find_first_not_of(" \t\r", start) >= end);
+    start = end + 1;
+  }
+  return blank;
+}
+
+}  // namespace
+
+std::string formatted(const ast::File& file, const Source& source) {
+  const std::vector<Line> lines = with_comments(Layout(file).lines(), file.comments, source.text);
+  const std::vector<bool> blank = blank_source_lines(source.text);
+  const auto blank_between = [&](const Line& before, const Line& after) {
+    if (before.kind == Kind::opens || after.kind == Kind::closes) return false;
+    for (std::size_t l = before.last_line + 1; l < after.first_line && l < blank.size(); ++l)
+      if (blank[l]) return true;
+    return false;
+  };
+
+  std::vector<bool> blank_before(lines.size(), false);
+  for (std::size_t i = 1; i < lines.size(); ++i) blank_before[i] = blank_between(lines[i - 1], lines[i]);
+
+  std::string out;
+  for (std::size_t i = 0; i < lines.size();) {
+    // A run of adjacent lines with trailing comments aligns them.
+    std::size_t end = i + 1;
+    std::size_t width = lines[i].depth * 2 + lines[i].text.size();
+    if (!lines[i].trailing.empty())
+      for (; end < lines.size() && !lines[end].trailing.empty() && !blank_before[end]; ++end)
+        width = std::max(width, lines[end].depth * 2 + lines[end].text.size());
+    for (; i < end; ++i) {
+      if (blank_before[i]) out += '\n';
+      std::string line = std::string(lines[i].depth * 2, ' ') + lines[i].text;
+      if (!lines[i].trailing.empty()) line = fmt::format("{:<{}}  {}", line, width, lines[i].trailing);
+      out += line + '\n';
+    }
+  }
+  return out;
+}
+
+}  // namespace fuzzy::dsl
