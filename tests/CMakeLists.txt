@@ -13,6 +13,7 @@ add_executable(fuzzc_tests
   dsl/diagnostics_test.cpp
   dsl/segway_test.cpp
   dsl/fll_interop_test.cpp
+  dsl/fis_interop_test.cpp
   dsl/stress_test.cpp
   dsl/formatter_test.cpp
 

@@ -1,32 +1,62 @@
-// fuzzc export FILE.fuzzy --to fll -o OUT: the rules in another tool's format.
+// fuzzc export FILE.fuzzy --to fll|fis -o OUT: the rules in another tool's format.
 
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
 
 #include "cli.hpp"
 #include "fuzzy/engine/export.hpp"
 
 namespace fuzzc {
 
-const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy --to fll -o OUT
+const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy --to fll|fis -o OUT
 
-Writes the rules in fuzzylite 6's FLL, meaning what they mean in fuzzc: each
-output term becomes one rule whose antecedent joins that term's rules with
-'or' (Maximum), so fuzzylite's Takagi-Sugeno average over rules equals fuzzc's
-average over terms (with aggregation sum, one rule per rule). fuzzylite treats
-activations below its tolerance (1e-6 by default) as 0, so its outputs can
-differ from fuzzc's by up to about 1e-5. '-o -' writes to standard output; OUT
-is replaced only once complete.
+Writes the rules in another tool's format, meaning what they mean in fuzzc.
+  --to fll  fuzzylite 6's FLL: each output term becomes one rule whose
+            antecedent joins that term's rules with 'or' (Maximum), so
+            fuzzylite's Takagi-Sugeno average over rules equals fuzzc's average
+            over terms (with aggregation sum, one rule per rule). fuzzylite
+            treats activations below its tolerance (1e-6 by default) as 0, so its
+            outputs can differ from fuzzc's by up to about 1e-5.
+  --to fis  MATLAB's FIS (Sugeno, constant outputs), as MATLAB and Octave's
+            fuzzy-logic-toolkit read it: one rule per rule; AggMethod combines
+            the rules that conclude one value, which is fuzzc's meaning when an
+            output's values are distinct (fuzzc refuses otherwise, unless
+            aggregation is sum). Each input's Range holds every breakpoint, and
+            shoulders become trapezoids reaching past it; FIS tools take inputs
+            only inside the Range (clip them: fuzzc's memberships are constant
+            beyond it). FIS has no default value: where no rule fires,
+            Octave's toolkit stops with an error.
+'-o -' writes to standard output; OUT is replaced only once complete.
 )";
+
+namespace {
+
+struct Format {
+  std::string_view name;
+  std::string (*write)(const fuzzy::Model&);
+};
+constexpr std::array formats{Format{"fll", fuzzy::export_fll}, Format{"fis", fuzzy::export_fis}};
+
+}  // namespace
+
 int run_export(Args args) {
   const CommandLine line("export", args, {"--to", "-o"});
   const std::string rules = line.file();
-  const std::string format = line.value("--to");
+  const std::string name = line.value("--to");
   const std::string out_path = line.value("-o");
-  if (format != "fll") throw UsageError(format.empty() ? "export: give the format with --to fll" : fmt::format("export: unknown format '{}'; fll is supported", format));
+  const auto format = std::find_if(formats.begin(), formats.end(), [&](const Format& f) { return f.name == name; });
+  if (format == formats.end())
+    throw UsageError(name.empty() ? "export: give the format with --to fll or --to fis"
+                                  : fmt::format("export: unknown format '{}'; fll and fis are supported", name));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
-  const std::string text = fuzzy::export_fll(load_model(rules));
+  const fuzzy::Model model = load_model(rules);
   try {
-    write_output(out_path, text);
+    write_output(out_path, format->write(model));
+  } catch (const fuzzy::ExportError& e) {
+    fmt::print(stderr, "{}: error: cannot export to {}: {}\n", rules, name, e.what());
+    return exit_bad_input;
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_bad_input;

@@ -21,7 +21,7 @@ constexpr std::array commands{
     Command{"check", "report every error and warning in .fuzzy files", fuzzc::run_check, fuzzc::check_help},
     Command{"compile", "write a standalone C++ header with a branch-free evaluator", fuzzc::run_compile, fuzzc::compile_help},
     Command{"eval", "evaluate the rules at the rows of a CSV (reference interpreter)", fuzzc::run_eval, fuzzc::eval_help},
-    Command{"export", "write the rules in another tool's format (fuzzylite FLL)", fuzzc::run_export, fuzzc::export_help},
+    Command{"export", "write the rules in another tool's format (fuzzylite FLL, MATLAB FIS)", fuzzc::run_export, fuzzc::export_help},
     Command{"explain", "one evaluation step by step: memberships, rules fired, activations", fuzzc::run_explain, fuzzc::explain_help},
     Command{"fmt", "print or rewrite .fuzzy files in the canonical layout", fuzzc::run_fmt, fuzzc::fmt_help},
     Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table, fuzzc::table_help},

@@ -22,10 +22,7 @@ std::string antecedent(const Model& model, const Rule& rule) {
 std::string export_fll(const Model& model) {
   std::string out = fmt::format("# Exported by fuzzc from {}.\nEngine: {}\n", model.source, model.system);
   for (const auto& input : model.inputs) {
-    Range range = input.range.value_or(Range{INFINITY, -INFINITY});
-    if (!input.range)
-      for (const auto& t : input.terms)
-        for (const double b : t.breakpoints) range.low = std::min(range.low, b), range.high = std::max(range.high, b);
+    const Range range = extent(input);
     out += fmt::format("InputVariable: {}\n  enabled: true\n  range: {} {}\n  lock-range: false\n", input.name, shortest(range.low),
                        shortest(range.high));
     for (const auto& t : input.terms) {

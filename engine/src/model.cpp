@@ -1,6 +1,7 @@
 #include "fuzzy/engine/model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fuzzy {
 namespace {
@@ -11,6 +12,13 @@ std::optional<std::size_t> index_by_name(const Variables& variables, std::string
   return static_cast<std::size_t>(it - variables.begin());
 }
 }  // namespace
+
+Range extent(const InputVariable& input) {
+  Range range = input.range.value_or(Range{INFINITY, -INFINITY});
+  for (const auto& t : input.terms)
+    for (const double b : t.breakpoints) range.low = std::min(range.low, b), range.high = std::max(range.high, b);
+  return range;
+}
 
 std::optional<std::size_t> Model::input_index(std::string_view name) const noexcept {
   return index_by_name(inputs, name);

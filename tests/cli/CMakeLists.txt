@@ -136,3 +136,16 @@ fuzzc_cli_test(fmt_two_files_to_stdout EXIT 2 STDERR "unexpected argument" COMMA
 add_test(NAME cli.fmt_in_place
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fmt_in_place
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/fmt_in_place.cmake)
+
+# fuzzc export
+foreach(format fll fis)
+  fuzzc_cli_test(golden_${format} EXIT 0
+    STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.${format}
+    REFRESH "build/dsl/fuzzc/fuzzc export rules/segway.fuzzy --to ${format} -o tests/golden/segway.${format}"
+    COMMAND $<TARGET_FILE:fuzzc> export rules/segway.fuzzy --to ${format} -o -)
+endforeach()
+fuzzc_cli_test(export_unknown_format EXIT 2 STDERR "unknown format 'xml'; fll and fis are supported"
+  COMMAND $<TARGET_FILE:fuzzc> export ${segway} --to xml -o -)
+fuzzc_cli_test(export_fis_shared_values EXIT 1
+  STDERR "shared_values.fuzzy: error: cannot export to fis: output 'y': terms 'a' and 'b' are both 1"
+  COMMAND $<TARGET_FILE:fuzzc> export ${data}/shared_values.fuzzy --to fis -o -)

@@ -1,6 +1,7 @@
 #pragma once
 // Exporters to other fuzzy tools' formats, from the lowered model.
 
+#include <stdexcept>
 #include <string>
 
 #include "fuzzy/engine/model.hpp"
@@ -14,5 +15,22 @@ namespace fuzzy {
 /// computes fuzzc's value, except that it treats activations below its
 /// tolerance (1e-6 by default) as 0.
 [[nodiscard]] std::string export_fll(const Model& model);
+
+/// A model the target format cannot express with fuzzc's meaning.
+struct ExportError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The model as a MATLAB FIS (Sugeno, constant outputs), one FIS rule per
+/// rule, as Octave's fuzzy-logic-toolkit and MATLAB read it. A Sugeno FIS
+/// combines, with its AggMethod, the rules whose outputs stand at one value,
+/// then averages over values: fuzzc's meaning when an output's values are
+/// distinct, or with aggregation sum; otherwise throws ExportError. Shoulders
+/// become trapezoids reaching past the Range, which holds every breakpoint (see
+/// `extent`), and FIS tools take inputs only inside it (MATLAB clips, Octave
+/// refuses); beyond it fuzzc's memberships are constant, so clipping loses
+/// nothing. FIS has no default value: where no rule fires, Octave's toolkit
+/// stops with an error, and other tools pick a value of their own.
+[[nodiscard]] std::string export_fis(const Model& model);
 
 }  // namespace fuzzy

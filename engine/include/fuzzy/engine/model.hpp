@@ -34,6 +34,10 @@ struct InputVariable {
   std::vector<InputTerm> terms;
 };
 
+/// The input's declared range widened to hold every breakpoint (just the
+/// breakpoints' span when no range is declared): beyond it each membership is constant.
+[[nodiscard]] Range extent(const InputVariable& input);
+
 struct OutputTerm {
   std::string name;
   double value = 0.0;  ///< a singleton

@@ -17,6 +17,7 @@ struct ConjunctionSpec {
   double (*combine)(double strength, double membership);
   std::string_view cpp;  ///< generated C++ over {a} and {b}; Ops is the header's arithmetic (lo, hi, splat)
   std::string_view fll;  ///< fuzzylite's T-norm
+  std::string_view fis;  ///< MATLAB FIS AndMethod
 };
 
 /// Combines the strengths of the rules concluding one output term.
@@ -27,6 +28,9 @@ struct AggregationSpec {
   /// How fuzzylite (whose Takagi–Sugeno average runs over rules) keeps it: the
   /// S-norm joining one term's rules into one, or empty to export rule by rule.
   std::string_view fll_disjunction;
+  /// MATLAB FIS AggMethod: a Sugeno FIS combines the singletons that stand at
+  /// one value with it, which is fuzzc's aggregation when values are distinct.
+  std::string_view fis;
 };
 
 /// Turns the activations of an output's terms into one value, given
@@ -38,23 +42,24 @@ struct DefuzzifierSpec {
   std::string_view cpp;  ///< generated C++ over {num} and {den}
   std::string_view meaning;
   std::string_view fll;  ///< fuzzylite's defuzzifier
+  std::string_view fis;  ///< MATLAB FIS DefuzzMethod
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})", "Minimum"},
-    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "AlgebraicProduct"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})", "Minimum", "min"},
+    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "AlgebraicProduct", "prod"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})", "Maximum"},
-    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", ""},  // Σ over a term's rules is Σ over rules
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})", "Maximum", "max"},
+    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", "", "sum"},  // Σ over a term's rules is Σ over rules
 };
 
 inline constexpr std::array defuzzifier_specs{
     DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / Ops::hi({den}, Ops::splat(std::numeric_limits<scalar>::denorm_min()))",
-                    "sum(act * value) / sum(act) over the output's terms", "WeightedAverage TakagiSugeno"},
+                    "sum(act * value) / sum(act) over the output's terms", "WeightedAverage TakagiSugeno", "wtaver"},
     DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
-                    "sum(act * value) over the output's terms", "WeightedSum TakagiSugeno"},
+                    "sum(act * value) over the output's terms", "WeightedSum TakagiSugeno", "wtsum"},
 };
 
 /// Indices into the lists above.
