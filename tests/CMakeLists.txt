@@ -34,3 +34,13 @@ target_link_libraries(plant_tests PRIVATE catch_main fuzzy::plant fuzzy::engine 
 target_compile_definitions(plant_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fuzzc_generate(TARGET plant_tests RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 catch_discover_tests(plant_tests)
+
+if(FUZZC_SANITIZE)
+  add_executable(sanitizer_canary sanitizer_canary.cpp)
+  add_test(NAME sanitizers.address_is_on COMMAND sanitizer_canary heap)
+  # Exiting, not aborting: ctest fails a test killed by a signal whatever it printed.
+  set_tests_properties(sanitizers.address_is_on PROPERTIES PASS_REGULAR_EXPRESSION "AddressSanitizer: heap-buffer-overflow"
+                       ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0")
+  add_test(NAME sanitizers.undefined_is_on COMMAND sanitizer_canary overflow)
+  set_tests_properties(sanitizers.undefined_is_on PROPERTIES PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
+endif()

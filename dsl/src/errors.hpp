@@ -28,6 +28,7 @@ template <> inline constexpr auto error_message<grammar::shape_call> = "expected
 template <> inline constexpr auto error_message<grammar::shape_open> = "expected '(' and the breakpoints after the shape's name";
 template <> inline constexpr auto error_message<grammar::breakpoint> = "expected a breakpoint, a number";
 template <> inline constexpr auto error_message<grammar::shape_close> = "expected ',' or ')' after a breakpoint";
+template <> inline constexpr auto error_message<grammar::shape_close_empty> = "expected a breakpoint (a number) or ')' after '('";
 template <> inline constexpr auto error_message<grammar::input_close> = "expected a term ('NAME = shape(...)') or '}' to close the input";
 
 template <> inline constexpr auto error_message<grammar::output_name> = "expected the output's name after 'output'";

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parse.hpp"
 
 namespace {
@@ -43,10 +44,31 @@ std::string square_map(int n) {
 
 }  // namespace
 
-TEST_CASE("a map of 10^5 rules loads", "[dsl][stress]") {
-  const auto outcome = load(square_map(317));  // 100,489 rules
+TEST_CASE("a map of 10^5 rules loads, and formats to itself", "[dsl][stress]") {
+  const std::string text = square_map(317);  // 100,489 rules
+  const auto outcome = load(text);
   CHECK(outcome.loaded);
   CHECK(outcome.errors.empty());
+
+  const fuzzy::dsl::Source source{"stress.fuzzy", text};
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto file = fuzzy::dsl::parse(source, diagnostics);
+  REQUIRE(file.has_value());
+  const fuzzy::dsl::Source once{"stress.fuzzy", fuzzy::dsl::formatted(*file, source)};
+  const auto again = fuzzy::dsl::parse(once, diagnostics);
+  REQUIRE(again.has_value());
+  CHECK(fuzzy::dsl::formatted(*again, once) == once.text);
+}
+
+TEST_CASE("10^5 nested brackets are one located error: the grammar does not recurse", "[dsl][stress]") {
+  const auto parentheses = load("system s\ninput a { X = triangle" + std::string(100'000, '(') + "\n");
+  REQUIRE(parentheses.errors.size() == 1);
+  CHECK(parentheses.errors[0].position.line == 2);
+  CHECK(parentheses.errors[0].position.column == 24);
+  CHECK(parentheses.errors[0].message == "expected a breakpoint (a number) or ')' after '('");
+  const auto braces = load("system s\ninput a " + std::string(100'000, '{') + "\n");
+  REQUIRE(braces.errors.size() == 1);
+  CHECK(braces.errors[0].position.column == 10);
 }
 
 TEST_CASE("a row of 10^5 cells is one located error", "[dsl][stress]") {
