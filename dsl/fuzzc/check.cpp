@@ -23,17 +23,14 @@ int run_check(Args args) {
   if (line.positional().empty()) throw UsageError("check: which .fuzzy file?");
   int status = exit_ok;
   for (const auto& path : line.positional()) {
-    fuzzy::dsl::Source source;
-    try {
-      source = fuzzy::dsl::read_source(path);
-    } catch (const std::runtime_error& e) {
-      fmt::print(stderr, "{}\n", e.what());
+    const auto source = read_or_report(path);
+    if (!source) {
       status = exit_bad_input;
       continue;
     }
     fuzzy::dsl::Diagnostics diagnostics;
-    const auto model = fuzzy::dsl::load(source, diagnostics);
-    fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
+    const auto model = fuzzy::dsl::load(*source, diagnostics);
+    report(*source, diagnostics);
     std::size_t warnings = 0;
     for (const auto& d : diagnostics.items()) warnings += d.severity == fuzzy::dsl::Severity::warning;
     const std::size_t errors = diagnostics.error_count();

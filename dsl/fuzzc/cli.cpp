@@ -20,17 +20,25 @@ bool colour_stderr() {
   return std::getenv("NO_COLOR") == nullptr && isatty(STDERR_FILENO) && term != nullptr && std::string_view(term) != "dumb";
 }
 
-fuzzy::Model load_model(const std::string& path) {
-  fuzzy::dsl::Source source;
+std::optional<fuzzy::dsl::Source> read_or_report(const std::string& path) {
   try {
-    source = fuzzy::dsl::read_source(path);
+    return fuzzy::dsl::read_source(path);
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
-    throw InputError(e.what());
+    return std::nullopt;
   }
-  fuzzy::dsl::Diagnostics diagnostics;
-  auto model = fuzzy::dsl::load(source, diagnostics);
+}
+
+void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& diagnostics) {
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
+}
+
+fuzzy::Model load_model(const std::string& path) {
+  const auto source = read_or_report(path);
+  if (!source) throw InputError(path);
+  fuzzy::dsl::Diagnostics diagnostics;
+  auto model = fuzzy::dsl::load(*source, diagnostics);
+  report(*source, diagnostics);
   if (!model) throw InputError(path);
   return std::move(*model);
 }

@@ -34,6 +34,12 @@ using Args = std::span<const std::string_view>;
 /// Whether stderr is a terminal that wants GCC's colours (NO_COLOR respected).
 bool colour_stderr();
 
+/// Reads `path`; when it cannot, prints why and returns nothing.
+std::optional<fuzzy::dsl::Source> read_or_report(const std::string& path);
+
+/// Prints every diagnostic to stderr.
+void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& diagnostics);
+
 /// Parses and lowers `path`, printing every diagnostic; throws InputError when
 /// there was an error (warnings alone do not stop it).
 fuzzy::Model load_model(const std::string& path);

@@ -57,30 +57,23 @@ int run_fmt(Args args) {
 
   int status = exit_ok;
   for (const auto& path : files) {
-    fuzzy::dsl::Source source;
-    try {
-      source = fuzzy::dsl::read_source(path);
-    } catch (const std::runtime_error& e) {
-      fmt::print(stderr, "{}\n", e.what());
-      status = exit_bad_input;
-      continue;
-    }
+    const auto source = read_or_report(path);
     fuzzy::dsl::Diagnostics diagnostics;
-    const auto file = fuzzy::dsl::parse(source, diagnostics);
-    fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
+    const auto file = source ? fuzzy::dsl::parse(*source, diagnostics) : std::nullopt;
+    if (source) report(*source, diagnostics);
     if (!file) {
       status = exit_bad_input;
       continue;
     }
-    const std::string canonical = fuzzy::dsl::formatted(*file, source);
+    const std::string canonical = fuzzy::dsl::formatted(*file, *source);
     if (check) {
-      if (canonical != source.text) {
-        fmt::print(stderr, "{}", fuzzy::dsl::format(source, difference(source, canonical), colour_stderr()));
+      if (canonical != source->text) {
+        fmt::print(stderr, "{}", fuzzy::dsl::format(*source, difference(*source, canonical), colour_stderr()));
         status = exit_bad_input;
       }
     } else if (!in_place) {
       write_output("-", canonical);
-    } else if (canonical != source.text) {
+    } else if (canonical != source->text) {
       try {
         write_output(path, canonical);
       } catch (const std::runtime_error& e) {
