@@ -149,3 +149,8 @@ fuzzc_cli_test(export_unknown_format EXIT 2 STDERR "unknown format 'xml'; fll an
 fuzzc_cli_test(export_fis_shared_values EXIT 1
   STDERR "shared_values.fuzzy: error: cannot export to fis: output 'y': terms 'a' and 'b' are both 1"
   COMMAND $<TARGET_FILE:fuzzc> export ${data}/shared_values.fuzzy --to fis -o -)
+
+# The whole error catalogue through compile and both exports.
+add_test(NAME cli.catalogue_keeps_outputs
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DCASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
