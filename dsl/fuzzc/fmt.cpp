@@ -11,10 +11,10 @@
 
 namespace fuzzc {
 
-const std::string_view fmt_help = R"(usage: fuzzc fmt FILE.fuzzy
+const std::string_view fmt_help = R"(usage: fuzzc fmt FILE.fuzzy|-
        fuzzc fmt -i|--check FILE.fuzzy...
 
-Prints the file in the canonical layout: one declaration, term, rule or grid
+Prints the file ('-': standard input, for editors) in the canonical layout: one declaration, term, rule or grid
 row per line, grid columns aligned, comments kept, runs of blank lines made
 one, numbers and units as written, LF line ends. Only the syntax has to be
 right (names and meaning are 'fuzzc check's business). Formatting a formatted
@@ -54,10 +54,13 @@ int run_fmt(Args args) {
   if (in_place && check) throw UsageError("fmt: -i rewrites files and --check only reports; give one of them");
   const std::vector<std::string> files = in_place || check ? line.positional() : std::vector{line.file()};
   if (files.empty()) throw UsageError("fmt: which .fuzzy file?");
+  if (in_place && std::find(files.begin(), files.end(), "-") != files.end())
+    throw UsageError("fmt: -i rewrites files; standard input has none to rewrite");
 
   int status = exit_ok;
   for (const auto& path : files) {
-    const auto source = read_or_report(path);
+    auto source = read_or_report(path == "-" ? "/dev/stdin" : path);
+    if (source && path == "-") source->name = "<stdin>";
     fuzzy::dsl::Diagnostics diagnostics;
     const auto file = source ? fuzzy::dsl::parse(*source, diagnostics) : std::nullopt;
     if (source) report(*source, diagnostics);

@@ -3,15 +3,15 @@ set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(segway ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 
-# fuzzc_cli_test(NAME EXIT code [STDERR regex] [STDOUT regex] [STDOUT_FILE file REFRESH text] COMMAND args...)
+# fuzzc_cli_test(NAME EXIT code [STDIN file] [STDERR regex] [STDOUT regex] [STDOUT_FILE file REFRESH text] COMMAND args...)
 function(fuzzc_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;STDERR;STDOUT;STDOUT_FILE;REFRESH;WORKDIR" "COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;STDIN;STDERR;STDOUT;STDOUT_FILE;REFRESH;WORKDIR" "COMMAND")
   if(NOT T_WORKDIR)
     set(T_WORKDIR ${PROJECT_SOURCE_DIR})
   endif()
   file(MAKE_DIRECTORY ${T_WORKDIR})
   set(defines -DEXIT=${T_EXIT})
-  foreach(option STDERR STDOUT STDOUT_FILE REFRESH)
+  foreach(option STDIN STDERR STDOUT STDOUT_FILE REFRESH)
     if(DEFINED T_${option})
       list(APPEND defines "-D${option}=${T_${option}}")
     endif()
@@ -129,6 +129,10 @@ fuzzc_cli_test(fmt_check_byte_order_mark EXIT 1 STDERR "crlf_bom.fuzzy:1:1: erro
 fuzzc_cli_test(fmt_prints EXIT 0
   STDOUT "map y {\n  a \\\\ b :  lo    hi\n  lo    :  neg   -\n  hi    :  zero  pos\n}\n"
   COMMAND $<TARGET_FILE:fuzzc> fmt tests/dsl/cases/good/partial.fuzzy)
+fuzzc_cli_test(fmt_stdin EXIT 0 STDIN ${segway} STDOUT_FILE ${segway} REFRESH "build/dsl/fuzzc/fuzzc fmt -i rules/segway.fuzzy"
+  COMMAND $<TARGET_FILE:fuzzc> fmt -)
+fuzzc_cli_test(fmt_stdin_syntax_error EXIT 1 STDIN ${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad/missing_then.fuzzy
+  STDERR "^<stdin>:[0-9]+:[0-9]+: error: " COMMAND $<TARGET_FILE:fuzzc> fmt -)
 fuzzc_cli_test(fmt_syntax_error EXIT 1 STDERR "missing_then.fuzzy:[0-9]+:[0-9]+: error: "
   COMMAND $<TARGET_FILE:fuzzc> fmt tests/dsl/cases/bad/missing_then.fuzzy)
 fuzzc_cli_test(fmt_two_modes EXIT 2 STDERR "give one of them" COMMAND $<TARGET_FILE:fuzzc> fmt --in-place --check ${segway})

@@ -1,5 +1,5 @@
 # Runs a command as a user would and checks what they would see.
-#   cmake -DEXIT=N [-DSTDERR=regex] [-DSTDOUT=regex] [-DSTDOUT_FILE=golden] [-DREFRESH="how"] -P run_cli.cmake -- CMD ARGS...
+#   cmake -DEXIT=N [-DSTDIN=file] [-DSTDERR=regex] [-DSTDOUT=regex] [-DSTDOUT_FILE=golden] [-DREFRESH="how"] -P run_cli.cmake -- CMD ARGS...
 # Fails when the exit status differs, when stderr or stdout do not match their
 # regex, or when stdout differs from the golden file (naming the refresh command).
 set(command "")
@@ -12,7 +12,10 @@ foreach(i RANGE 1 ${CMAKE_ARGC})
   endif()
 endforeach()
 
-execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT DEFINED STDIN)
+  set(STDIN /dev/null)
+endif()
+execute_process(COMMAND ${command} INPUT_FILE "${STDIN}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REPLACE ";" " " shown "${command}")
 if(NOT "${status}" STREQUAL "${EXIT}")
   message(FATAL_ERROR "'${shown}' exited ${status}, expected ${EXIT}\nstderr:\n${err}")
