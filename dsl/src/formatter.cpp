@@ -30,8 +30,9 @@ struct Line {
 class Extent {
  public:
   explicit Extent(const Position& first) : first_(first), last_line_(first.line) {}
-  Extent& cover(const Position& p) {
-    last_line_ = std::max(last_line_, p.line);
+  Extent& cover(const Position& p) { return cover_line(p.line); }
+  Extent& cover_line(std::size_t line) {
+    last_line_ = std::max(last_line_, line);
     return *this;
   }
   [[nodiscard]] Line line(Kind kind, std::size_t depth, std::string text) const {
@@ -190,7 +191,7 @@ class Layout {
       const std::size_t line = t->at.line;
       for (; t != terms.end() && t->at.line == line; ++t) {
         text += fmt::format("{}{:<{}} {}", text.empty() ? "" : "  ", t->name, name_width, t->rest);
-        extent.cover({t->last_line, 0, 0});
+        extent.cover_line(t->last_line);
       }
       out_.push_back(extent.line(Kind::code, 1, std::move(text)));
     }
