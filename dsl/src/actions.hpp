@@ -72,7 +72,13 @@ template <> struct action<grammar::system_name> {
 
 // units belong to the declaration being read
 template <> struct action<grammar::unit_text> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { *b.unit = in.string(); }
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    // `[ rad ]` is the unit "rad": the blanks inside the brackets are layout.
+    std::string text = in.string();
+    text.erase(text.find_last_not_of(" \t") + 1);
+    text.erase(0, text.find_first_not_of(" \t"));
+    *b.unit = std::move(text);
+  }
 };
 
 // inputs

@@ -52,12 +52,7 @@ struct Term {
   std::size_t last_line;
 };
 
-std::string trimmed(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t");
-  return first == std::string::npos ? std::string() : s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-std::string unit_suffix(const std::optional<std::string>& unit) { return unit ? fmt::format(" [{}]", trimmed(*unit)) : ""; }
+std::string unit_suffix(const std::optional<std::string>& unit) { return unit ? fmt::format(" [{}]", *unit) : ""; }
 
 std::string clauses(const std::vector<ast::Clause>& list) {
   std::string out;

@@ -47,7 +47,7 @@ struct number : seq<opt<sign>, mantissa, opt<exponent>, not_at<identifier_other>
 struct equals : one<'='> {};
 struct comma : one<','> {};
 struct colon : one<':'> {};
-struct unit_text : plus<not_one<']', '\r', '\n'>> {};
+struct unit_text : seq<star<one<' ', '\t'>>, not_one<']', ' ', '\t', '\r', '\n'>, star<not_one<']', '\r', '\n'>>> {};  // not only blanks
 struct unit_close : one<']'> {};
 struct unit : seq<one<'['>, must<unit_text>, must<unit_close>> {};
 

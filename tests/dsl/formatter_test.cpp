@@ -110,6 +110,14 @@ TEST_CASE("fmt writes each construct in one layout", "[fmt]") {
   CHECK(format_text(written) == canonical);
 }
 
+TEST_CASE("the blanks inside a unit's brackets are layout, not unit", "[fmt]") {
+  const std::string written = "system s\ninput x [ rad/s ] { a = shoulder_left(0, 1) }\noutput y [\tV] { b = 1 }\nif x is a then y is b\n";
+  const auto model = test::model_from(written);
+  CHECK(model.inputs[0].unit == "rad/s");
+  CHECK(model.outputs[0].unit == "V");
+  CHECK_THAT(format_text(written), Catch::Contains("input x [rad/s] {") && Catch::Contains("output y [V] {"));
+}
+
 TEST_CASE("fmt keeps every comment where it belongs", "[fmt]") {
   const std::string written =
       "  # leading, indented\n"
