@@ -205,15 +205,17 @@ bool on_own_line(const std::string& text, const Position& at) {
 }
 
 /// Puts each comment before the line that follows it, or at the end of the
-/// line it trails.
+/// line it trails. A line that gathers several source lines (a rule, a grid
+/// header written over lines) keeps the first trailing comment; the others
+/// follow it on lines of their own, so every comment stays one comment.
 std::vector<Line> with_comments(std::vector<Line> code, const std::vector<ast::Comment>& comments, const std::string& text) {
   std::vector<Line> out;
   Line* last_code = nullptr;
   auto comment = comments.begin();
   const auto take_comments_before = [&](std::size_t byte, std::size_t depth) {
     for (; comment != comments.end() && comment->position.byte < byte; ++comment) {
-      if (last_code != nullptr && !on_own_line(text, comment->position)) {
-        last_code->trailing += (last_code->trailing.empty() ? "" : "  ") + comment->text;
+      if (last_code != nullptr && last_code->trailing.empty() && !on_own_line(text, comment->position)) {
+        last_code->trailing = comment->text;
         last_code->last_line = std::max(last_code->last_line, comment->position.line);
       } else {
         out.push_back({Kind::comment, depth, comment->text, comment->position.byte, comment->position.line, comment->position.line, {}});

@@ -141,8 +141,8 @@ TEST_CASE("fmt keeps every comment where it belongs", "[fmt]") {
       "# before the brace\n"
       "}\n"
       "# last";
-  // Trailing comments of adjacent lines line up; the comment inside the rule
-  // moves after it, and the rule's two trailing comments share its line.
+  // Trailing comments of adjacent lines line up; the rule, written over three
+  // lines, keeps its first trailing comment and the others follow it.
   const std::string canonical =
       "# leading, indented\n"
       "\n"
@@ -156,8 +156,9 @@ TEST_CASE("fmt keeps every comment where it belongs", "[fmt]") {
       "  neg = -1  zero = 0  # two on a line\n"
       "  pos = 1\n"
       "}\n"
-      "if a is lo then y is neg  # first  # last of the rule\n"
+      "if a is lo then y is neg  # first\n"
       "# inside a rule\n"
+      "# last of the rule\n"
       "map y when a is hi {\n"
       "  a \\ b :  lo    hi  # header\n"
       "  lo    :  neg   -   # row\n"

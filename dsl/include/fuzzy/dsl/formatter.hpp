@@ -23,7 +23,9 @@ namespace fuzzy::dsl {
 /// - every comment is kept: a comment on a line of its own stays before what
 ///   follows it, a trailing comment stays at the end of its line (two spaces
 ///   after the code, aligned with the trailing comments of adjacent lines).
-///   A comment written inside a rule that spans lines ends up after it.
+///   A rule or grid header written over several lines becomes one line that
+///   keeps the first trailing comment; its other comments follow it, each on
+///   a line of its own.
 /// The result parses to the same syntax tree, and formatting it again changes nothing.
 [[nodiscard]] std::string formatted(const ast::File& file, const Source& source);
 
