@@ -32,9 +32,7 @@ namespace {
 fuzzy::dsl::Diagnostic difference(const fuzzy::dsl::Source& source, const std::string& canonical) {
   const std::string& text = source.text;
   const auto [at, _] = std::mismatch(text.begin(), text.end(), canonical.begin(), canonical.end());
-  const auto byte = static_cast<std::size_t>(at - text.begin());
-  const std::size_t line_start = byte == 0 ? 0 : text.rfind('\n', byte - 1) + 1;
-  const fuzzy::dsl::Position where{static_cast<std::size_t>(std::count(text.begin(), at, '\n')) + 1, byte - line_start + 1, byte};
+  const fuzzy::dsl::Position where = fuzzy::dsl::position_at(text, static_cast<std::size_t>(at - text.begin()));
   std::string why = "not in the canonical layout from here on";
   if (text.starts_with("\xEF\xBB\xBF"))
     why = "starts with a byte-order mark, which the canonical layout leaves out";

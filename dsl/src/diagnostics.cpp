@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +16,12 @@ Source read_source(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) throw std::runtime_error(fmt::format("{}: error: cannot read file", path));
   return {path, std::move(text).str()};
+}
+
+Position position_at(std::string_view text, std::size_t byte) {
+  const std::size_t line_start = byte == 0 ? 0 : text.rfind('\n', byte - 1) + 1;
+  return {static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n')) + 1,
+          byte - line_start + 1, byte};
 }
 
 std::string comment_above(const Source& source, Position at) {

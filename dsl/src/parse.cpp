@@ -1,7 +1,6 @@
 #include <fmt/format.h>
 #include <tao/pegtl.hpp>
 
-#include <algorithm>
 
 #include "actions.hpp"
 #include "errors.hpp"
@@ -25,12 +24,6 @@ std::size_t next_declaration(const std::string& text, std::size_t byte) {
     if (tao::pegtl::parse<grammar::declaration_start>(probe)) return first;
   }
   return std::string::npos;
-}
-
-Position position_at(const std::string& text, std::size_t byte) {
-  const std::size_t line_start = byte == 0 ? 0 : text.rfind('\n', byte - 1) + 1;
-  return {static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n')) + 1,
-          byte - line_start + 1, byte};
 }
 
 }  // namespace

@@ -25,8 +25,6 @@ void require_distinct_values(const Model& model) {
               aggregation_specs[model.operators.aggregation].keyword));
 }
 
-std::string fis_number(double value) { return std::isinf(value) ? (value < 0 ? "-Inf" : "Inf") : shortest(value); }
-
 }  // namespace
 
 std::string export_fis(const Model& model) {
@@ -48,13 +46,13 @@ std::string export_fis(const Model& model) {
   for (std::size_t i = 0; i < model.inputs.size(); ++i) {
     const auto& input = model.inputs[i];
     const Range range = extent(input);
-    out += fmt::format("\n[Input{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", i + 1, input.name, fis_number(range.low),
-                       fis_number(range.high), input.terms.size());
+    out += fmt::format("\n[Input{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", i + 1, input.name, shortest(range.low),
+                       shortest(range.high), input.terms.size());
     for (std::size_t t = 0; t < input.terms.size(); ++t) {
       const auto& term = input.terms[t];
       const FisShape mf = shape_specs[term.shape].fis(term.breakpoints, range.low, range.high);
       std::vector<std::string> parameters;
-      for (std::size_t k = 0; k < mf.count; ++k) parameters.push_back(fis_number(mf.parameters[k]));
+      for (std::size_t k = 0; k < mf.count; ++k) parameters.push_back(shortest(mf.parameters[k]));
       out += fmt::format("MF{}='{}':'{}',[{}]\n", t + 1, term.name, mf.type, fmt::join(parameters, " "));
     }
   }
@@ -62,10 +60,10 @@ std::string export_fis(const Model& model) {
     const auto& output = model.outputs[o];
     double low = INFINITY, high = -INFINITY;
     for (const auto& t : output.terms) low = std::min(low, t.value), high = std::max(high, t.value);
-    out += fmt::format("\n[Output{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", o + 1, output.name, fis_number(low), fis_number(high),
+    out += fmt::format("\n[Output{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", o + 1, output.name, shortest(low), shortest(high),
                        output.terms.size());
     for (std::size_t t = 0; t < output.terms.size(); ++t)
-      out += fmt::format("MF{}='{}':'constant',[{}]\n", t + 1, output.terms[t].name, fis_number(output.terms[t].value));
+      out += fmt::format("MF{}='{}':'constant',[{}]\n", t + 1, output.terms[t].name, shortest(output.terms[t].value));
   }
   // A rule: each input's term number (0: not tested), each output's (0: not
   // concluded), the weight and the connective (1: and).

@@ -27,6 +27,9 @@ struct Source {
 /// Reads a file; throws std::runtime_error naming it when it cannot be read.
 [[nodiscard]] Source read_source(const std::string& path);
 
+/// The line and column of byte `byte` of `text`.
+[[nodiscard]] Position position_at(std::string_view text, std::size_t byte);
+
 /// The text of a '#' comment on the line right above `at` ("Table 9" for
 /// "# Table 9"), empty if there is none: what names a map.
 [[nodiscard]] std::string comment_above(const Source& source, Position at);
