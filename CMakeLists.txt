@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(fuzzc VERSION 0.1.0 LANGUAGES CXX
+project(fuzzc VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Fuzzy rule maps: a DSL, a reference engine and a rule compiler")
 
 # Release unless the user asks otherwise: the evaluators are what this project is about.
@@ -42,11 +42,15 @@ if(FUZZC_NATIVE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(FuzzcGenerate)
+include(FuzzcBuildInfo)
+include(FuzzcManualPage)
 
 add_subdirectory(engine)
 add_subdirectory(dsl)
 add_subdirectory(plant)
+include(FuzzcPackage)
 
 # The literal transcription of the thesis's Anexo B: the tests' oracle, and a benchmark entry.
 add_library(anexo_b_oracle STATIC tests/oracle/anexo_b.cpp)

@@ -3,22 +3,12 @@ find_package(benchmark REQUIRED)
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h REQUIRED)
 find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
 
-set(bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-# As everything here (top-level CMakeLists.txt): the cross-check before timing
-# insists that the header computes the interpreter's bits.
-string(APPEND bench_flags " -ffp-contract=off")
-if(FUZZC_NATIVE)
-  string(APPEND bench_flags " -march=native")
-endif()
-
 add_executable(segway_bench segway_bench.cpp fuzzylite_engine.cpp)
 target_include_directories(segway_bench PRIVATE ${FUZZYLITE_INCLUDE_DIR})
-target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzy::dsl fuzzy::engine fuzzy::codegen fuzzy::plant anexo_b_oracle
+target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzc::dsl fuzzc::engine fuzzc::codegen fuzzc::plant anexo_b_oracle
                                            ${FUZZYLITE_LIBRARY} fmt::fmt)
-target_compile_definitions(segway_bench PRIVATE
-  FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy"
-  FUZZC_BENCH_FLAGS="${bench_flags}"
-  FUZZC_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+target_compile_definitions(segway_bench PRIVATE FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy")
+fuzzc_describe_build(TARGET segway_bench)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float)
 

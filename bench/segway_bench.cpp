@@ -317,8 +317,8 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   cross_check();
   benchmark::AddCustomContext("cpu_model", cpu_model());
-  benchmark::AddCustomContext("build_flags", FUZZC_BENCH_FLAGS);
-  benchmark::AddCustomContext("compiler", FUZZC_BENCH_COMPILER);
+  benchmark::AddCustomContext("build_flags", FUZZC_FLAGS);
+  benchmark::AddCustomContext("compiler", FUZZC_COMPILER);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -5,8 +5,9 @@
 # "<stem>_float.hpp" with SCALAR float). The header is rebuilt when the rule
 # file or fuzzc changes. The headers go to ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/<target>.
 #
-# fuzzc is the `fuzzc` target when this project is part of the build, else
-# FUZZC_EXECUTABLE (found on PATH unless set).
+# fuzzc is FUZZC_EXECUTABLE when it is set; else the `fuzzc` target when this
+# project is part of the build; else the installed fuzzc::fuzzc that
+# find_package(fuzzc) imports; else the fuzzc found on PATH.
 function(fuzzc_generate)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "" "TARGET;NAMESPACE;SCALAR" "RULES")
   if(NOT ARG_TARGET OR NOT ARG_RULES)
@@ -19,9 +20,15 @@ function(fuzzc_generate)
     message(FATAL_ERROR "fuzzc_generate: SCALAR is double or float, not '${ARG_SCALAR}'")
   endif()
 
-  if(TARGET fuzzc)
+  if(FUZZC_EXECUTABLE)
+    set(fuzzc_command ${FUZZC_EXECUTABLE})
+    set(fuzzc_dependency ${FUZZC_EXECUTABLE})
+  elseif(TARGET fuzzc)
     set(fuzzc_command $<TARGET_FILE:fuzzc>)
     set(fuzzc_dependency fuzzc)
+  elseif(TARGET fuzzc::fuzzc)
+    set(fuzzc_command $<TARGET_FILE:fuzzc::fuzzc>)
+    set(fuzzc_dependency $<TARGET_FILE:fuzzc::fuzzc>)
   else()
     find_program(FUZZC_EXECUTABLE fuzzc REQUIRED)
     set(fuzzc_command ${FUZZC_EXECUTABLE})

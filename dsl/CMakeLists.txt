@@ -1,13 +1,21 @@
-# fuzzy::dsl — the .fuzzy front end: PEGTL grammar, syntax tree, diagnostics and
-# the semantic pass that lowers a file into fuzzy::engine's Model.
-add_library(fuzzy_dsl
+# fuzzc::dsl — the .fuzzy front end: PEGTL grammar, syntax tree, diagnostics and
+# the semantic pass that lowers a file into fuzzc::engine's Model.
+add_library(fuzzc_dsl
   src/diagnostics.cpp
   src/parse.cpp
   src/lower.cpp
   src/formatter.cpp
 )
-add_library(fuzzy::dsl ALIAS fuzzy_dsl)
-target_include_directories(fuzzy_dsl PUBLIC include PRIVATE src)
-target_link_libraries(fuzzy_dsl PUBLIC fuzzy::engine PRIVATE taocpp::pegtl fmt::fmt)
+add_library(fuzzc::dsl ALIAS fuzzc_dsl)
+target_include_directories(fuzzc_dsl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                     PRIVATE src)
+# PEGTL is header-only and stays behind the public headers, so an installed
+# fuzzc::dsl does not ask its users for it.
+target_link_libraries(fuzzc_dsl PUBLIC fuzzc::engine PRIVATE $<BUILD_INTERFACE:taocpp::pegtl> fmt::fmt)
+
+set_target_properties(fuzzc_dsl PROPERTIES EXPORT_NAME dsl)
+install(TARGETS fuzzc_dsl EXPORT fuzzcTargets ARCHIVE COMPONENT development)
+install(DIRECTORY include/ TYPE INCLUDE COMPONENT development)
 
 add_subdirectory(fuzzc)

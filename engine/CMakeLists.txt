@@ -1,6 +1,6 @@
-# fuzzy::engine — the lowered model, the membership shapes and operators, and
+# fuzzc::engine — the lowered model, the membership shapes and operators, and
 # the reference interpreter. Knows nothing of the DSL.
-add_library(fuzzy_engine
+add_library(fuzzc_engine
   src/model.cpp
   src/interpreter.cpp
   src/csv.cpp
@@ -8,12 +8,19 @@ add_library(fuzzy_engine
   src/dump.cpp
   src/evaluator.cpp
 )
-add_library(fuzzy::engine ALIAS fuzzy_engine)
-target_include_directories(fuzzy_engine PUBLIC include)
-target_compile_features(fuzzy_engine PUBLIC cxx_std_20)
-target_link_libraries(fuzzy_engine PRIVATE fmt::fmt)
+add_library(fuzzc::engine ALIAS fuzzc_engine)
+target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(fuzzc_engine PUBLIC cxx_std_20)
+target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
-# fuzzy::codegen — writes a Program as a standalone C++17 header.
-add_library(fuzzy_codegen src/codegen.cpp src/export_fll.cpp src/export_fis.cpp)
-add_library(fuzzy::codegen ALIAS fuzzy_codegen)
-target_link_libraries(fuzzy_codegen PUBLIC fuzzy::engine PRIVATE fmt::fmt)
+# fuzzc::codegen — writes a Program as a standalone C++17 header, and a Model
+# in fuzzylite's FLL or MATLAB's FIS.
+add_library(fuzzc_codegen src/codegen.cpp src/export_fll.cpp src/export_fis.cpp)
+add_library(fuzzc::codegen ALIAS fuzzc_codegen)
+target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
+
+set_target_properties(fuzzc_engine PROPERTIES EXPORT_NAME engine)
+set_target_properties(fuzzc_codegen PROPERTIES EXPORT_NAME codegen)
+install(TARGETS fuzzc_engine fuzzc_codegen EXPORT fuzzcTargets ARCHIVE COMPONENT development)
+install(DIRECTORY include/ TYPE INCLUDE COMPONENT development)

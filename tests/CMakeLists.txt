@@ -18,7 +18,7 @@ add_executable(fuzzc_tests
   dsl/formatter_test.cpp
 
 )
-target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzy::dsl fuzzy::engine fuzzy::codegen anexo_b_oracle fmt::fmt)
+target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen anexo_b_oracle fmt::fmt)
 target_compile_definitions(fuzzc_tests PRIVATE
   FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FUZZC_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/dsl/cases")
@@ -27,10 +27,11 @@ catch_discover_tests(fuzzc_tests)
 
 add_subdirectory(cli)
 add_subdirectory(codegen)
+add_subdirectory(install)
 
 # The plant, the LQR and the closed loops; the fuzzy loop uses the generated header.
 add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp)
-target_link_libraries(plant_tests PRIVATE catch_main fuzzy::plant fuzzy::engine anexo_b_oracle)
+target_link_libraries(plant_tests PRIVATE catch_main fuzzc::plant fuzzc::engine anexo_b_oracle)
 target_compile_definitions(plant_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fuzzc_generate(TARGET plant_tests RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 catch_discover_tests(plant_tests)

@@ -33,8 +33,9 @@ void print_help() {
              FUZZC_VERSION);
   for (const auto& c : commands) fmt::print("  {:<10} {}\n", c.name, c.summary);
   fmt::print(
-      "\n'fuzzc COMMAND --help' tells more. Exit status: 0 success, 1 bad input (the .fuzzy\n"
-      "file or a data file), 2 bad usage.\n");
+      "\n'fuzzc COMMAND --help' tells more; 'fuzzc --version' prints the version and how\n"
+      "this fuzzc was built. Exit status: 0 success, 1 bad input (the .fuzzy file or a\n"
+      "data file), 2 bad usage.\n");
 }
 
 }  // namespace
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     return args.empty() ? fuzzc::exit_usage : fuzzc::exit_ok;
   }
   if (args[0] == "--version") {
-    fmt::print("fuzzc {}\n", FUZZC_VERSION);
+    fmt::print("fuzzc {}\nbuilt with {} ({}): {}\n", FUZZC_VERSION, FUZZC_COMPILER, FUZZC_BUILD_TYPE, FUZZC_FLAGS);
     return fuzzc::exit_ok;
   }
   for (const auto& c : commands) {

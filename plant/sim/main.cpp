@@ -52,6 +52,7 @@ controllers:
 --bd defaults to the friction the thesis ran each controller with: 0.0035 for
 fuzzy (Anexo B), 0.00035 otherwise (Anexo A, which reproduces Section 6.1).
 A FILE.csv scenario has columns t,M1,h,f, one row per 0.01 s from t = 0.
+'segway-sim --version' prints the version and how this build was compiled.
 Exit status: 0 success, 1 bad input, 2 bad usage.
 )";
 
@@ -282,6 +283,10 @@ int main(int argc, char** argv) {
     const std::vector<std::string_view> rest(args.begin() + 1, args.end());
     if (args[0] == "-h" || args[0] == "--help") {
       fmt::print("{}", help);
+      return exit_ok;
+    }
+    if (args[0] == "--version") {
+      fmt::print("segway-sim {}\nbuilt with {} ({}): {}\n", FUZZC_VERSION, FUZZC_COMPILER, FUZZC_BUILD_TYPE, FUZZC_FLAGS);
       return exit_ok;
     }
     if (args[0] == "run") return run(rest);

@@ -8,7 +8,7 @@ fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/generated_models)
 
 add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp)
-target_link_libraries(codegen_tests PRIVATE catch_main generated_models fuzzy::dsl fuzzy::engine anexo_b_oracle fmt::fmt)
+target_link_libraries(codegen_tests PRIVATE catch_main generated_models fuzzc::dsl fuzzc::engine anexo_b_oracle fmt::fmt)
 target_compile_definitions(codegen_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(codegen_tests)
 
@@ -42,10 +42,5 @@ foreach(header segway segway_float)
   endforeach()
 endforeach()
 
-# A project outside this build that uses fuzzc_generate() the way a user would.
-add_test(NAME codegen.consumer_project
-         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
-
 add_test(NAME codegen.evaluator_branch_free
-         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:fuzzy_engine> -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluator_branch_free.cmake)
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:fuzzc_engine> -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluator_branch_free.cmake)
