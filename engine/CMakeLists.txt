@@ -20,7 +20,14 @@ add_library(fuzzc_codegen src/codegen.cpp src/export_fll.cpp src/export_fis.cpp)
 add_library(fuzzc::codegen ALIAS fuzzc_codegen)
 target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
 
+# fuzzc_plot — SVG figures: the simulator's plots and a rule file's pictures.
+# Used by fuzzc and segway-sim; not installed.
+find_package(ZLIB REQUIRED)
+add_library(fuzzc_plot src/plot/svg.cpp src/plot/png.cpp src/plot/model_plots.cpp)
+add_library(fuzzc::plot ALIAS fuzzc_plot)
+target_link_libraries(fuzzc_plot PUBLIC fuzzc::engine PRIVATE fmt::fmt ZLIB::ZLIB)
+
 set_target_properties(fuzzc_engine PROPERTIES EXPORT_NAME engine)
 set_target_properties(fuzzc_codegen PROPERTIES EXPORT_NAME codegen)
 install(TARGETS fuzzc_engine fuzzc_codegen EXPORT fuzzcTargets ARCHIVE COMPONENT development)
-install(DIRECTORY include/ TYPE INCLUDE COMPONENT development)
+install(DIRECTORY include/ TYPE INCLUDE COMPONENT development PATTERN plot EXCLUDE)

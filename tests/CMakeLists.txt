@@ -28,6 +28,7 @@ catch_discover_tests(fuzzc_tests)
 add_subdirectory(cli)
 add_subdirectory(codegen)
 add_subdirectory(install)
+add_subdirectory(plot)
 
 # The plant, the LQR and the closed loops; the fuzzy loop uses the generated header.
 add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp)

@@ -1,6 +1,6 @@
-add_executable(fuzzc main.cpp cli.cpp check.cpp eval.cpp explain.cpp table.cpp export.cpp fmt.cpp compile.cpp)
+add_executable(fuzzc main.cpp cli.cpp check.cpp eval.cpp explain.cpp table.cpp export.cpp fmt.cpp compile.cpp maps.cpp plot.cpp report.cpp)
 add_executable(fuzzc::fuzzc ALIAS fuzzc)
-target_link_libraries(fuzzc PRIVATE fuzzc::dsl fuzzc::engine fuzzc::codegen fmt::fmt)
+target_link_libraries(fuzzc PRIVATE fuzzc::dsl fuzzc::engine fuzzc::codegen fuzzc::plot fmt::fmt)
 fuzzc_describe_build(TARGET fuzzc)
 fuzzc_manual_page(TARGET fuzzc SUMMARY "fuzzy rule maps (.fuzzy files) to flat, branch-free evaluators" SUBCOMMAND_HELP)
 install(TARGETS fuzzc EXPORT fuzzcTargets RUNTIME COMPONENT tools)

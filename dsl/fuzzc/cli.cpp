@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 
 #include "fuzzy/dsl/parse.hpp"
 
@@ -33,13 +33,59 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
 }
 
-fuzzy::Model load_model(const std::string& path) {
+std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
+  std::vector<double> x(model.inputs.size(), std::nan(""));
+  for (const auto& setting : line.values("--set")) {
+    const auto eq = setting.find('=');
+    const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size())
+      throw UsageError(fmt::format("{}: --set takes INPUT=NUMBER, not '{}'", command, setting));
+    const auto index = model.input_index(setting.substr(0, eq));
+    if (!index) throw UsageError(fmt::format("{}: '{}' is not an input of {}", command, setting.substr(0, eq), model.system));
+    x[*index] = v;
+  }
+  return x;
+}
+
+std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
+  std::vector<double> x = input_settings(model, line, command);
+  std::vector<bool> given(x.size(), false);
+  for (const auto& setting : line.values("--set"))
+    if (const auto index = model.input_index(setting.substr(0, setting.find('=')))) given[*index] = true;
+  std::string missing;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!given[i]) missing += fmt::format(" --set {}=...", model.inputs[i].name);
+  if (!missing.empty()) throw UsageError(fmt::format("{}: give every input; missing{}", command, missing));
+  return x;
+}
+
+double held_value(const fuzzy::InputVariable& input) {
+  const fuzzy::Range e = fuzzy::extent(input);
+  return e.low <= 0 && 0 <= e.high ? 0.0 : (e.low + e.high) / 2;
+}
+
+std::size_t resolution_option(const CommandLine& line, std::string_view command, std::size_t fallback) {
+  const std::string text = line.value("--resolution");
+  if (text.empty()) return fallback;
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || n < 2 || n > 4001)
+    throw UsageError(fmt::format("{}: --resolution is 2 .. 4001, not '{}'", command, text));
+  return static_cast<std::size_t>(n);
+}
+
+fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
   const auto source = read_or_report(path);
   if (!source) throw InputError(path);
   fuzzy::dsl::Diagnostics diagnostics;
   auto model = fuzzy::dsl::load(*source, diagnostics);
   report(*source, diagnostics);
   if (!model) throw InputError(path);
+  if (warnings)
+    for (const auto& d : diagnostics.items())
+      if (d.severity == fuzzy::dsl::Severity::warning) warnings->push_back(fuzzy::dsl::format(*source, d));
   return std::move(*model);
 }
 

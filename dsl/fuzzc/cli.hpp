@@ -41,8 +41,9 @@ std::optional<fuzzy::dsl::Source> read_or_report(const std::string& path);
 void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& diagnostics);
 
 /// Parses and lowers `path`, printing every diagnostic; throws InputError when
-/// there was an error (warnings alone do not stop it).
-fuzzy::Model load_model(const std::string& path);
+/// there was an error (warnings alone do not stop it). With `warnings`, also
+/// appends each warning there as it was printed (without colour).
+fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a
 /// rename, so readers see the old file or the new one, never a part; on an
@@ -75,8 +76,24 @@ class CommandLine {
   std::vector<std::string> positional_;
 };
 
+/// The values of `--set INPUT=VALUE` (nan and inf accepted), one per input of
+/// `model` in declaration order, NaN where none was given. Throws UsageError
+/// naming `command` for a malformed setting or a name that is not an input.
+[[nodiscard]] std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command);
+
+/// input_settings, requiring every input to be set.
+[[nodiscard]] std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command);
+
+/// The value an input is held at in a surface when none is given: 0, or the
+/// middle of its range when 0 lies outside it.
+[[nodiscard]] double held_value(const fuzzy::InputVariable& input);
+
+/// --resolution N (samples along each axis of a surface, 2 .. 4001), `fallback` when not given.
+[[nodiscard]] std::size_t resolution_option(const CommandLine& line, std::string_view command, std::size_t fallback);
+
 // Each subcommand: its entry point and its --help text (main prints it).
-extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, ir_help, table_help;
+extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, ir_help, plot_help, report_help,
+    table_help;
 int run_check(Args args);
 int run_eval(Args args);
 int run_export(Args args);
@@ -85,5 +102,7 @@ int run_fmt(Args args);
 int run_table(Args args);
 int run_compile(Args args);
 int run_ir(Args args);
+int run_plot(Args args);
+int run_report(Args args);
 
 }  // namespace fuzzc

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numeric>
 
 #include "cli.hpp"
@@ -31,30 +30,8 @@ std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::f
 int run_explain(Args args) {
   const CommandLine line("explain", args, {"--set"});
   const std::string rules = line.file();
-  std::vector<std::pair<std::string, double>> settings;
-  for (const auto& setting : line.values("--set")) {
-    const auto eq = setting.find('=');
-    const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size())
-      throw UsageError(fmt::format("explain: --set takes INPUT=NUMBER, not '{}'", setting));
-    settings.emplace_back(setting.substr(0, eq), v);
-  }
   const fuzzy::Model model = load_model(rules);
-
-  std::vector<double> x(model.inputs.size(), std::nan(""));
-  std::vector<bool> given(model.inputs.size(), false);
-  for (const auto& [name, value] : settings) {
-    const auto index = model.input_index(name);
-    if (!index) throw UsageError(fmt::format("explain: '{}' is not an input of {}", name, model.system));
-    x[*index] = value;
-    given[*index] = true;
-  }
-  std::string missing;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (!given[i]) missing += fmt::format(" --set {}=...", model.inputs[i].name);
-  if (!missing.empty()) throw UsageError(fmt::format("explain: give every input; missing{}", missing));
+  const std::vector<double> x = every_input(model, line, "explain");
 
   fuzzy::Trace trace;
   fuzzy::evaluate(model, x, trace);

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "cli.hpp"
-#include "fuzzy/dsl/parse.hpp"
+#include "maps.hpp"
 
 namespace fuzzc {
 
@@ -18,23 +18,12 @@ tables instead of aligned text.
 )";
 namespace {
 
-
-
-std::string heading(const fuzzy::dsl::ast::MapDecl& map, const std::string& title) {
-  std::string outputs, when;
-  for (const auto& o : map.outputs) outputs += (outputs.empty() ? "" : ", ") + o.text;
-  for (const auto& c : map.when) when += fmt::format("{}{} is {}", when.empty() ? " when " : " and ", c.variable.text, c.term.text);
-  return fmt::format("{}{}{} (line {})", title.empty() ? "" : title + ": ", outputs, when, map.position.line);
-}
-
-std::vector<std::vector<std::string>> grid_of(const fuzzy::dsl::ast::MapDecl& map) {
-  std::string corner;
-  for (const auto& r : map.row_variables) corner += (corner.empty() ? "" : ", ") + r.text;
-  std::vector<std::vector<std::string>> grid{{corner + " \\ " + map.column_variable.text}};
-  for (const auto& c : map.columns) grid[0].push_back(c.text);
-  for (const auto& row : map.rows) {
-    auto& line = grid.emplace_back(std::vector<std::string>{row.label.text});
-    for (const auto& cell : row.cells) line.push_back(cell.text);
+std::vector<std::vector<std::string>> grid_of(const fuzzy::plot::RuleMap& map) {
+  std::vector<std::vector<std::string>> grid{{map.row_axis + " \\ " + map.column_axis}};
+  for (const auto& c : map.columns) grid[0].push_back(c);
+  for (std::size_t r = 0; r < map.rows.size(); ++r) {
+    auto& line = grid.emplace_back(std::vector<std::string>{map.rows[r]});
+    for (std::size_t c = 0; c < map.columns.size(); ++c) line.push_back(map.cells[r * map.columns.size() + c]);
   }
   return grid;
 }
@@ -45,17 +34,12 @@ int run_table(Args args) {
   const CommandLine command_line("table", args, {}, {"--markdown"});
   const std::string path = command_line.file();
   const bool markdown = command_line.flag("--markdown");
-  (void)load_model(path);  // the maps are printed only from a file that is right
-  const auto source = fuzzy::dsl::read_source(path);
-  fuzzy::dsl::Diagnostics ignored;
-  const auto file = fuzzy::dsl::parse(source, ignored);
+  const fuzzy::Model model = load_model(path);  // the maps are printed only from a file that is right
 
   bool first = true;
-  for (const auto& declaration : file->declarations) {
-    const auto* map = std::get_if<fuzzy::dsl::ast::MapDecl>(&declaration);
-    if (!map) continue;
-    const auto grid = grid_of(*map);
-    const std::string title = heading(*map, fuzzy::dsl::comment_above(source, map->position));
+  for (const auto& map : rule_maps(path, model)) {
+    const auto grid = grid_of(map);
+    const std::string& title = map.title;
     fmt::print("{}", first ? "" : "\n");
     first = false;
     if (markdown) {

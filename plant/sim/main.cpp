@@ -16,6 +16,7 @@
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/lqr.hpp"
+#include "fuzzy/plot/svg.hpp"
 #include "plots.hpp"
 #include "segway.hpp"  // generated from rules/segway.fuzzy at build time
 
@@ -42,6 +43,10 @@ commands:
       [--scenario thesis|m1:VALUE|FILE.csv] [--csv OUT.csv] [--plots DIR]
   model [--q Q] [--bd BD]
   limits --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
+  sweep --controller fuzzy|lqr|lqr-discrete [--q 0.6:1.4:0.01] [--m1 0:40:0.25]
+      [--bd BD] [--csv OUT.csv] [--plot OUT.svg]
+      every (q, constant M1) for 24 s: bounded or diverged, with the peak lean,
+      as CSV and as a heatmap
 
 controllers:
   fuzzy         rules/segway.fuzzy (compiled by fuzzc), reading the state directly (Anexo B)
@@ -89,6 +94,7 @@ struct Options {
   std::optional<double> bd;
   std::string scenario = "thesis";
   std::string csv, plots;
+  std::string q_grid = "0.6:1.4:0.01", m1_grid = "0:40:0.25", plot;  // sweep
 };
 
 double number(std::string_view option, std::string_view text) {
@@ -107,11 +113,14 @@ Options parse(const std::vector<std::string_view>& args, std::initializer_list<s
     if (i + 1 == args.size()) throw Usage(fmt::format("{} needs a value", option));
     const auto value = args[++i];
     if (option == "--controller") o.controller = value;
-    if (option == "--q") o.q = number(option, value);
+    if (option == "--q" && value.find(':') == std::string_view::npos) o.q = number(option, value);
     if (option == "--bd") o.bd = number(option, value);
     if (option == "--scenario") o.scenario = value;
     if (option == "--csv") o.csv = value;
     if (option == "--plots") o.plots = value;
+    if (option == "--q" && value.find(':') != std::string_view::npos) o.q_grid = value;
+    if (option == "--m1") o.m1_grid = value;
+    if (option == "--plot") o.plot = value;
   }
   if (!(o.q > 0)) throw Usage("--q must be positive");
   if (std::find(allowed.begin(), allowed.end(), "--controller") != allowed.end() &&
@@ -191,15 +200,16 @@ int main_job() {
   for (const auto controller : controllers) {
     for (const double q : {0.8, 1.0, 1.2}) {
       const double bd = default_bd(controller);
-      const Trajectory t = simulate(controller, q, bd, thesis_scenario(q));
+      const Scenario scenario = thesis_scenario(q);
+      const Trajectory t = simulate(controller, q, bd, scenario);
       const Summary s = summarise(t);
       fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}  {}\n", controller, q, bd,
                  seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
                  limit_text(controller, q, bd), divergence_note(t));
-      write_file(fmt::format("{}/{}_q{:.1f}.svg", dir, controller, q), segway_sim::figure(t));
+      write_file(fmt::format("{}/{}_q{:.1f}.svg", dir, controller, q), segway_sim::figure(t, scenario));
     }
   }
-  fmt::print("\nPlots: {}/<controller>_q<q>.svg (angles, wheel speeds, voltages, the user's silhouette).\n", dir);
+  fmt::print("\nPlots: {}/<controller>_q<q>.svg (angles, wheel speeds, voltages, commands, the user's silhouette).\n", dir);
   return exit_ok;
 }
 
@@ -210,7 +220,7 @@ int run(const std::vector<std::string_view>& args) {
   if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t, scenario));
   if (!o.plots.empty()) {
     std::filesystem::create_directories(o.plots);
-    write_file(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t));
+    write_file(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t, scenario));
   }
   const Summary s = summarise(t);
   fmt::print("{} q = {} bd = {} scenario {}: {} samples; |phi1| max {:.4f} rad, |phi3| max {:.5f} rad, |u| max {:.2f} V\n", o.controller,
@@ -258,6 +268,55 @@ int model(const std::vector<std::string_view>& args) {
   return exit_ok;
 }
 
+/// "low:high:step" as the values low, low + step, ... up to high (within a hundredth of a step).
+std::vector<double> grid(std::string_view option, std::string_view text) {
+  const auto first = text.find(':'), second = text.rfind(':');
+  if (first == std::string_view::npos || first == second) throw Usage(fmt::format("{} takes LOW:HIGH:STEP, not '{}'", option, text));
+  const double low = number(option, text.substr(0, first)), high = number(option, text.substr(first + 1, second - first - 1)),
+               step = number(option, text.substr(second + 1));
+  if (!(step > 0) || high < low || (high - low) / step > 1e5) throw Usage(fmt::format("{}: '{}' is not a grid LOW <= HIGH, STEP > 0", option, text));
+  std::vector<double> values;
+  for (long k = 0; low + static_cast<double>(k) * step <= high + step * 0.01; ++k) values.push_back(low + static_cast<double>(k) * step);
+  return values;
+}
+
+int sweep(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--controller", "--q", "--m1", "--bd", "--csv", "--plot"});
+  const auto qs = grid("--q", o.q_grid), torques = grid("--m1", o.m1_grid);
+  const double bd = o.bd.value_or(default_bd(o.controller));
+  fuzzy::plot::Heatmap map;
+  map.x = {torques.front(), torques.back()};
+  map.y = {qs.front(), qs.back()};
+  map.columns = torques.size();
+  map.rows = qs.size();
+  map.label = "peak lean [rad]";
+  map.diverging = false;
+  std::string csv = "q,M1,status,peak_lean\n";
+  std::size_t bounded = 0;
+  for (const double q : qs) {
+    for (const double m1 : torques) {
+      const Trajectory t = simulate(o.controller, q, bd, constant_torque(m1));
+      double lean = 0;  // the trunk from vertical, |phi1 + phi3|
+      for (const auto& x : t.x) lean = std::max(lean, std::abs(x[0] + x[2]));
+      bounded += !t.diverged_at;
+      map.values.push_back(t.diverged_at ? std::nan("") : lean);
+      csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(q), fuzzy::csv::format_number(m1), t.diverged_at ? "diverged" : "bounded",
+                         fuzzy::csv::format_number(lean));
+    }
+  }
+  fmt::print("{} bd = {}: {} of {} runs (q {} x M1 {}, 24 s each) bounded, the rest diverged\n", o.controller, bd, bounded,
+             qs.size() * torques.size(), o.q_grid, o.m1_grid);
+  if (!o.csv.empty()) write_file(o.csv, csv);
+  if (!o.plot.empty()) {
+    auto panel = fuzzy::plot::panel(fmt::format("{}: peak lean |phi1 + phi3| over 24 s (grey: diverged)", o.controller), "constant M1 [N·m]",
+                                    "q (user's size)");
+    panel.heatmap = std::move(map);
+    write_file(o.plot, fuzzy::plot::render_svg(fmt::format("Where {} holds a constant hip torque (bd = {})", o.controller, bd), {panel},
+                                               {1, 820, 560}));
+  }
+  return exit_ok;
+}
+
 int limits(const std::vector<std::string_view>& args) {
   const Options o = parse(args, {"--controller", "--q", "--bd"});
   const double bd = o.bd.value_or(default_bd(o.controller));
@@ -292,6 +351,7 @@ int main(int argc, char** argv) {
     if (args[0] == "run") return run(rest);
     if (args[0] == "model") return model(rest);
     if (args[0] == "limits") return limits(rest);
+    if (args[0] == "sweep") return sweep(rest);
     throw Usage(fmt::format("unknown command '{}'", args[0]));
   } catch (const Usage& e) {
     fmt::print(stderr, "segway-sim: {}\n(see 'segway-sim --help')\n", e.what());

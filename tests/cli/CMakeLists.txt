@@ -1,5 +1,4 @@
 # The command line as a user meets it: exit codes, messages, golden outputs.
-set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(segway ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 
@@ -16,7 +15,7 @@ function(fuzzc_cli_test name)
       list(APPEND defines "-D${option}=${T_${option}}")
     endif()
   endforeach()
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${run_cli} -- ${T_COMMAND}
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_cli.cmake -- ${T_COMMAND}
            WORKING_DIRECTORY ${T_WORKDIR})
 endfunction()
 
@@ -158,3 +157,10 @@ fuzzc_cli_test(export_fis_shared_values EXIT 1
 add_test(NAME cli.catalogue_keeps_outputs
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DCASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
+
+# segway-sim sweep: the (q, M1) map; of the four runs only q = 1 at 7 N·m holds (its limit is 7.28; q = 0.9 holds less)
+fuzzc_cli_test(sim_sweep EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "fuzzy bd = 0.0035: 1 of 4 runs \\(q 0.9:1:0.1 x M1 7:7.5:0.5, 24 s each\\) bounded"
+  COMMAND $<TARGET_FILE:segway-sim> sweep --controller fuzzy --q 0.9:1:0.1 --m1 7:7.5:0.5 --csv sweep.csv --plot sweep.svg)
+fuzzc_cli_test(sim_sweep_bad_grid EXIT 2 WORKDIR ${sim_dir} STDERR "--m1 takes LOW:HIGH:STEP, not '40'"
+  COMMAND $<TARGET_FILE:segway-sim> sweep --controller lqr --m1 40)

@@ -1,0 +1,77 @@
+// The pictures of a rule file: what each one must show.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "../support.hpp"
+#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/plot/model_plots.hpp"
+#include "png.hpp"
+#include "png_reader.hpp"
+
+namespace {
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("a heatmap's PNG reads back to the pixels written", "[plot]") {
+  const std::size_t width = 7, height = 5;
+  std::vector<std::uint8_t> rgb;
+  for (std::size_t i = 0; i < width * height * 3; ++i) rgb.push_back(static_cast<std::uint8_t>(i * 37 % 256));
+  const auto image = fuzzc_test::read_png(fuzzy::plot::png_rgb(width, height, rgb));
+  REQUIRE(image.width == width);
+  REQUIRE(image.height == height);
+  for (std::size_t p = 0; p < width * height; ++p)
+    for (std::size_t c = 0; c < 3; ++c) CHECK(image.pixels[p][c] == rgb[p * 3 + c]);
+  CHECK(fuzzy::plot::base64("fuzzc") == "ZnV6emM=");
+  CHECK(fuzzy::plot::base64("ab") == "YWI=");
+}
+
+TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") {
+  const auto model = test::segway_model();
+  fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0, 0.3, -0.2, 0.1}, 41};
+  const auto maps = fuzzy::plot::surfaces(model, request);
+  REQUIRE(maps.size() == 2);
+  for (const auto [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
+    std::vector<double> x = request.inputs;
+    x[0] = maps[0].x.low + (maps[0].x.high - maps[0].x.low) * static_cast<double>(i) / 40;
+    x[1] = maps[0].y.low + (maps[0].y.high - maps[0].y.low) * static_cast<double>(j) / 40;
+    const auto y = fuzzy::evaluate(model, x);
+    CHECK(maps[0].values[j * 41 + i] == y[0]);
+    CHECK(maps[1].values[j * 41 + i] == y[1]);
+  }
+  // The swept inputs cover every breakpoint and beyond: phi3's limits are ±0.011.
+  CHECK(maps[0].x.low < -0.011);
+  CHECK(maps[0].x.high > 0.011);
+  CHECK_FALSE(maps[0].contours.empty());
+}
+
+TEST_CASE("the membership plot names every term and draws each singleton", "[plot]") {
+  const auto model = test::segway_model();
+  const std::string svg = fuzzy::plot::memberships_svg(model);
+  for (const auto& input : model.inputs)
+    for (const auto& term : input.terms) CHECK(contains(svg, ">" + term.name + "</text>"));
+  for (const auto& term : model.outputs[0].terms) CHECK(contains(svg, ">" + term.name + "</text>"));
+  CHECK(contains(svg, ">phi3_dot [rad/s]</text>"));
+  CHECK(contains(svg, ">e_right [V]</text>"));
+}
+
+TEST_CASE("a rule map's cells take the colour of their term's value", "[plot]") {
+  const auto model = test::segway_model();
+  const fuzzy::plot::RuleMap map{"Table 9", "vel_right", "phi3", {"N", "Z", "P"}, {"N", "Z", "P"},
+                                 {"NS", "PSZ", "PS", "Z", "PS", "PM", "PS", "PM", "PB"}, 0};
+  const std::string svg = fuzzy::plot::maps_svg(model, {map});
+  CHECK(fuzzy::plot::diverging_colour(24, 24) == "#b2182b");
+  CHECK(fuzzy::plot::diverging_colour(-24, 24) == "#2166ac");
+  CHECK(fuzzy::plot::diverging_colour(0, 24) == "#f7f7f7");
+  CHECK(contains(svg, R"(fill="#b2182b")"));  // PB
+  CHECK(contains(svg, R"(fill="#f7f7f7")"));  // Z
+  CHECK_FALSE(contains(svg, R"(fill="#2166ac")"));  // no NB in Table 9
+}
+
+TEST_CASE("the rule viewer draws the rules that fired and the result", "[plot]") {
+  const auto model = test::segway_model();
+  const std::string svg = fuzzy::plot::explain_svg(model, {0.0055, 0, 0, 0, 0});
+  CHECK(contains(svg, "4 of 162 rules fired"));
+  CHECK(contains(svg, ">e_right = 6</text>"));
+  CHECK(contains(svg, ">phi3 is P: 0.5</text>"));
+}
