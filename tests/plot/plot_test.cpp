@@ -31,7 +31,7 @@ TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") 
   fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0, 0.3, -0.2, 0.1}, 41};
   const auto maps = fuzzy::plot::surfaces(model, request);
   REQUIRE(maps.size() == 2);
-  for (const auto [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
+  for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
     std::vector<double> x = request.inputs;
     x[0] = maps[0].x.low + (maps[0].x.high - maps[0].x.low) * static_cast<double>(i) / 40;
     x[1] = maps[0].y.low + (maps[0].y.high - maps[0].y.low) * static_cast<double>(j) / 40;
