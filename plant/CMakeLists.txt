@@ -10,6 +10,7 @@ add_library(fuzzc_plant
   src/scenario.cpp
   src/closed_loop.cpp
   src/nonlinear.cpp
+  src/nonlinear_loop.cpp
 )
 add_library(fuzzc::plant ALIAS fuzzc_plant)
 target_include_directories(fuzzc_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

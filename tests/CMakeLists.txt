@@ -31,7 +31,7 @@ add_subdirectory(install)
 add_subdirectory(plot)
 
 # The plant, the LQR and the closed loops; the fuzzy loop uses the generated header.
-add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp)
+add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp plant/nonlinear_loop_test.cpp)
 target_link_libraries(plant_tests PRIVATE catch_main fuzzc::plant fuzzc::engine anexo_b_oracle)
 target_compile_definitions(plant_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fuzzc_generate(TARGET plant_tests RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)

@@ -16,6 +16,7 @@
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/lqr.hpp"
+#include "fuzzy/plant/nonlinear_loop.hpp"
 #include "fuzzy/plot/svg.hpp"
 #include "plots.hpp"
 #include "segway.hpp"  // generated from rules/segway.fuzzy at build time
@@ -25,7 +26,7 @@ namespace {
 using namespace fuzzy::plant;
 
 constexpr int exit_ok = 0, exit_bad_input = 1, exit_usage = 2;
-constexpr std::array<std::string_view, 3> controllers{"fuzzy", "lqr", "lqr-discrete"};
+constexpr std::array<std::string_view, 4> controllers{"fuzzy", "lqr", "lqr-discrete", "lqr-corrected"};
 
 struct Usage : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -41,7 +42,12 @@ sampled at 100 Hz. With no command: every controller for users q = 0.8, 1.0,
 commands:
   run --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
       [--scenario thesis|m1:VALUE|FILE.csv] [--csv OUT.csv] [--plots DIR]
-  model [--q Q] [--bd BD]
+  model [--model thesis|linear] [--q Q] [--bd BD]
+      A, B, N, eigenvalues, ranks and the LQR recomputed beside K_ot; linear is
+      the nonlinear plant's Jacobian at rest (the corrected linearisation)
+  rhs --model thesis|linear|nonlinear [--q Q] [--bd BD] --csv IN.csv
+      x_dot at each row of IN.csv (columns phi1,phi1_dot,phi3,phi3_dot,
+      alphaD_dot,alphaE_dot,eD,eE,M1; M1 physical, not scaled by q^3), as CSV
   limits --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
   sweep --controller fuzzy|lqr|lqr-discrete [--q 0.6:1.4:0.01] [--m1 0:40:0.25]
       [--bd BD] [--csv OUT.csv] [--plot OUT.svg]
@@ -53,6 +59,20 @@ controllers:
   lqr           the published K_ot with the published observer K_o, continuous (Anexo A)
   lqr-discrete  state feedback held over each sample, K from the discrete Riccati
                 equation at 100 Hz with Section 6.1's weights (designed at q = 1)
+  lqr-corrected the same, designed on the corrected linear model (--model linear)
+On the nonlinear plant the LQRs are state feedback held over each sample (lqr:
+K_ot), reading the measured state.
+
+plant (run, limits, sweep):
+  --model thesis|linear|nonlinear   Anexo A (default); the nonlinear plant's
+      Jacobian at rest; the nonlinear plant (docs/plant.md). On the nonlinear one:
+  --saturation V      armature voltages clamped to ±V (Table 2: 24)
+  --current-limit A   armature currents clamped to ±A
+  --noise S | S1,...,S6   standard deviation of the noise on the measured state(s)
+  --encoder COUNTS    wheel speeds from encoders of COUNTS per revolution
+  --delay 1           the voltages act one sample after they are computed
+  --seed N            the noise's seed (default 1)
+  --substeps N        Runge-Kutta steps per sample (default 4)
 
 --bd defaults to the friction the thesis ran each controller with: 0.0035 for
 fuzzy (Anexo B), 0.00035 otherwise (Anexo A, which reproduces Section 6.1).
@@ -77,12 +97,51 @@ const Matrix26& discrete_gain() {
   return K;
 }
 
-Trajectory simulate(std::string_view controller, double q, double bd, const Scenario& scenario) {
-  const LinearModel model = linearise(thesis_parameters(q, bd));
+/// The 100 Hz LQR gain designed like discrete_gain() on the corrected linear model.
+const Matrix26& corrected_gain() {
+  static const Matrix26 K = [] {
+    const auto plant = sample(linearise_at_rest(thesis_parameters(1.0, bd_anexo_a)));
+    return Matrix26(dlqr(plant.G, plant.H.leftCols<2>(), thesis_Q(), thesis_R()).K);
+  }();
+  return K;
+}
+
+/// The state-feedback gain of an LQR controller.
+Matrix26 gain_of(std::string_view controller) {
+  return controller == "lqr" ? published_K() : controller == "lqr-discrete" ? discrete_gain() : corrected_gain();
+}
+
+/// Which plant a run drives, and (for the nonlinear one) how.
+struct PlantChoice {
+  std::string model = "thesis";
+  Conditions conditions;
+};
+
+Trajectory simulate(std::string_view controller, double q, double bd, const Scenario& scenario, const PlantChoice& plant = {}) {
+  const Parameters p = thesis_parameters(q, bd);
   Trajectory t;
-  if (controller == "fuzzy") t = run_fuzzy(sample(model), scenario, fuzzy_voltages);
-  else if (controller == "lqr") t = run_lqr_observer(model, scenario, published_K(), published_observer_gain());
-  else t = run_lqr_discrete(sample(model), scenario, discrete_gain());
+  if (plant.model == "nonlinear") {
+    const Matrix62 S = command_offsets();
+    const Matrix26 K = gain_of(controller);
+    if (controller == "fuzzy")
+      run_nonlinear(p, scenario, [](const Vector6& x, double h, double f) { return fuzzy_voltages(wheel_inputs(x, h, f)); },
+                    plant.conditions, t);
+    else
+      run_nonlinear(p, scenario, [&](const Vector6& x, double h, double f) {
+        const Eigen::Vector2d u = K * (x + S * Eigen::Vector2d(h, f));
+        return std::array<double, 2>{u[0], u[1]};
+      }, plant.conditions, t);
+    t.controller = controller;
+  } else {
+    const LinearModel model = plant.model == "linear" ? linearise_at_rest(p) : linearise(p);
+    if (controller == "fuzzy") t = run_fuzzy(sample(model), scenario, fuzzy_voltages);
+    else if (controller == "lqr") t = run_lqr_observer(model, scenario, published_K(), published_observer_gain());
+    else if (controller == "lqr-discrete") t = run_lqr_discrete(sample(model), scenario, discrete_gain());
+    else {
+      t = run_lqr_discrete(sample(model), scenario, corrected_gain());
+      t.controller = controller;
+    }
+  }
   t.q = q;
   t.bd = bd;
   return t;
@@ -95,7 +154,9 @@ struct Options {
   std::string scenario = "thesis";
   std::string csv, plots;
   std::string q_grid = "0.6:1.4:0.01", m1_grid = "0:40:0.25", plot;  // sweep
+  PlantChoice plant;
 };
+
 
 double number(std::string_view option, std::string_view text) {
   const std::string s(text);
@@ -103,6 +164,22 @@ double number(std::string_view option, std::string_view text) {
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) throw Usage(fmt::format("{} takes a number, not '{}'", option, text));
   return v;
+}
+
+/// "S" (every state) or "S1,...,S6": the noise's standard deviations.
+std::array<double, 6> noise_levels(std::string_view option, std::string_view text) {
+  std::array<double, 6> levels{};
+  std::vector<double> given;
+  for (std::size_t at = 0; at <= text.size();) {
+    const auto comma = std::min(text.find(',', at), text.size());
+    given.push_back(number(option, text.substr(at, comma - at)));
+    at = comma + 1;
+  }
+  if (given.size() != 1 && given.size() != 6) throw Usage(fmt::format("{} takes one number or six, not '{}'", option, text));
+  for (std::size_t i = 0; i < 6; ++i) levels[i] = given.size() == 1 ? given[0] : given[i];
+  for (const double v : levels)
+    if (v < 0) throw Usage(fmt::format("{}: a standard deviation cannot be negative", option));
+  return levels;
 }
 
 Options parse(const std::vector<std::string_view>& args, std::initializer_list<std::string_view> allowed) {
@@ -121,12 +198,22 @@ Options parse(const std::vector<std::string_view>& args, std::initializer_list<s
     if (option == "--q" && value.find(':') != std::string_view::npos) o.q_grid = value;
     if (option == "--m1") o.m1_grid = value;
     if (option == "--plot") o.plot = value;
+    if (option == "--model") o.plant.model = value;
+    if (option == "--saturation") o.plant.conditions.voltage_limit = number(option, value);
+    if (option == "--current-limit") o.plant.conditions.current_limit = number(option, value);
+    if (option == "--noise") o.plant.conditions.noise = noise_levels(option, value);
+    if (option == "--encoder") o.plant.conditions.encoder_counts = static_cast<int>(number(option, value));
+    if (option == "--delay") o.plant.conditions.delay = number(option, value) != 0;
+    if (option == "--seed") o.plant.conditions.seed = static_cast<unsigned>(number(option, value));
+    if (option == "--substeps") o.plant.conditions.substeps = std::max(1, static_cast<int>(number(option, value)));
   }
   if (!(o.q > 0)) throw Usage("--q must be positive");
+  if (o.plant.model != "thesis" && o.plant.model != "linear" && o.plant.model != "nonlinear")
+    throw Usage(fmt::format("unknown model '{}'; use thesis, linear or nonlinear", o.plant.model));
   if (std::find(allowed.begin(), allowed.end(), "--controller") != allowed.end() &&
       std::find(controllers.begin(), controllers.end(), o.controller) == controllers.end())
-    throw Usage(o.controller.empty() ? "which --controller? fuzzy, lqr or lqr-discrete"
-                                     : fmt::format("unknown controller '{}'; use fuzzy, lqr or lqr-discrete", o.controller));
+    throw Usage(o.controller.empty() ? "which --controller? fuzzy, lqr, lqr-discrete or lqr-corrected"
+                                     : fmt::format("unknown controller '{}'; use fuzzy, lqr, lqr-discrete or lqr-corrected", o.controller));
   return o;
 }
 
@@ -162,28 +249,50 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 std::string divergence_note(const Trajectory& t) {
+  if (t.fell_at) return fmt::format("fell at t = {:.2f} s (past horizontal)", *t.fell_at);
   return t.diverged_at ? fmt::format("diverged at t = {:.2f} s (a state passed ±{})", *t.diverged_at, divergence_bound) : "";
 }
 
-/// Whether `controller` holds a constant M1 for 24 s.
-bool holds(std::string_view controller, double q, double bd, double M1) {
-  return !simulate(controller, q, bd, constant_torque(M1)).diverged_at;
+/// Whether `controller` holds a constant M1 for 24 s: no state past the bound, the user not fallen.
+bool holds(std::string_view controller, double q, double bd, double M1, const PlantChoice& plant) {
+  const Trajectory t = simulate(controller, q, bd, constant_torque(M1), plant);
+  return !t.diverged_at && !t.fell_at;
 }
 
 constexpr double limit_search_upper = 1000.0;
 
-std::string bisected_limit(std::string_view controller, double q, double bd) {
-  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m); }, limit_search_upper);
+std::string bisected_limit(std::string_view controller, double q, double bd, const PlantChoice& plant) {
+  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m, plant); }, limit_search_upper);
   return limit >= limit_search_upper ? fmt::format(">= {:.0f}", limit_search_upper) : fmt::format("{:.2f}", limit);
 }
 
-std::string limit_text(std::string_view controller, double q, double bd) {
-  if (controller != "fuzzy") return "any (linear)";  // a stable linear loop holds every constant M1
-  return bisected_limit(controller, q, bd);
+std::string limit_text(std::string_view controller, double q, double bd, const PlantChoice& plant) {
+  // a stable linear loop holds every constant M1
+  if (controller != "fuzzy" && plant.model != "nonlinear") return "any (linear)";
+  return bisected_limit(controller, q, bd, plant);
 }
 
 std::string seconds(const std::optional<double>& t, double window) {
   return t ? fmt::format("{:.2f} s", *t) : fmt::format("> {:.2f} s", window);
+}
+
+void print_table(const std::vector<std::string_view>& rows, const PlantChoice& plant, const std::string& dir, const std::string& prefix) {
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "controller", "q", "bd", "forward", "turn",
+             "|phi1| max", "|phi3| max", "|u| max", "M1 limit");
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "", "", "", "response", "response", "[rad]", "[rad]", "[V]",
+             "[N·m]");
+  for (const auto controller : rows) {
+    for (const double q : {0.8, 1.0, 1.2}) {
+      const double bd = default_bd(controller);
+      const Scenario scenario = thesis_scenario(q);
+      const Trajectory t = simulate(controller, q, bd, scenario, plant);
+      const Summary s = summarise(t);
+      fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}  {}\n", controller, q, bd,
+                 seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
+                 limit_text(controller, q, bd, plant), divergence_note(t));
+      write_file(fmt::format("{}/{}{}_q{:.1f}.svg", dir, prefix, controller, q), segway_sim::figure(t, scenario));
+    }
+  }
 }
 
 int main_job() {
@@ -193,30 +302,24 @@ int main_job() {
   fmt::print("Response: time for the signal to stay within 5% of the step: the mean wheel speed after f\n");
   fmt::print("goes -1 -> 0 (t = 18.01 s), the turn rate (alphaD_dot - alphaE_dot)/2 after h goes 0 -> 1 (t = 3 s).\n");
   fmt::print("M1 limit: the largest constant hip torque (h = f = 0) with every state within ±{} for 24 s.\n\n", divergence_bound);
-  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "controller", "q", "bd", "forward", "turn",
-             "|phi1| max", "|phi3| max", "|u| max", "M1 limit");
-  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "", "", "", "response", "response", "[rad]", "[rad]", "[V]",
-             "[N·m]");
-  for (const auto controller : controllers) {
-    for (const double q : {0.8, 1.0, 1.2}) {
-      const double bd = default_bd(controller);
-      const Scenario scenario = thesis_scenario(q);
-      const Trajectory t = simulate(controller, q, bd, scenario);
-      const Summary s = summarise(t);
-      fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}  {}\n", controller, q, bd,
-                 seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
-                 limit_text(controller, q, bd), divergence_note(t));
-      write_file(fmt::format("{}/{}_q{:.1f}.svg", dir, controller, q), segway_sim::figure(t, scenario));
-    }
-  }
-  fmt::print("\nPlots: {}/<controller>_q<q>.svg (angles, wheel speeds, voltages, commands, the user's silhouette).\n", dir);
+  print_table({"fuzzy", "lqr", "lqr-discrete"}, {}, dir, "");
+
+  PlantChoice nonlinear{"nonlinear", {}};
+  nonlinear.conditions.voltage_limit = 24;
+  fmt::print("\nThe same on the nonlinear plant (docs/plant.md), voltages saturated at ±24 V; lqr is K_ot as\n");
+  fmt::print("state feedback, lqr-corrected the 100 Hz LQR designed on the corrected linear model. M1 limit:\n");
+  fmt::print("also without the user falling (|phi3| or |phi1 + phi3| past pi/2).\n\n");
+  print_table({"fuzzy", "lqr", "lqr-corrected"}, nonlinear, dir, "nonlinear_");
+  fmt::print("\nPlots: {0}/<controller>_q<q>.svg and {0}/nonlinear_<controller>_q<q>.svg (angles, wheel speeds,\n"
+             "voltages, commands, the user's silhouette).\n", dir);
   return exit_ok;
 }
 
 int run(const std::vector<std::string_view>& args) {
-  const Options o = parse(args, {"--controller", "--q", "--bd", "--scenario", "--csv", "--plots"});
+  const Options o = parse(args, {"--controller", "--q", "--bd", "--scenario", "--csv", "--plots", "--model", "--saturation", "--current-limit",
+                                  "--noise", "--encoder", "--delay", "--seed", "--substeps"});
   const Scenario scenario = scenario_named(o.scenario, o.q);
-  const Trajectory t = simulate(o.controller, o.q, o.bd.value_or(default_bd(o.controller)), scenario);
+  const Trajectory t = simulate(o.controller, o.q, o.bd.value_or(default_bd(o.controller)), scenario, o.plant);
   if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t, scenario));
   if (!o.plots.empty()) {
     std::filesystem::create_directories(o.plots);
@@ -225,7 +328,7 @@ int run(const std::vector<std::string_view>& args) {
   const Summary s = summarise(t);
   fmt::print("{} q = {} bd = {} scenario {}: {} samples; |phi1| max {:.4f} rad, |phi3| max {:.5f} rad, |u| max {:.2f} V\n", o.controller,
              o.q, t.bd, scenario.name, t.x.size(), s.peak_phi1, s.peak_phi3, s.peak_voltage);
-  if (t.diverged_at) fmt::print("{}\n", divergence_note(t));
+  if (t.diverged_at || t.fell_at) fmt::print("{}\n", divergence_note(t));
   return exit_ok;
 }
 
@@ -245,12 +348,17 @@ std::string poles_text(const std::vector<std::complex<double>>& poles) {
   return out;
 }
 
+/// The linear model `name` names: Anexo A's (thesis) or the nonlinear plant's Jacobian at rest (linear).
+LinearModel linear_model(const std::string& name, const Parameters& p) { return name == "linear" ? linearise_at_rest(p) : linearise(p); }
+
 int model(const std::vector<std::string_view>& args) {
-  const Options o = parse(args, {"--q", "--bd"});
+  const Options o = parse(args, {"--q", "--bd", "--model"});
+  if (o.plant.model == "nonlinear") throw Usage("model prints a linear model: --model thesis or linear");
   const double bd = o.bd.value_or(bd_anexo_a);
-  const LinearModel m = linearise(thesis_parameters(o.q, bd));
-  fmt::print("Linearised vehicle + user, q = {}, bd = {}\n\nA =\n{}\nB =\n{}\nN (M1) =\n{}\n", o.q, bd, matrix_text(m.A), matrix_text(m.B),
-             matrix_text(m.N.col(0)));
+  const LinearModel m = linear_model(o.plant.model, thesis_parameters(o.q, bd));
+  fmt::print("{}, q = {}, bd = {}\n\nA =\n{}\nB =\n{}\nN (M1) =\n{}\n",
+             o.plant.model == "linear" ? "The nonlinear plant linearised at rest (docs/plant.md)" : "Linearised vehicle + user (Anexo A)", o.q, bd,
+             matrix_text(m.A), matrix_text(m.B), matrix_text(m.N.col(0)));
   fmt::print("open-loop eigenvalues:{}\n", poles_text(eigenvalues(m.A)));
   fmt::print("rank of controllability {}, of observability {}\n\n", controllability_rank(m.A, m.B), observability_rank(m.A, m.C));
   const auto lqr_result = lqr(m.A, m.B, thesis_Q(), thesis_R());
@@ -281,7 +389,8 @@ std::vector<double> grid(std::string_view option, std::string_view text) {
 }
 
 int sweep(const std::vector<std::string_view>& args) {
-  const Options o = parse(args, {"--controller", "--q", "--m1", "--bd", "--csv", "--plot"});
+  const Options o = parse(args, {"--controller", "--q", "--m1", "--bd", "--csv", "--plot", "--model", "--saturation", "--current-limit", "--noise",
+                                  "--encoder", "--delay", "--seed", "--substeps"});
   const auto qs = grid("--q", o.q_grid), torques = grid("--m1", o.m1_grid);
   const double bd = o.bd.value_or(default_bd(o.controller));
   fuzzy::plot::Heatmap map;
@@ -295,20 +404,23 @@ int sweep(const std::vector<std::string_view>& args) {
   std::size_t bounded = 0;
   for (const double q : qs) {
     for (const double m1 : torques) {
-      const Trajectory t = simulate(o.controller, q, bd, constant_torque(m1));
+      const Trajectory t = simulate(o.controller, q, bd, constant_torque(m1), o.plant);
+      const bool held = !t.diverged_at && !t.fell_at;
       double lean = 0;  // the trunk from vertical, |phi1 + phi3|
       for (const auto& x : t.x) lean = std::max(lean, std::abs(x[0] + x[2]));
-      bounded += !t.diverged_at;
-      map.values.push_back(t.diverged_at ? std::nan("") : lean);
-      csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(q), fuzzy::csv::format_number(m1), t.diverged_at ? "diverged" : "bounded",
+      bounded += held;
+      map.values.push_back(held ? lean : std::nan(""));
+      csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(q), fuzzy::csv::format_number(m1),
+                         t.fell_at ? "fell" : t.diverged_at ? "diverged" : "bounded",
                          fuzzy::csv::format_number(lean));
     }
   }
-  fmt::print("{} bd = {}: {} of {} runs (q {} x M1 {}, 24 s each) bounded, the rest diverged\n", o.controller, bd, bounded,
-             qs.size() * torques.size(), o.q_grid, o.m1_grid);
+  fmt::print("{} bd = {}{}: {} of {} runs (q {} x M1 {}, 24 s each) bounded, the rest {}\n", o.controller, bd,
+             o.plant.model == "thesis" ? "" : ", " + o.plant.model + " plant", bounded, qs.size() * torques.size(), o.q_grid, o.m1_grid,
+             o.plant.model == "nonlinear" ? "fell or diverged" : "diverged");
   if (!o.csv.empty()) write_file(o.csv, csv);
   if (!o.plot.empty()) {
-    auto panel = fuzzy::plot::panel(fmt::format("{}: peak lean |phi1 + phi3| over 24 s (grey: diverged)", o.controller), "constant M1 [N·m]",
+    auto panel = fuzzy::plot::panel(fmt::format("{} ({} plant): peak lean |phi1 + phi3| over 24 s (grey: fell or diverged)", o.controller, o.plant.model), "constant M1 [N·m]",
                                     "q (user's size)");
     panel.heatmap = std::move(map);
     write_file(o.plot, fuzzy::plot::render_svg(fmt::format("Where {} holds a constant hip torque (bd = {})", o.controller, bd), {panel},
@@ -317,15 +429,45 @@ int sweep(const std::vector<std::string_view>& args) {
   return exit_ok;
 }
 
+/// segway-sim rhs: ẋ of a model at the rows of a CSV, for checking the plant against another derivation.
+int rhs(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--model", "--q", "--bd", "--csv"});
+  if (o.csv.empty()) throw Usage("rhs: give the states with --csv IN.csv");
+  const Parameters p = thesis_parameters(o.q, o.bd.value_or(bd_anexo_a));
+  std::ifstream in(o.csv, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: error: cannot open file", o.csv));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> columns{"phi1", "phi1_dot", "phi3", "phi3_dot", "alphaD_dot", "alphaE_dot", "eD", "eE", "M1"};
+  std::vector<std::vector<double>> rows;
+  try {
+    rows = fuzzy::csv::numbers(fuzzy::csv::parse(text.str()), columns);
+  } catch (const fuzzy::csv::Error& e) {
+    throw std::runtime_error(e.line() ? fmt::format("{}:{}: error: {}", o.csv, e.line(), e.what()) : fmt::format("{}: error: {}", o.csv, e.what()));
+  }
+  const LinearModel linear = linear_model(o.plant.model, p);
+  std::string out = "phi1,phi1_dot,phi3,phi3_dot,alphaD_dot,alphaE_dot,eD,eE,M1,d_phi1,d_phi1_dot,d_phi3,d_phi3_dot,d_alphaD_dot,d_alphaE_dot\n";
+  for (const auto& row : rows) {
+    const Vector6 x = Eigen::Map<const Vector6>(row.data());
+    const Vector6 dx = o.plant.model == "nonlinear" ? state_derivative(p, x, row[6], row[7], row[8])
+                                              : Vector6(linear.A * x + linear.B * Eigen::Vector2d(row[6], row[7]) + linear.N.col(0) * row[8]);
+    for (const double v : row) out += fmt::format("{:.17g},", v);
+    for (int i = 0; i < 6; ++i) out += fmt::format("{:.17g}{}", dx[i], i == 5 ? "\n" : ",");
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return exit_ok;
+}
+
 int limits(const std::vector<std::string_view>& args) {
-  const Options o = parse(args, {"--controller", "--q", "--bd"});
+  const Options o = parse(args, {"--controller", "--q", "--bd", "--model", "--saturation", "--current-limit", "--noise", "--encoder", "--delay",
+                                  "--seed", "--substeps"});
   const double bd = o.bd.value_or(default_bd(o.controller));
   fmt::print("{} q = {} bd = {}: largest constant M1 with every state within ±{} for 24 s (h = f = 0), by bisection to 0.01 N·m:\n",
              o.controller, o.q, bd, divergence_bound);
-  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd));
-  if (o.controller != "fuzzy") {
-    const LinearModel m = linearise(thesis_parameters(o.q, bd));
-    const Matrix26 K = o.controller == "lqr" ? published_K() : discrete_gain();
+  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd, o.plant));
+  if (o.controller != "fuzzy" && o.plant.model != "nonlinear") {
+    const LinearModel m = linear_model(o.plant.model, thesis_parameters(o.q, bd));
+    const Matrix26 K = gain_of(o.controller);
     const Vector6 steady = -(m.A + m.B * K).inverse() * m.N.col(0);
     fmt::print("  the loop is linear and stable: every M1 stays bounded; phi1 settles at {:.4f} rad per N·m ({:.2f} rad at 30 N·m)\n",
                steady[0], 30 * steady[0]);
@@ -352,6 +494,7 @@ int main(int argc, char** argv) {
     if (args[0] == "model") return model(rest);
     if (args[0] == "limits") return limits(rest);
     if (args[0] == "sweep") return sweep(rest);
+    if (args[0] == "rhs") return rhs(rest);
     throw Usage(fmt::format("unknown command '{}'", args[0]));
   } catch (const Usage& e) {
     fmt::print(stderr, "segway-sim: {}\n(see 'segway-sim --help')\n", e.what());

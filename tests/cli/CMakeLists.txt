@@ -86,7 +86,7 @@ fuzzc_cli_test(sim_bad_profile EXIT 1 WORKDIR ${sim_dir}
   STDERR "bad_profile.csv:3: error: t = 0.5 but row 1 should be at t = 0.01"
   COMMAND $<TARGET_FILE:segway-sim> run --controller lqr --scenario ${data}/bad_profile.csv)
 fuzzc_cli_test(sim_unknown_controller EXIT 2 WORKDIR ${sim_dir}
-  STDERR "unknown controller 'pid'; use fuzzy, lqr or lqr-discrete"
+  STDERR "unknown controller 'pid'; use fuzzy, lqr, lqr-discrete or lqr-corrected"
   COMMAND $<TARGET_FILE:segway-sim> run --controller pid)
 fuzzc_cli_test(sim_model EXIT 0 WORKDIR ${sim_dir}
   STDOUT "open-loop eigenvalues:  4.7221205 .*rank of controllability 6, of observability 6"
@@ -164,3 +164,19 @@ fuzzc_cli_test(sim_sweep EXIT 0 WORKDIR ${sim_dir}
   COMMAND $<TARGET_FILE:segway-sim> sweep --controller fuzzy --q 0.9:1:0.1 --m1 7:7.5:0.5 --csv sweep.csv --plot sweep.svg)
 fuzzc_cli_test(sim_sweep_bad_grid EXIT 2 WORKDIR ${sim_dir} STDERR "--m1 takes LOW:HIGH:STEP, not '40'"
   COMMAND $<TARGET_FILE:segway-sim> sweep --controller lqr --m1 40)
+
+# The nonlinear plant from the command line
+fuzzc_cli_test(sim_main_job_nonlinear EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "on the nonlinear plant.*fuzzy +1.0 +0.0035 .*lqr-corrected +1.0 +0.00035 "
+  COMMAND $<TARGET_FILE:segway-sim>)
+fuzzc_cli_test(sim_model_linear EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "nonlinear plant linearised at rest.*open-loop eigenvalues:  3.74"
+  COMMAND $<TARGET_FILE:segway-sim> model --model linear)
+# at rest with nothing applied nothing moves; the second row is checked against the Jacobian and energy tests' plant
+fuzzc_cli_test(sim_rhs EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "^phi1,phi1_dot,phi3,phi3_dot,alphaD_dot,alphaE_dot,eD,eE,M1,d_phi1,d_phi1_dot,d_phi3,d_phi3_dot,d_alphaD_dot,d_alphaE_dot\n0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n0.10000000000000001,0.20000000000000001,0.050000000000000003,-0.29999999999999999,2,-1,3,-2,5,0.20000000000000001,"
+  COMMAND $<TARGET_FILE:segway-sim> rhs --model nonlinear --csv ${data}/states.csv)
+fuzzc_cli_test(sim_rhs_unknown_model EXIT 2 WORKDIR ${sim_dir} STDERR "unknown model 'rigid'; use thesis, linear or nonlinear"
+  COMMAND $<TARGET_FILE:segway-sim> rhs --model rigid --csv ${data}/states.csv)
+fuzzc_cli_test(sim_run_falls EXIT 0 WORKDIR ${sim_dir} STDOUT "fell at t = [0-9.]+ s \\(past horizontal\\)"
+  COMMAND $<TARGET_FILE:segway-sim> run --controller fuzzy --model nonlinear --saturation 24 --scenario m1:20)

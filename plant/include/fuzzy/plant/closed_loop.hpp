@@ -40,6 +40,7 @@ struct Trajectory {
   std::vector<Vector6> x;                  ///< x[k], k = 0 .. samples - 1 (fewer when it diverged)
   std::vector<std::array<double, 2>> u;    ///< what was applied at k
   std::optional<double> diverged_at;       ///< t of the first sample past the bound
+  std::optional<double> fell_at;           ///< the nonlinear plant: t of the first sample with the user past horizontal
 };
 
 /// A state beyond this (rad, rad/s) counts as diverged: the linear model has
