@@ -20,6 +20,7 @@
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/lqr.hpp"
+#include "fuzzy/plant/nonlinear_loop.hpp"
 #include "fuzzylite_engine.hpp"
 #include "segway.hpp"
 #include "segway_float.hpp"
@@ -155,6 +156,23 @@ void run24s_fuzzy(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The same run on the nonlinear plant (±24 V), RK4 with the argument's steps
+/// per sample: the target is within 20x of run24s/fuzzy.
+void run24s_fuzzy_nonlinear(benchmark::State& state) {
+  const Parameters p = thesis_parameters(1.0, bd_anexo_b);
+  const auto scenario = thesis_scenario(1.0);
+  Conditions conditions;
+  conditions.voltage_limit = 24;
+  conditions.substeps = static_cast<int>(state.range(0));
+  const auto controller = [](const Vector6& x, double h, double f) { return header_controller(wheel_inputs(x, h, f)); };
+  Trajectory run;
+  for (auto _ : state) {
+    run_nonlinear(p, scenario, controller, conditions, run);
+    benchmark::DoNotOptimize(run.x.back());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void run24s_lqr(benchmark::State& state) {
   const auto m = linearise(thesis_parameters(1.0, bd_anexo_a));
   const auto scenario = thesis_scenario(1.0);
@@ -273,6 +291,7 @@ BENCHMARK(step_header_float)->Name("step/header_float");
 BENCHMARK(step_anexo_b)->Name("step/anexo_b");
 BENCHMARK(iteration_fuzzy)->Name("iteration/fuzzy");
 BENCHMARK(run24s_fuzzy)->Name("run24s/fuzzy")->Unit(benchmark::kMicrosecond);
+BENCHMARK(run24s_fuzzy_nonlinear)->Name("run24s/fuzzy_nonlinear")->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(run24s_lqr_discrete)->Name("run24s/lqr_discrete")->Unit(benchmark::kMicrosecond);
 BENCHMARK(run24s_lqr)->Name("run24s/lqr")->Unit(benchmark::kMicrosecond);
 BENCHMARK(batch4096_scalar_loop)->Name("batch4096/scalar_loop")->Unit(benchmark::kMicrosecond);

@@ -21,7 +21,8 @@ target_compile_features(fuzzc_plant PUBLIC cxx_std_20)
 # segway-sim: the closed-loop comparison, with the fuzzy controller that fuzzc
 # generates from rules/segway.fuzzy at build time.
 add_executable(segway-sim sim/main.cpp sim/plots.cpp)
-target_link_libraries(segway-sim PRIVATE fuzzc::plant fuzzc::engine fuzzc::plot fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(segway-sim PRIVATE fuzzc::plant fuzzc::engine fuzzc::plot fmt::fmt Threads::Threads)
 fuzzc_generate(TARGET segway-sim RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 fuzzc_describe_build(TARGET segway-sim)
 fuzzc_manual_page(TARGET segway-sim SUMMARY "the thesis's closed loops of a two-wheeled vehicle for a standing user")

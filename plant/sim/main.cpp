@@ -8,7 +8,11 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <filesystem>
+#include <functional>
+#include <random>
+#include <thread>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -45,6 +49,11 @@ commands:
   model [--model thesis|linear] [--q Q] [--bd BD]
       A, B, N, eigenvalues, ranks and the LQR recomputed beside K_ot; linear is
       the nonlinear plant's Jacobian at rest (the corrected linearisation)
+  montecarlo [--controller C] [--runs 200] [--spread 0.1] [--q Q] [--noise ...]
+      [--scenario ...] [--seed N] ...   the probability of a fall (or divergence)
+      when every mass and inertia is off by up to ±spread (each its own uniform
+      factor) and the sensors are noisy; the nonlinear plant at ±24 V unless
+      --model / --saturation say otherwise; every controller unless --controller
   rhs --model thesis|linear|nonlinear [--q Q] [--bd BD] --csv IN.csv
       x_dot at each row of IN.csv (columns phi1,phi1_dot,phi3,phi3_dot,
       alphaD_dot,alphaE_dot,eD,eE,M1; M1 physical, not scaled by q^3), as CSV
@@ -72,7 +81,7 @@ plant (run, limits, sweep):
   --encoder COUNTS    wheel speeds from encoders of COUNTS per revolution
   --delay 1           the voltages act one sample after they are computed
   --seed N            the noise's seed (default 1)
-  --substeps N        Runge-Kutta steps per sample (default 4)
+  --substeps N        Runge-Kutta steps per sample (default 2)
 
 --bd defaults to the friction the thesis ran each controller with: 0.0035 for
 fuzzy (Anexo B), 0.00035 otherwise (Anexo A, which reproduces Section 6.1).
@@ -117,8 +126,7 @@ struct PlantChoice {
   Conditions conditions;
 };
 
-Trajectory simulate(std::string_view controller, double q, double bd, const Scenario& scenario, const PlantChoice& plant = {}) {
-  const Parameters p = thesis_parameters(q, bd);
+Trajectory simulate(std::string_view controller, const Parameters& p, const Scenario& scenario, const PlantChoice& plant) {
   Trajectory t;
   if (plant.model == "nonlinear") {
     const Matrix62 S = command_offsets();
@@ -142,9 +150,25 @@ Trajectory simulate(std::string_view controller, double q, double bd, const Scen
       t.controller = controller;
     }
   }
-  t.q = q;
-  t.bd = bd;
+  t.q = p.q;
+  t.bd = p.bd;
   return t;
+}
+
+Trajectory simulate(std::string_view controller, double q, double bd, const Scenario& scenario, const PlantChoice& plant = {}) {
+  return simulate(controller, thesis_parameters(q, bd), scenario, plant);
+}
+
+/// Calls work(i) for i = 0 .. n - 1 on every core; each i once, in no set order.
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& work) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i; (i = next++) < n;) work(i);
+  };
+  std::vector<std::thread> helpers(std::max(1u, std::thread::hardware_concurrency()) - 1);
+  for (auto& h : helpers) h = std::thread(worker);
+  worker();
+  for (auto& h : helpers) h.join();
 }
 
 struct Options {
@@ -155,6 +179,8 @@ struct Options {
   std::string csv, plots;
   std::string q_grid = "0.6:1.4:0.01", m1_grid = "0:40:0.25", plot;  // sweep
   PlantChoice plant;
+  std::size_t runs = 200;  // montecarlo
+  double spread = 0.1;
 };
 
 
@@ -199,6 +225,8 @@ Options parse(const std::vector<std::string_view>& args, std::initializer_list<s
     if (option == "--m1") o.m1_grid = value;
     if (option == "--plot") o.plot = value;
     if (option == "--model") o.plant.model = value;
+    if (option == "--runs") o.runs = static_cast<std::size_t>(std::max(1.0, number(option, value)));
+    if (option == "--spread") o.spread = std::clamp(number(option, value), 0.0, 0.9);
     if (option == "--saturation") o.plant.conditions.voltage_limit = number(option, value);
     if (option == "--current-limit") o.plant.conditions.current_limit = number(option, value);
     if (option == "--noise") o.plant.conditions.noise = noise_levels(option, value);
@@ -400,20 +428,26 @@ int sweep(const std::vector<std::string_view>& args) {
   map.rows = qs.size();
   map.label = "peak lean [rad]";
   map.diverging = false;
+  // Each (q, M1) run on its own: spread over the cores, gathered in grid order.
+  struct Cell {
+    const char* status = "bounded";
+    double lean = 0;  ///< the trunk from vertical, |phi1 + phi3|
+  };
+  std::vector<Cell> cells(qs.size() * torques.size());
+  parallel_for(cells.size(), [&](std::size_t i) {
+    const Trajectory t = simulate(o.controller, qs[i / torques.size()], bd, constant_torque(torques[i % torques.size()]), o.plant);
+    for (const auto& x : t.x) cells[i].lean = std::max(cells[i].lean, std::abs(x[0] + x[2]));
+    cells[i].status = t.fell_at ? "fell" : t.diverged_at ? "diverged" : "bounded";
+  });
+
   std::string csv = "q,M1,status,peak_lean\n";
   std::size_t bounded = 0;
-  for (const double q : qs) {
-    for (const double m1 : torques) {
-      const Trajectory t = simulate(o.controller, q, bd, constant_torque(m1), o.plant);
-      const bool held = !t.diverged_at && !t.fell_at;
-      double lean = 0;  // the trunk from vertical, |phi1 + phi3|
-      for (const auto& x : t.x) lean = std::max(lean, std::abs(x[0] + x[2]));
-      bounded += held;
-      map.values.push_back(held ? lean : std::nan(""));
-      csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(q), fuzzy::csv::format_number(m1),
-                         t.fell_at ? "fell" : t.diverged_at ? "diverged" : "bounded",
-                         fuzzy::csv::format_number(lean));
-    }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const bool held = std::string_view(cells[i].status) == "bounded";
+    bounded += held;
+    map.values.push_back(held ? cells[i].lean : std::nan(""));
+    csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(qs[i / torques.size()]), fuzzy::csv::format_number(torques[i % torques.size()]),
+                       cells[i].status, fuzzy::csv::format_number(cells[i].lean));
   }
   fmt::print("{} bd = {}{}: {} of {} runs (q {} x M1 {}, 24 s each) bounded, the rest {}\n", o.controller, bd,
              o.plant.model == "thesis" ? "" : ", " + o.plant.model + " plant", bounded, qs.size() * torques.size(), o.q_grid, o.m1_grid,
@@ -458,6 +492,54 @@ int rhs(const std::vector<std::string_view>& args) {
   return exit_ok;
 }
 
+/// The thesis's parameters for `q` with every mass and inertia scaled by its own
+/// factor, uniform in [1 - spread, 1 + spread].
+Parameters spread_parameters(double q, double bd, double spread, std::mt19937_64& rng) {
+  Parameters p = thesis_parameters(q, bd);
+  std::uniform_real_distribution<double> factor(1 - spread, 1 + spread);
+  for (double* v : {&p.m1, &p.m2, &p.m3, &p.md, &p.Iy1, &p.Iz1, &p.Iy2, &p.Iz2, &p.Iy3, &p.Iz3, &p.Iyd, &p.Izd, &p.Im}) *v *= factor(rng);
+  return p;
+}
+
+/// Wilson's 95 % interval for k successes in n trials.
+std::pair<double, double> wilson_interval(std::size_t k, std::size_t n) {
+  const double z = 1.96, nn = static_cast<double>(n), phat = static_cast<double>(k) / nn;
+  const double centre = (phat + z * z / (2 * nn)) / (1 + z * z / nn);
+  const double half = z * std::sqrt(phat * (1 - phat) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+/// segway-sim montecarlo: the probability of a fall over the spread of the users' bodies and the sensors' noise.
+int montecarlo(std::vector<std::string_view> args) {
+  // the vehicle as it moves, with Table 2's voltage limit, unless the command line says otherwise
+  if (std::find(args.begin(), args.end(), "--model") == args.end()) args.insert(args.end(), {"--model", "nonlinear"});
+  if (std::find(args.begin(), args.end(), "--saturation") == args.end()) args.insert(args.end(), {"--saturation", "24"});
+  const bool every_controller = std::find(args.begin(), args.end(), "--controller") == args.end();
+  if (every_controller) args.insert(args.end(), {"--controller", "fuzzy"});
+  const Options o = parse(args, {"--controller", "--q", "--bd", "--scenario", "--model", "--saturation", "--current-limit", "--noise", "--encoder",
+                                  "--delay", "--seed", "--substeps", "--runs", "--spread"});
+  const Scenario scenario = scenario_named(o.scenario, o.q);
+  fmt::print("{} runs of scenario {} at q = {}, {} plant; every mass and inertia scaled by its own factor in [{}, {}], noise seeded {} + run\n",
+             o.runs, scenario.name, o.q, o.plant.model, 1 - o.spread, 1 + o.spread, o.plant.conditions.seed);
+  fmt::print("{:<14} {:>6} {:>8}  {}\n", "controller", "falls", "P(fall)", "95 % interval (Wilson)");
+  const std::vector<std::string_view> rows = every_controller ? std::vector<std::string_view>{"fuzzy", "lqr", "lqr-corrected"}
+                                                              : std::vector<std::string_view>{o.controller};
+  for (const auto controller : rows) {
+    std::vector<char> fell(o.runs, 0);
+    parallel_for(o.runs, [&](std::size_t r) {
+      std::mt19937_64 rng(o.plant.conditions.seed + r);
+      PlantChoice plant = o.plant;
+      plant.conditions.seed = static_cast<unsigned>(o.plant.conditions.seed + r);
+      const Trajectory t = simulate(controller, spread_parameters(o.q, o.bd.value_or(default_bd(controller)), o.spread, rng), scenario, plant);
+      fell[r] = t.fell_at || t.diverged_at;
+    });
+    const auto falls = static_cast<std::size_t>(std::count(fell.begin(), fell.end(), 1));
+    const auto [low, high] = wilson_interval(falls, o.runs);
+    fmt::print("{:<14} {:>6} {:>8.3f}  {:.3f} .. {:.3f}\n", controller, falls, static_cast<double>(falls) / static_cast<double>(o.runs), low, high);
+  }
+  return exit_ok;
+}
+
 int limits(const std::vector<std::string_view>& args) {
   const Options o = parse(args, {"--controller", "--q", "--bd", "--model", "--saturation", "--current-limit", "--noise", "--encoder", "--delay",
                                   "--seed", "--substeps"});
@@ -495,6 +577,7 @@ int main(int argc, char** argv) {
     if (args[0] == "limits") return limits(rest);
     if (args[0] == "sweep") return sweep(rest);
     if (args[0] == "rhs") return rhs(rest);
+    if (args[0] == "montecarlo") return montecarlo(rest);
     throw Usage(fmt::format("unknown command '{}'", args[0]));
   } catch (const Usage& e) {
     fmt::print(stderr, "segway-sim: {}\n(see 'segway-sim --help')\n", e.what());

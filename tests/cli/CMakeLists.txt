@@ -180,3 +180,6 @@ fuzzc_cli_test(sim_rhs_unknown_model EXIT 2 WORKDIR ${sim_dir} STDERR "unknown m
   COMMAND $<TARGET_FILE:segway-sim> rhs --model rigid --csv ${data}/states.csv)
 fuzzc_cli_test(sim_run_falls EXIT 0 WORKDIR ${sim_dir} STDOUT "fell at t = [0-9.]+ s \\(past horizontal\\)"
   COMMAND $<TARGET_FILE:segway-sim> run --controller fuzzy --model nonlinear --saturation 24 --scenario m1:20)
+fuzzc_cli_test(sim_montecarlo EXIT 0 WORKDIR ${sim_dir}
+  STDOUT "20 runs of scenario m1:3 at q = 1, nonlinear plant;.*\nfuzzy +[0-9]+ +[01][.][0-9]+  [0-9.]+ [.][.] [0-9.]+\nlqr +0 +0.000 .*\nlqr-corrected +0 +0.000 "
+  COMMAND $<TARGET_FILE:segway-sim> montecarlo --runs 20 --scenario m1:3)

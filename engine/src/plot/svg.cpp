@@ -14,7 +14,7 @@ namespace {
 
 constexpr double title_height = 40;
 constexpr double left = 70, right = 20, top = 36, bottom = 50;  // plot margins inside a panel
-constexpr double colour_bar_margin = 80;                       // right margin of a heatmap panel
+constexpr double colour_bar_margin = 96;                       // right margin of a heatmap panel
 
 struct Range {
   double low = std::numeric_limits<double>::infinity();
@@ -171,7 +171,9 @@ void draw_heatmap(std::string& out, const Heatmap& m, const Frame& f) {
     const double y = f.y0 + (values.high - t) / (values.high - values.low) * f.h;
     out += fmt::format(R"svg(<text x="{:.1f}" y="{:.1f}" font-size="11">{}</text>)svg" "\n", bx + bw + 4, y + 4, label_of(t, step));
   }
-  out += fmt::format(R"svg(<text x="{:.1f}" y="{:.1f}" font-size="12" text-anchor="middle">{}</text>)svg" "\n", bx + bw / 2, f.y0 - 8, escape(m.label));
+  // the bar's label runs up beside its numbers, clear of the panel's title
+  out += fmt::format(R"svg(<text x="{0:.1f}" y="{1:.1f}" font-size="12" text-anchor="middle" transform="rotate(-90 {0:.1f} {1:.1f})">{2}</text>)svg" "\n",
+                     bx + bw + 50, f.y0 + f.h / 2, escape(m.label));
 }
 
 void draw_cells(std::string& out, const Cells& c, double x0, double y0, double w, double h) {

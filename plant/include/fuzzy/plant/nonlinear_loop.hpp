@@ -20,7 +20,7 @@ namespace fuzzy::plant {
 
 /// How the real vehicle differs from the ideal sampled loop.
 struct Conditions {
-  int substeps = 4;  ///< Runge–Kutta steps per 10 ms sample (docs/plant.md shows the convergence)
+  int substeps = 2;  ///< Runge–Kutta steps per 10 ms sample (docs/plant.md shows the convergence)
   double voltage_limit = std::numeric_limits<double>::infinity();  ///< |e| saturates here (24 V, Table 2)
   double current_limit = std::numeric_limits<double>::infinity();  ///< |i| saturates here (A)
   std::array<double, 6> noise{};  ///< standard deviation of the noise on each measured state (rad, rad/s)
