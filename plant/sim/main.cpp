@@ -434,7 +434,18 @@ int sweep(const std::vector<std::string_view>& args) {
     double lean = 0;  ///< the trunk from vertical, |phi1 + phi3|
   };
   std::vector<Cell> cells(qs.size() * torques.size());
-  parallel_for(cells.size(), [&](std::size_t i) {
+  if (o.controller == "fuzzy" && o.plant.model != "nonlinear") {
+    // A user's torques advance together through the header's structure-of-arrays form.
+    const BatchFuzzyController batch = [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+      segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
+    };
+    parallel_for(qs.size(), [&](std::size_t row) {
+      const Parameters p = thesis_parameters(qs[row], bd);
+      const auto runs = sweep_fuzzy(sample(linear_model(o.plant.model, p)), torques, 24.0, batch);
+      for (std::size_t c = 0; c < runs.size(); ++c)
+        cells[row * torques.size() + c] = {runs[c].diverged_at ? "diverged" : "bounded", runs[c].peak_lean};
+    });
+  } else parallel_for(cells.size(), [&](std::size_t i) {
     const Trajectory t = simulate(o.controller, qs[i / torques.size()], bd, constant_torque(torques[i % torques.size()]), o.plant);
     for (const auto& x : t.x) cells[i].lean = std::max(cells[i].lean, std::abs(x[0] + x[2]));
     cells[i].status = t.fell_at ? "fell" : t.diverged_at ? "diverged" : "bounded";

@@ -122,6 +122,7 @@ std::vector<SweepRun> sweep_fuzzy(const SampledPlant& plant, const std::vector<d
       double largest = 0;
       for (int i = 0; i < 6; ++i) largest = std::max(largest, std::abs(x[static_cast<std::size_t>(i) * n + r]));
       if (!runs[r].diverged_at && !(largest <= divergence_bound)) runs[r].diverged_at = static_cast<double>(k) * sample_time;
+      if (!runs[r].diverged_at) runs[r].peak_lean = std::max(runs[r].peak_lean, std::abs(x[r] + x[2 * n + r]));
     }
     if (k + 1 == samples) break;
     // h = f = 0: vel_right = alphaD_dot, vel_left = alphaE_dot, curv = alphaD_dot - alphaE_dot.

@@ -183,3 +183,12 @@ fuzzc_cli_test(sim_run_falls EXIT 0 WORKDIR ${sim_dir} STDOUT "fell at t = [0-9.
 fuzzc_cli_test(sim_montecarlo EXIT 0 WORKDIR ${sim_dir}
   STDOUT "20 runs of scenario m1:3 at q = 1, nonlinear plant;.*\nfuzzy +[0-9]+ +[01][.][0-9]+  [0-9.]+ [.][.] [0-9.]+\nlqr +0 +0.000 .*\nlqr-corrected +0 +0.000 "
   COMMAND $<TARGET_FILE:segway-sim> montecarlo --runs 20 --scenario m1:3)
+
+# segway-sim's pictures parse as XML, like fuzzc's (tests/plot)
+find_program(XMLLINT xmllint)
+if(XMLLINT)
+  set_tests_properties(cli.sim_main_job cli.sim_sweep PROPERTIES FIXTURES_SETUP sim_pictures)
+  add_test(NAME cli.sim_pictures_valid_svg
+           COMMAND ${XMLLINT} --noout ${sim_dir}/plots/fuzzy_q1.0.svg ${sim_dir}/plots/nonlinear_lqr-corrected_q1.2.svg ${sim_dir}/sweep.svg)
+  set_tests_properties(cli.sim_pictures_valid_svg PROPERTIES FIXTURES_REQUIRED sim_pictures)
+endif()

@@ -127,6 +127,7 @@ struct SweepRun {
   double M1 = 0;
   std::optional<double> diverged_at;  ///< as in Trajectory
   Vector6 final_state = Vector6::Zero();
+  double peak_lean = 0;  ///< largest |phi1 + phi3| before it diverged (the trunk from vertical)
 };
 
 /// The fuzzy loop at one user for every constant torque in `torques` (h = f = 0),
