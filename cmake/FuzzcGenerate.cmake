@@ -1,15 +1,16 @@
-# fuzzc_generate(TARGET <target> RULES <file.fuzzy>... [NAMESPACE <ns>] [SCALAR double|float])
+# fuzzc_generate(TARGET <target> RULES <file.fuzzy>... [NAMESPACE <ns>] [SCALAR double|float] [LANG c++|c])
 #
 # Compiles each rule file into a standalone header at build time and lets
 # <target> include it: for rules/segway.fuzzy, `#include "segway.hpp"` (or
-# "<stem>_float.hpp" with SCALAR float). The header is rebuilt when the rule
+# "<stem>_float.hpp" with SCALAR float); with LANG c the C99 header,
+# "segway.h" (or "<stem>_float.h"). The header is rebuilt when the rule
 # file or fuzzc changes. The headers go to ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/<target>.
 #
 # fuzzc is FUZZC_EXECUTABLE when it is set; else the `fuzzc` target when this
 # project is part of the build; else the installed fuzzc::fuzzc that
 # find_package(fuzzc) imports; else the fuzzc found on PATH.
 function(fuzzc_generate)
-  cmake_parse_arguments(PARSE_ARGV 0 ARG "" "TARGET;NAMESPACE;SCALAR" "RULES")
+  cmake_parse_arguments(PARSE_ARGV 0 ARG "" "TARGET;NAMESPACE;SCALAR;LANG" "RULES")
   if(NOT ARG_TARGET OR NOT ARG_RULES)
     message(FATAL_ERROR "fuzzc_generate: TARGET and RULES are required")
   endif()
@@ -18,6 +19,16 @@ function(fuzzc_generate)
   endif()
   if(NOT ARG_SCALAR MATCHES "^(double|float)$")
     message(FATAL_ERROR "fuzzc_generate: SCALAR is double or float, not '${ARG_SCALAR}'")
+  endif()
+  if(NOT ARG_LANG)
+    set(ARG_LANG c++)
+  endif()
+  if(ARG_LANG STREQUAL "c++")
+    set(extension hpp)
+  elseif(ARG_LANG STREQUAL "c")
+    set(extension h)
+  else()
+    message(FATAL_ERROR "fuzzc_generate: LANG is c++ or c, not '${ARG_LANG}'")
   endif()
 
   if(FUZZC_EXECUTABLE)
@@ -40,10 +51,10 @@ function(fuzzc_generate)
   foreach(rules IN LISTS ARG_RULES)
     get_filename_component(rules ${rules} ABSOLUTE)
     get_filename_component(stem ${rules} NAME_WE)
-    set(options --scalar ${ARG_SCALAR})
-    set(header ${out_dir}/${stem}.hpp)
+    set(options --scalar ${ARG_SCALAR} --lang ${ARG_LANG})
+    set(header ${out_dir}/${stem}.${extension})
     if(ARG_SCALAR STREQUAL "float")
-      set(header ${out_dir}/${stem}_float.hpp)
+      set(header ${out_dir}/${stem}_float.${extension})
     endif()
     if(ARG_NAMESPACE)
       list(APPEND options --namespace ${ARG_NAMESPACE})

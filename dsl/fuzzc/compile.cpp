@@ -17,10 +17,10 @@ slot (memberships, then shared conjunction and aggregation steps), then each
 output term's activation slot.
 )";
 
-const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--namespace NS] [--scalar double|float]
+const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float]
 
-Writes a standalone C++17 header with the rules of FILE.fuzzy compiled into a
-branch-free evaluator:
+Writes a standalone header with the rules of FILE.fuzzy compiled into a
+branch-free evaluator. C++17 (the default):
 
   namespace NS {                          (default: the file's system name)
     struct Inputs  { scalar <input>; ... };   declaration order
@@ -30,12 +30,21 @@ branch-free evaluator:
     void evaluate(const InputArrays&, const OutputArrays&, std::size_t n) noexcept;  structure of arrays
   }
 
+--lang c: C99, every name prefixed with NS and static inline, bit for bit the
+C++ header's results for the same scalar type:
+
+  typedef struct NS_inputs { NS_scalar <input>; ... } NS_inputs;
+  typedef struct NS_outputs { NS_scalar <output>; ... } NS_outputs;
+  NS_outputs NS_evaluate(const NS_inputs* in);
+  void NS_evaluate_aos(const NS_inputs* in, NS_outputs* out, size_t n);
+  void NS_evaluate_soa(const NS_input_arrays* in, const NS_output_arrays* out, size_t n);
+
 The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.
 '-o -' writes to standard output.
 )";
 int run_compile(Args args) {
-  const CommandLine line("compile", args, {"-o", "--namespace", "--scalar"});
+  const CommandLine line("compile", args, {"-o", "--namespace", "--scalar", "--lang"});
   const std::string rules = line.file();
   const std::string out_path = line.value("-o");
   if (out_path.empty()) throw UsageError("compile: name the header with -o OUT.hpp");
@@ -45,11 +54,14 @@ int run_compile(Args args) {
   if (!line.value("--scalar").empty()) options.scalar = line.value("--scalar");
   if (options.scalar != "double" && options.scalar != "float")
     throw UsageError(fmt::format("compile: --scalar is double or float, not '{}'", options.scalar));
+  const std::string language = line.value("--lang").empty() ? "c++" : line.value("--lang");
+  if (language != "c++" && language != "c") throw UsageError(fmt::format("compile: --lang is c++ or c, not '{}'", language));
 
   const fuzzy::Model model = load_model(rules);
   std::string header;
   try {
-    header = fuzzy::generate_header(fuzzy::compile(model), options);
+    const fuzzy::Program program = fuzzy::compile(model);
+    header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
   } catch (const fuzzy::CodegenError& e) {
     fmt::print(stderr, "{}: error: {}\n", rules, e.what());
     return exit_bad_input;

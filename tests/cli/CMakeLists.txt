@@ -55,6 +55,14 @@ fuzzc_cli_test(golden_header EXIT 0
   STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.hpp
   REFRESH "build/dsl/fuzzc/fuzzc compile rules/segway.fuzzy -o tests/golden/segway.hpp"
   COMMAND $<TARGET_FILE:fuzzc> compile rules/segway.fuzzy -o -)
+fuzzc_cli_test(golden_c_header EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.h
+  REFRESH "build/dsl/fuzzc/fuzzc compile rules/segway.fuzzy --lang c -o tests/golden/segway.h"
+  COMMAND $<TARGET_FILE:fuzzc> compile rules/segway.fuzzy --lang c -o -)
+fuzzc_cli_test(compile_bad_lang EXIT 2 STDERR "--lang is c\\+\\+ or c, not 'rust'"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.h --lang rust)
+fuzzc_cli_test(compile_c_keyword_prefix EXIT 1 STDERR "prefix 'restrict' cannot be a C name"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --lang c --namespace restrict)
 fuzzc_cli_test(golden_ir EXIT 0
   STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.ir
   REFRESH "build/dsl/fuzzc/fuzzc ir rules/segway.fuzzy > tests/golden/segway.ir"

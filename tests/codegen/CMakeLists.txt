@@ -5,40 +5,51 @@ add_library(generated_models INTERFACE)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy
                                              ${cases}/everything.fuzzy ${cases}/thesis_like.fuzzy ${cases}/partial.fuzzy)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float)
+fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy LANG c)
+fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float LANG c)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/generated_models)
 
-add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp)
+add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp c_header_test.cpp c_evaluate.c)
 target_link_libraries(codegen_tests PRIVATE catch_main generated_models fuzzc::dsl fuzzc::engine anexo_b_oracle fmt::fmt)
 target_compile_definitions(codegen_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(codegen_tests)
 
-# Compiled as an embedded user would: C++17, every warning an error, no exceptions, no RTTI.
-set(strict -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti)
+# Compiled as an embedded user would: every warning an error; C++17 without
+# exceptions or RTTI, and C99. Then the disassembly of the evaluation at -O2
+# must hold no conditional jump, with GCC and with clang.
+set(strict_c++ -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti)
+set(strict_c -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
 find_program(CLANGXX NAMES clang++ clang++-14)
-foreach(header segway segway_float)
-  add_test(NAME codegen.strict_gcc.${header}
-           COMMAND ${CMAKE_CXX_COMPILER} ${strict} -O2 -DHEADER="${header}.hpp" -DNS=${header} -I${generated}
-                   -c ${CMAKE_CURRENT_SOURCE_DIR}/strict.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_gcc_${header}.o)
-  if(CLANGXX)
-    add_test(NAME codegen.strict_clang.${header}
-             COMMAND ${CLANGXX} ${strict} -O2 -DHEADER="${header}.hpp" -DNS=${header} -I${generated}
-                     -c ${CMAKE_CURRENT_SOURCE_DIR}/strict.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_clang_${header}.o)
-  else()
-    message(STATUS "clang++ not found: the generated headers are checked with ${CMAKE_CXX_COMPILER} only")
+find_program(CLANG NAMES clang clang-14)
+set(gcc_c++ ${CMAKE_CXX_COMPILER})
+set(gcc_c ${CMAKE_C_COMPILER})
+set(clang_c++ ${CLANGXX})
+set(clang_c ${CLANG})
+if(NOT CLANGXX OR NOT CLANG)
+  message(STATUS "clang not found: the generated headers are checked with GCC only")
+endif()
+foreach(lang c++ c)
+  set(extension hpp)
+  set(source strict.cpp)
+  if(lang STREQUAL "c")
+    set(extension h)
+    set(source strict.c)
   endif()
-  # The disassembly of evaluate() at -O2 must hold no conditional jump.
-  foreach(compiler gcc clang)
-    if(compiler STREQUAL "gcc")
-      set(cxx ${CMAKE_CXX_COMPILER})
-    elseif(CLANGXX)
-      set(cxx ${CLANGXX})
-    else()
-      continue()
-    endif()
-    add_test(NAME codegen.branch_free_${compiler}.${header}
-             COMMAND ${CMAKE_COMMAND} -DCXX=${cxx} -DHEADER=${header}.hpp -DINCLUDE=${generated}
-                     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/strict.cpp -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/probe_${compiler}_${header}.o
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/branch_free.cmake)
+  foreach(header segway segway_float)
+    foreach(compiler gcc clang)
+      set(cc ${${compiler}_${lang}})
+      if(NOT cc)
+        continue()
+      endif()
+      set(object ${CMAKE_CURRENT_BINARY_DIR}/${compiler}_${header}.${extension})
+      add_test(NAME codegen.strict_${compiler}.${header}.${extension}
+               COMMAND ${cc} ${strict_${lang}} -O2 -DHEADER="${header}.${extension}" -DNS=${header} -I${generated}
+                       -c ${CMAKE_CURRENT_SOURCE_DIR}/${source} -o ${object}.strict.o)
+      add_test(NAME codegen.branch_free_${compiler}.${header}.${extension}
+               COMMAND ${CMAKE_COMMAND} -DCXX=${cc} -DLANG=${lang} -DHEADER=${header}.${extension} -DINCLUDE=${generated}
+                       -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/${source} -DOBJECT=${object}.probe.o
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/branch_free.cmake)
+    endforeach()
   endforeach()
 endforeach()
 

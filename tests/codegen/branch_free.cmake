@@ -1,7 +1,14 @@
-# Compiles strict.cpp with HEADER at -O2, disassembles evaluate(const Inputs&)
-# and fails on any conditional jump in it.
+# Compiles SOURCE (strict.cpp or strict.c) with HEADER at -O2, disassembles
+# its evaluation (C++: NS::evaluate(NS::Inputs const&); C, with LANG=c:
+# NS_evaluate) and fails on any conditional jump in it.
 get_filename_component(stem ${HEADER} NAME_WE)
-execute_process(COMMAND ${CXX} -std=c++17 -O2 -DHEADER="${HEADER}" -DNS=${stem} -I${INCLUDE} -c ${SOURCE} -o ${OBJECT}
+set(standard -std=c++17)
+set(symbol "${stem}::evaluate\\(${stem}::Inputs const&\\)")
+if(LANG STREQUAL "c")
+  set(standard -std=c99)
+  set(symbol "${stem}_evaluate")
+endif()
+execute_process(COMMAND ${CXX} ${standard} -O2 -DHEADER="${HEADER}" -DNS=${stem} -I${INCLUDE} -c ${SOURCE} -o ${OBJECT}
                 RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "compiling failed:\n${err}")
@@ -11,7 +18,6 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "objdump failed")
 endif()
 # detail::evaluate is always_inline, so evaluate(const Inputs&) holds all the work.
-set(symbol "${stem}::evaluate\\(${stem}::Inputs const&\\)")
 string(REGEX MATCH "<${symbol}>:\n([^\n]+\n)+" body "${asm}")
 if(body STREQUAL "")
   message(FATAL_ERROR "no ${symbol} in the object file:\n${asm}")

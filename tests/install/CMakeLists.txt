@@ -18,7 +18,8 @@ set_tests_properties(install.prefix PROPERTIES FIXTURES_SETUP installed)
 
 # tests/consumer: find_package(fuzzc) + fuzzc_generate(); the header's outputs are the golden map's.
 # tests/embedding: links fuzzc::dsl and fuzzc::engine and reads the rule file at run time.
-foreach(project consumer embedding)
+# tests/consumer_c: the same as C99, with fuzzc_generate(... LANG c).
+foreach(project consumer embedding consumer_c)
   set(rules_argument $<STREQUAL:${project},embedding>)
   add_test(NAME install.${project}_project
            COMMAND ${CMAKE_COMMAND} -DPROJECT=${PROJECT_SOURCE_DIR}/tests/${project} -DPREFIX=${prefix}

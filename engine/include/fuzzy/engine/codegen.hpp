@@ -1,6 +1,7 @@
 #pragma once
-// The header generator: writes a Program as a standalone C++17 header with a
-// branch-free `constexpr evaluate`. It reads the flat IR only.
+// The header generators: write a Program as a standalone C++17 header with a
+// branch-free `constexpr evaluate`, or as a C99 header with the same
+// evaluator as `static inline` functions. They read the flat IR only.
 
 #include <stdexcept>
 #include <string>
@@ -10,7 +11,7 @@
 namespace fuzzy {
 
 struct CodegenOptions {
-  std::string name_space;       ///< empty: the system's name
+  std::string name_space;       ///< empty: the system's name (C: the prefix of every name)
   std::string scalar = "double";  ///< "double" or "float"
   std::string version;          ///< the generator's version, stamped in the header
 };
@@ -23,5 +24,10 @@ struct CodegenError : std::runtime_error {
 /// The header's text. Deterministic: the same program and options give the
 /// same bytes. Throws CodegenError.
 [[nodiscard]] std::string generate_header(const Program& program, const CodegenOptions& options);
+
+/// The C99 header: PREFIX_inputs, PREFIX_outputs, PREFIX_evaluate(const
+/// PREFIX_inputs*) and the batch forms, bit for bit what generate_header's
+/// evaluate() computes for the same scalar type. Throws CodegenError.
+[[nodiscard]] std::string generate_c_header(const Program& program, const CodegenOptions& options);
 
 }  // namespace fuzzy

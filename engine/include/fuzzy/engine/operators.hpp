@@ -1,7 +1,7 @@
 #pragma once
 // The inference operators a model can choose. Each list is the one place that
-// names an operator: its keyword, what it computes, and the C++ expression the
-// header generator writes for it. Defaults are the thesis's (min, max,
+// names an operator: its keyword, what it computes, and the expression the
+// header generators (C++ and C) write for it. Defaults are the thesis's (min, max,
 // weighted average).
 
 #include <algorithm>
@@ -15,7 +15,8 @@ namespace fuzzy {
 struct ConjunctionSpec {
   std::string_view keyword;
   double (*combine)(double strength, double membership);
-  std::string_view cpp;  ///< generated C++ over {a} and {b}; Ops is the header's arithmetic (lo, hi, splat)
+  /// generated code over {a} and {b}; {lo} and {hi} name the header's min and max
+  std::string_view code;
   std::string_view fll;  ///< fuzzylite's T-norm
   std::string_view fis;  ///< MATLAB FIS AndMethod
 };
@@ -24,7 +25,7 @@ struct ConjunctionSpec {
 struct AggregationSpec {
   std::string_view keyword;
   double (*combine)(double activation, double strength);
-  std::string_view cpp;  ///< generated C++ over {a} and {b}
+  std::string_view code;  ///< generated code over {a} and {b}, as for conjunctions
   /// How fuzzylite (whose Takagi–Sugeno average runs over rules) keeps it: the
   /// S-norm joining one term's rules into one, or empty to export rule by rule.
   std::string_view fll_disjunction;
@@ -39,24 +40,26 @@ struct AggregationSpec {
 struct DefuzzifierSpec {
   std::string_view keyword;
   double (*finish)(double num, double den);
-  std::string_view cpp;  ///< generated C++ over {num} and {den}
+  /// generated code over {num} and {den}; {hi} names the header's max and
+  /// {tiny} the scalar type's smallest positive (denormal) value
+  std::string_view code;
   std::string_view meaning;
   std::string_view fll;  ///< fuzzylite's defuzzifier
   std::string_view fis;  ///< MATLAB FIS DefuzzMethod
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "Ops::lo({a}, {b})", "Minimum", "min"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "{lo}({a}, {b})", "Minimum", "min"},
     ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "AlgebraicProduct", "prod"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "Ops::hi({a}, {b})", "Maximum", "max"},
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "{hi}({a}, {b})", "Maximum", "max"},
     AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", "", "sum"},  // Σ over a term's rules is Σ over rules
 };
 
 inline constexpr std::array defuzzifier_specs{
-    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / Ops::hi({den}, Ops::splat(std::numeric_limits<scalar>::denorm_min()))",
+    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / {hi}({den}, {tiny})",
                     "sum(act * value) / sum(act) over the output's terms", "WeightedAverage TakagiSugeno", "wtaver"},
     DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
                     "sum(act * value) over the output's terms", "WeightedSum TakagiSugeno", "wtsum"},

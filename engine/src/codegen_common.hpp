@@ -1,0 +1,58 @@
+#pragma once
+// What the C++ and the C header generators share: naming the IR's slots,
+// writing numbers and membership ramps, and checking that a name is usable.
+
+#include <fmt/format.h>
+
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/engine/codegen.hpp"
+#include "fuzzy/engine/program.hpp"
+
+namespace fuzzy::codegen_detail {
+
+/// Throws CodegenError when `name` is a keyword of C or C++ or is reserved to
+/// the implementation (the C header may be included from C++, so both count).
+void check_name(const std::string& name, std::string_view what, std::string_view language);
+
+/// A generator's text and the names it gives the IR's values.
+class Emitter {
+ public:
+  /// `zero` and `one` spell the constants 0 and 1 of the scalar type; `nan`
+  /// spells a quiet NaN.
+  Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan);
+
+ protected:
+  template <class... Args>
+  void line(fmt::format_string<Args...> f, Args&&... args) {
+    out_ += fmt::format(f, std::forward<Args>(args)...);
+    out_ += '\n';
+  }
+  [[nodiscard]] static std::string upper(std::string s);
+  /// A literal of the scalar type ("0.011", "12.0f"), or the NaN spelling.
+  [[nodiscard]] std::string number(double v) const;
+  /// (x - a) * k; see the definition for why it is spelled as it is.
+  [[nodiscard]] std::string ramp(const Ramp& r, const std::string& x) const;
+  /// The membership of slot m's term of `x`, with `lo` and `mu` naming the arithmetic.
+  [[nodiscard]] std::string membership(std::size_t m, const std::string& x, std::string_view lo, std::string_view mu) const;
+  /// One step's expression, with `lo` and `hi` naming the header's min and max.
+  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi) const;
+  /// The rules that conclude each term, as comments; and the pairwise sums of
+  /// Σ act·value and Σ act of `output`.
+  void term_comments(const Program::Output& output, std::string_view indent, std::string_view open, std::string_view close);
+  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero) const;
+  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero) const;
+  [[nodiscard]] std::string source_file() const;
+
+  const Program& p_;
+  const CodegenOptions& o_;
+  bool single_;
+  std::vector<std::string> names_;  ///< per slot: memberships INPUT_TERM, steps tN, the constants
+  std::string nan_;
+  std::string out_;
+};
+
+}  // namespace fuzzy::codegen_detail
