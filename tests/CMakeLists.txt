@@ -29,6 +29,7 @@ add_subdirectory(cli)
 add_subdirectory(codegen)
 add_subdirectory(install)
 add_subdirectory(plot)
+add_subdirectory(arm)
 
 # The plant, the LQR and the closed loops; the fuzzy loop uses the generated header.
 add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp plant/nonlinear_loop_test.cpp)

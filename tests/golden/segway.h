@@ -36,33 +36,49 @@ typedef struct segway_outputs {
 /* fuzzc's arithmetic: lo and hi keep their first argument unless the second is
  * smaller (larger); a membership is clamp(min(rise, fall), 0, 1), so NaN belongs to
  * no term. Under GCC and clang each is a select on one-lane vectors, which the
- * compilers turn into min, max or a blend rather than a jump. */
+ * compilers turn into min, max or a blend rather than a jump; where the FPU has
+ * vminnm/vmaxnm (ARMv8, and FPv5 with double precision: Cortex-M7) lo and hi are
+ * fmin and fmax, which agree with them on every value they meet here (no NaN
+ * reaches them but hi(0, NaN) = 0, and no -0 but hi(0, -0) = +0): GCC turns the
+ * masks' clamp into a jump there. */
 #if defined(__GNUC__)
+#define segway_INLINE_ static inline __attribute__((always_inline))
 typedef segway_scalar segway_lane_ __attribute__((vector_size(sizeof(segway_scalar))));
 typedef long long segway_mask_ __attribute__((vector_size(sizeof(segway_scalar))));
-static inline segway_scalar segway_pick_(segway_mask_ second, segway_scalar a, segway_scalar b) {
+segway_INLINE_ segway_scalar segway_pick_(segway_mask_ second, segway_scalar a, segway_scalar b) {
   const segway_lane_ va = {a}, vb = {b};
   return ((segway_lane_)(((segway_mask_)vb & second) | ((segway_mask_)va & ~second)))[0];
 }
-static inline segway_scalar segway_lo_(segway_scalar a, segway_scalar b) {
+#if defined(__ARM_FEATURE_NUMERIC_MAXMIN) || (defined(__ARM_ARCH_7EM__) && defined(__ARM_FP) && (__ARM_FP & 8))
+segway_INLINE_ segway_scalar segway_lo_(segway_scalar a, segway_scalar b) { return __builtin_fmin(a, b); }
+segway_INLINE_ segway_scalar segway_hi_(segway_scalar a, segway_scalar b) { return __builtin_fmax(a, b); }
+#else
+segway_INLINE_ segway_scalar segway_lo_(segway_scalar a, segway_scalar b) {
   const segway_lane_ va = {a}, vb = {b};
   return segway_pick_(vb < va, a, b);
 }
-static inline segway_scalar segway_hi_(segway_scalar a, segway_scalar b) {
+segway_INLINE_ segway_scalar segway_hi_(segway_scalar a, segway_scalar b) {
   const segway_lane_ va = {a}, vb = {b};
   return segway_pick_(va < vb, a, b);
 }
-/** value when some rule fired (den > 0), else fallback; both are computed. */
-static inline segway_scalar segway_fired_or_(segway_scalar den, segway_scalar value, segway_scalar fallback) {
+#endif
+/** value when some rule fired (den > 0), else fallback; both are computed. On ARM
+ * GCC would move the division into a branch taken only when a rule fired: the
+ * empty asm makes the quotient exist before the select. */
+segway_INLINE_ segway_scalar segway_fired_or_(segway_scalar den, segway_scalar value, segway_scalar fallback) {
   const segway_lane_ zero = {0}, vd = {den};
+#if defined(__arm__) && defined(__ARM_FP)
+  __asm__("" : "+w"(value));
+#endif
   return segway_pick_(zero < vd, fallback, value);
 }
 #else
-static inline segway_scalar segway_lo_(segway_scalar a, segway_scalar b) { return b < a ? b : a; }
-static inline segway_scalar segway_hi_(segway_scalar a, segway_scalar b) { return a < b ? b : a; }
-static inline segway_scalar segway_fired_or_(segway_scalar den, segway_scalar value, segway_scalar fallback) { return (segway_scalar)0 < den ? value : fallback; }
+#define segway_INLINE_ static inline
+segway_INLINE_ segway_scalar segway_lo_(segway_scalar a, segway_scalar b) { return b < a ? b : a; }
+segway_INLINE_ segway_scalar segway_hi_(segway_scalar a, segway_scalar b) { return a < b ? b : a; }
+segway_INLINE_ segway_scalar segway_fired_or_(segway_scalar den, segway_scalar value, segway_scalar fallback) { return (segway_scalar)0 < den ? value : fallback; }
 #endif
-static inline segway_scalar segway_mu_(segway_scalar edge) { return segway_lo_(segway_hi_((segway_scalar)0, edge), (segway_scalar)1); }
+segway_INLINE_ segway_scalar segway_mu_(segway_scalar edge) { return segway_lo_(segway_hi_((segway_scalar)0, edge), (segway_scalar)1); }
 
 /** The outputs at *in; an output none of whose rules fire takes its default. */
 static inline segway_outputs segway_evaluate(const segway_inputs* in) {

@@ -1,0 +1,5 @@
+/* put() on the host: standard output. */
+#include <stdio.h>
+
+void put(const char* text);
+void put(const char* text) { fputs(text, stdout); }
