@@ -11,6 +11,9 @@ target_compile_definitions(segway_bench PRIVATE FUZZC_SEGWAY_RULES="${PROJECT_SO
 fuzzc_describe_build(TARGET segway_bench)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float)
+# The C99 forms, double and fixed point, beside the C++ header.
+fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy LANG c)
+fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q15 SCALAR q15 LANG c)
 
 # Not a benchmark run: one iteration of each, to prove they run (and the cross-check passes).
 if(FUZZC_BUILD_TESTS)

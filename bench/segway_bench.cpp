@@ -24,6 +24,8 @@
 #include "fuzzylite_engine.hpp"
 #include "segway.hpp"
 #include "segway_float.hpp"
+#include "segway.h"
+#include "segway_q15.h"
 
 namespace {
 
@@ -106,6 +108,29 @@ void step_evaluator(benchmark::State& state) {
 
 void step_header_double(benchmark::State& state) {
   step_benchmark(state, [](const Inputs5& x) { return segway::evaluate(segway::Inputs{x[0], x[1], x[2], x[3], x[4]}); });
+}
+
+void step_c_double(benchmark::State& state) {
+  step_benchmark(state, [](const Inputs5& x) {
+    const segway_inputs in{x[0], x[1], x[2], x[3], x[4]};
+    return segway_evaluate(&in);
+  });
+}
+
+/// The Q15 evaluator alone: the inputs are converted before timing.
+void step_c_q15(benchmark::State& state) {
+  std::vector<segway_q15_inputs> q;
+  for (const auto& x : ring()) {
+    const segway_q15_real_inputs real{x[0], x[1], x[2], x[3], x[4]};
+    q.push_back(segway_q15_inputs_from_real(&real));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto out = segway_q15_evaluate(&q[i]);
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) & (ring_size - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
 }
 
 void step_header_float(benchmark::State& state) {
@@ -288,6 +313,8 @@ BENCHMARK(step_interpreter)->Name("step/interpreter");
 BENCHMARK(step_evaluator)->Name("step/evaluator");
 BENCHMARK(step_header_double)->Name("step/header_double");
 BENCHMARK(step_header_float)->Name("step/header_float");
+BENCHMARK(step_c_double)->Name("step/c_double");
+BENCHMARK(step_c_q15)->Name("step/c_q15");
 BENCHMARK(step_anexo_b)->Name("step/anexo_b");
 BENCHMARK(iteration_fuzzy)->Name("iteration/fuzzy");
 BENCHMARK(run24s_fuzzy)->Name("run24s/fuzzy")->Unit(benchmark::kMicrosecond);

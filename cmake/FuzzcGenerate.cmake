@@ -1,9 +1,10 @@
-# fuzzc_generate(TARGET <target> RULES <file.fuzzy>... [NAMESPACE <ns>] [SCALAR double|float] [LANG c++|c])
+# fuzzc_generate(TARGET <target> RULES <file.fuzzy>... [NAMESPACE <ns>] [SCALAR double|float|q15|q31] [LANG c++|c])
 #
 # Compiles each rule file into a standalone header at build time and lets
 # <target> include it: for rules/segway.fuzzy, `#include "segway.hpp"` (or
 # "<stem>_float.hpp" with SCALAR float); with LANG c the C99 header,
-# "segway.h" (or "<stem>_float.h"). The header is rebuilt when the rule
+# "segway.h" (or "<stem>_float.h"); SCALAR q15 or q31 (fixed point, LANG c
+# only) gives "<stem>_q15.h" or "<stem>_q31.h". The header is rebuilt when the rule
 # file or fuzzc changes. The headers go to ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/<target>.
 #
 # fuzzc is FUZZC_EXECUTABLE when it is set; else the `fuzzc` target when this
@@ -17,8 +18,8 @@ function(fuzzc_generate)
   if(NOT ARG_SCALAR)
     set(ARG_SCALAR double)
   endif()
-  if(NOT ARG_SCALAR MATCHES "^(double|float)$")
-    message(FATAL_ERROR "fuzzc_generate: SCALAR is double or float, not '${ARG_SCALAR}'")
+  if(NOT ARG_SCALAR MATCHES "^(double|float|q15|q31)$")
+    message(FATAL_ERROR "fuzzc_generate: SCALAR is double, float, q15 or q31, not '${ARG_SCALAR}'")
   endif()
   if(NOT ARG_LANG)
     set(ARG_LANG c++)
@@ -29,6 +30,9 @@ function(fuzzc_generate)
     set(extension h)
   else()
     message(FATAL_ERROR "fuzzc_generate: LANG is c++ or c, not '${ARG_LANG}'")
+  endif()
+  if(ARG_SCALAR MATCHES "^q" AND NOT ARG_LANG STREQUAL "c")
+    message(FATAL_ERROR "fuzzc_generate: fixed point (SCALAR ${ARG_SCALAR}) is written as C: add LANG c")
   endif()
 
   if(FUZZC_EXECUTABLE)
@@ -53,8 +57,8 @@ function(fuzzc_generate)
     get_filename_component(stem ${rules} NAME_WE)
     set(options --scalar ${ARG_SCALAR} --lang ${ARG_LANG})
     set(header ${out_dir}/${stem}.${extension})
-    if(ARG_SCALAR STREQUAL "float")
-      set(header ${out_dir}/${stem}_float.${extension})
+    if(NOT ARG_SCALAR STREQUAL "double")
+      set(header ${out_dir}/${stem}_${ARG_SCALAR}.${extension})
     endif()
     if(ARG_NAMESPACE)
       list(APPEND options --namespace ${ARG_NAMESPACE})

@@ -17,7 +17,7 @@ slot (memberships, then shared conjunction and aggregation steps), then each
 output term's activation slot.
 )";
 
-const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float]
+const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float|q15|q31]
 
 Writes a standalone header with the rules of FILE.fuzzy compiled into a
 branch-free evaluator. C++17 (the default):
@@ -39,6 +39,11 @@ C++ header's results for the same scalar type:
   void NS_evaluate_aos(const NS_inputs* in, NS_outputs* out, size_t n);
   void NS_evaluate_soa(const NS_input_arrays* in, const NS_output_arrays* out, size_t n);
 
+--scalar q15|q31 (with --lang c): integer-only fixed point, int16_t or int32_t
+values with int32_t or int64_t arithmetic; the header's first comment gives
+each input's and output's Q scale, and NS_inputs_from_real and
+NS_outputs_to_real convert (in double, for host tools and tests).
+
 The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.
 '-o -' writes to standard output.
@@ -52,10 +57,13 @@ int run_compile(Args args) {
   options.version = FUZZC_VERSION;
   options.name_space = line.value("--namespace");
   if (!line.value("--scalar").empty()) options.scalar = line.value("--scalar");
-  if (options.scalar != "double" && options.scalar != "float")
-    throw UsageError(fmt::format("compile: --scalar is double or float, not '{}'", options.scalar));
   const std::string language = line.value("--lang").empty() ? "c++" : line.value("--lang");
   if (language != "c++" && language != "c") throw UsageError(fmt::format("compile: --lang is c++ or c, not '{}'", language));
+  if (options.scalar == "q15" || options.scalar == "q31") {
+    if (language != "c") throw UsageError("compile: fixed point (--scalar q15|q31) is written as C: add --lang c");
+  } else if (options.scalar != "double" && options.scalar != "float") {
+    throw UsageError(fmt::format("compile: --scalar is double or float (or, with --lang c, q15 or q31), not '{}'", options.scalar));
+  }
 
   const fuzzy::Model model = load_model(rules);
   std::string header;

@@ -18,6 +18,8 @@ using codegen_detail::check_name;
 class Writer : codegen_detail::Emitter {
  public:
   Writer(const Program& p, const CodegenOptions& o) : Emitter(p, o, "scalar(0)", "scalar(1)", "std::numeric_limits<scalar>::quiet_NaN()") {
+    if (o.scalar != "double" && o.scalar != "float")
+      throw CodegenError(fmt::format("unknown scalar type '{}' for C++; use double or float (fixed point is written as C)", o.scalar));
     ns_ = o.name_space.empty() ? p.system : o.name_space;
     check_name(ns_, "namespace", "C++");
     for (const auto& in : p.inputs) check_name(in.name, "input", "C++");

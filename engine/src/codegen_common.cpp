@@ -36,8 +36,6 @@ void check_name(const std::string& name, std::string_view what, std::string_view
 
 Emitter::Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan)
     : p_(program), o_(options), single_(options.scalar == "float"), nan_(std::move(nan)) {
-  if (options.scalar != "double" && options.scalar != "float")
-    throw CodegenError(fmt::format("unknown scalar type '{}'; use double or float", options.scalar));
   // Memberships are named INPUT_TERM (a suffix only where two would clash), steps tN.
   names_.assign(p_.slot_count(), "");
   names_[Program::zero_slot] = std::move(zero);

@@ -90,7 +90,7 @@ Program compile(const Model& model) {
 
   std::vector<std::vector<Slot>> term_slot(model.inputs.size());
   for (std::size_t i = 0; i < model.inputs.size(); ++i) {
-    program.inputs.push_back({model.inputs[i].name, model.inputs[i].unit});
+    program.inputs.push_back({model.inputs[i].name, model.inputs[i].unit, extent(model.inputs[i])});
     for (const auto& term : model.inputs[i].terms) {
       term_slot[i].push_back(Program::membership_slot(program.memberships.size()));
       program.memberships.push_back({static_cast<std::uint32_t>(i), term.name, term.ramps});

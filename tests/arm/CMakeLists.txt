@@ -16,6 +16,8 @@ endif()
 add_library(arm_headers INTERFACE)
 fuzzc_generate(TARGET arm_headers RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy LANG c)
 fuzzc_generate(TARGET arm_headers RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float LANG c)
+fuzzc_generate(TARGET arm_headers RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q15 SCALAR q15 LANG c)
+fuzzc_generate(TARGET arm_headers RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q31 SCALAR q31 LANG c)
 set(headers ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/arm_headers)
 set(points ${CMAKE_CURRENT_BINARY_DIR}/points.h)
 add_custom_command(OUTPUT ${points}
@@ -24,21 +26,25 @@ add_custom_command(OUTPUT ${points}
   COMMENT "Writing the golden points as C")
 
 # The host builds of the same source: the references.
-foreach(scalar double float)
-  set(ns segway)
-  if(scalar STREQUAL "float")
-    set(ns segway_float)
+foreach(scalar double float q15 q31)
+  set(ns segway_${scalar})
+  if(scalar STREQUAL "double")
+    set(ns segway)
   endif()
   add_executable(arm_reference_${scalar} evaluate_points.c host_put.c ${points})
   target_include_directories(arm_reference_${scalar} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${headers})
-  target_compile_definitions(arm_reference_${scalar} PRIVATE HEADER="${ns}.h" NS=${ns})
+  target_compile_definitions(arm_reference_${scalar} PRIVATE HEADER="${ns}.h" NS=${ns} $<$<BOOL:$<STREQUAL:${scalar},q15>>:FIXED>
+                                                              $<$<BOOL:$<STREQUAL:${scalar},q31>>:FIXED>)
   target_link_libraries(arm_reference_${scalar} PRIVATE arm_headers)
 endforeach()
 
-# target | CPU and FPU | scalar | board
+# target | CPU and FPU | scalar | board. QEMU has no Cortex-M0+ board: the
+# M0+ images (ARMv6-M, a subset of the M4's instruction set) run on the M4's.
 set(targets
   "m4f|-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard|float|mps2-an386"
-  "m7|-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard|double|mps2-an500")
+  "m7|-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard|double|mps2-an500"
+  "m0plus_q15|-mcpu=cortex-m0plus -mfloat-abi=soft|q15|mps2-an386"
+  "m0plus_q31|-mcpu=cortex-m0plus -mfloat-abi=soft|q31|mps2-an386")
 set(sources ${CMAKE_CURRENT_SOURCE_DIR}/startup.c ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_points.c)
 set(elves "")
 foreach(target IN LISTS targets)
@@ -48,9 +54,12 @@ foreach(target IN LISTS targets)
   list(GET target 2 scalar)
   list(GET target 3 board)
   separate_arguments(cpu UNIX_COMMAND "${cpu}")
-  set(ns segway)
-  if(scalar STREQUAL "float")
-    set(ns segway_float)
+  set(ns segway_${scalar})
+  set(fixed "")
+  if(scalar STREQUAL "double")
+    set(ns segway)
+  elseif(scalar MATCHES "^q")
+    set(fixed -DFIXED)
   endif()
   foreach(level O2 Os)
     foreach(variant all one)
@@ -60,8 +69,8 @@ foreach(target IN LISTS targets)
         set(one -DONE_POINT)
       endif()
       add_custom_command(OUTPUT ${elf}
-        COMMAND ${ARM_GCC} ${cpu} -mthumb -std=c99 -${level} -ffp-contract=off -Wall -Wextra -Werror -nostdlib
-                -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -DHEADER="${ns}.h" -DNS=${ns} ${one}
+        COMMAND ${ARM_GCC} ${cpu} -mthumb -std=c99 -${level} -ffp-contract=off -fstack-usage -Wall -Wextra -Werror -nostdlib
+                -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -DHEADER="${ns}.h" -DNS=${ns} ${fixed} ${one}
                 -I${CMAKE_CURRENT_BINARY_DIR} -I${headers} ${sources} -lgcc -o ${elf}
         DEPENDS ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld ${points} ${headers}/${ns}.h
         COMMENT "arm-none-eabi-gcc: ${name} -${level} ${variant}"
@@ -74,7 +83,7 @@ foreach(target IN LISTS targets)
                      -DREFERENCE=$<TARGET_FILE:arm_reference_${scalar}> -P ${CMAKE_CURRENT_SOURCE_DIR}/on_board.cmake)
     add_test(NAME ${prefix}.branch_free_and_counted
              COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_ARM} -DBOARD=${board} -DOBJDUMP=${ARM_OBJDUMP} -DNM=${ARM_NM}
-                     -DELF=${CMAKE_CURRENT_BINARY_DIR}/${name}_${level}_one.elf -DEVALUATE=${ns}_evaluate
+                     -DELF=${CMAKE_CURRENT_BINARY_DIR}/${name}_${level}_one.elf -DEVALUATE=${ns}_evaluate -DLIBRARY=__aeabi_lmul
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}_${level} -P ${CMAKE_CURRENT_SOURCE_DIR}/disassembly.cmake)
   endforeach()
 endforeach()

@@ -2,7 +2,9 @@
  * and prints each output's bits in hex, one point per line. The same source
  * runs on the emulated board (startup.c provides put) and on the host
  * (host_put.c), so the two outputs can be compared byte for byte. With
- * ONE_POINT only the first point is evaluated (for counting instructions). */
+ * ONE_POINT only the first point is evaluated (for counting instructions);
+ * with FIXED the header is a fixed-point one and the points go through its
+ * NS_inputs_from_real. */
 #include HEADER
 #include "points.h"
 
@@ -36,11 +38,16 @@ int main(void) {
   for (k = 0; k < count; ++k) {
     NAME(_inputs) in;
     NAME(_outputs) out;
+#if defined(FIXED)
+    const NAME(_real_inputs) real = {points[k][0], points[k][1], points[k][2], points[k][3], points[k][4]};
+    in = NAME(_inputs_from_real)(&real);
+#else
     in.phi3 = (NAME(_scalar))points[k][0];
     in.phi3_dot = (NAME(_scalar))points[k][1];
     in.vel_right = (NAME(_scalar))points[k][2];
     in.vel_left = (NAME(_scalar))points[k][3];
     in.curv = (NAME(_scalar))points[k][4];
+#endif
     evaluate_one(&in, &out);
     put_bits((const unsigned char*)&out.e_right, (int)sizeof out.e_right);
     put(",");

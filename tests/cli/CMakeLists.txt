@@ -59,6 +59,12 @@ fuzzc_cli_test(golden_c_header EXIT 0
   STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.h
   REFRESH "build/dsl/fuzzc/fuzzc compile rules/segway.fuzzy --lang c -o tests/golden/segway.h"
   COMMAND $<TARGET_FILE:fuzzc> compile rules/segway.fuzzy --lang c -o -)
+fuzzc_cli_test(golden_c_q15_header EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway_q15.h
+  REFRESH "build/dsl/fuzzc/fuzzc compile rules/segway.fuzzy --lang c --scalar q15 --namespace segway_q15 -o tests/golden/segway_q15.h"
+  COMMAND $<TARGET_FILE:fuzzc> compile rules/segway.fuzzy --lang c --scalar q15 --namespace segway_q15 -o -)
+fuzzc_cli_test(compile_fixed_needs_c EXIT 2 STDERR "fixed point \\(--scalar q15\\|q31\\) is written as C: add --lang c"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.hpp --scalar q15)
 fuzzc_cli_test(compile_bad_lang EXIT 2 STDERR "--lang is c\\+\\+ or c, not 'rust'"
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.h --lang rust)
 fuzzc_cli_test(compile_c_keyword_prefix EXIT 1 STDERR "prefix 'restrict' cannot be a C name"
@@ -69,7 +75,7 @@ fuzzc_cli_test(golden_ir EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy)
 fuzzc_cli_test(compile_help EXIT 0 STDOUT "usage: fuzzc compile FILE.fuzzy -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile --help)
 fuzzc_cli_test(compile_without_output EXIT 2 STDERR "name the header with -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile ${segway})
-fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float, not 'half'"
+fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float \\(or, with --lang c, q15 or q31\\), not 'half'"
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.hpp --scalar half)
 fuzzc_cli_test(compile_keyword_namespace EXIT 1 STDERR "namespace 'class' cannot be a C\\+\\+ name"
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --namespace class)

@@ -3,11 +3,15 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "../points.hpp"
+#include "../support.hpp"
+#include "fuzzy/engine/interpreter.hpp"
 #include "c_evaluate.h"
 #include "segway.hpp"
 #include "segway_float.hpp"
@@ -63,4 +67,30 @@ TEST_CASE("the C header's structure-of-arrays form equals its scalar evaluation"
     CHECK(same_bits(right[k], y[0]));
     CHECK(same_bits(left[k], y[1]));
   }
+}
+
+TEST_CASE("the fixed-point headers stay within their stated bounds of the double interpreter", "[codegen][c][fixed]") {
+  // Q15 carries 2^-15 of each scale: memberships within half a step, the
+  // quotient truncated, the output scale 24 V: 0.73 mV a step. The largest
+  // differences seen on these points are 1.2 mV and 0.019 µV; the bounds leave room.
+  const auto model = test::segway_model();
+  double worst15 = 0, worst31 = 0;
+  std::size_t points = 0;
+  const auto visit = [&](const std::vector<double>& x) {
+    const auto reference = fuzzy::evaluate(model, x);
+    double q15[2], q31[2];
+    c_segway_q15_evaluate(x.data(), q15);
+    c_segway_q31_evaluate(x.data(), q31);
+    for (int o = 0; o < 2; ++o) {
+      worst15 = std::max(worst15, std::abs(q15[o] - reference[static_cast<std::size_t>(o)]));
+      worst31 = std::max(worst31, std::abs(q31[o] - reference[static_cast<std::size_t>(o)]));
+    }
+    ++points;
+  };
+  test::for_each_probe_point(visit);
+  for (const auto& x : test::random_points(20'000)) visit(x);
+  fmt::print("fixed point against the interpreter on {} points: Q15 {:.3g} V, Q31 {:.3g} V\n", points, worst15, worst31);
+  CHECK(worst15 <= 5e-3);
+  CHECK(worst31 <= 1e-6);
+  CHECK(worst15 > 0);  // it is fixed point: exactness would mean the test ran on something else
 }

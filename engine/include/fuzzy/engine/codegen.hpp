@@ -12,7 +12,7 @@ namespace fuzzy {
 
 struct CodegenOptions {
   std::string name_space;       ///< empty: the system's name (C: the prefix of every name)
-  std::string scalar = "double";  ///< "double" or "float"
+  std::string scalar = "double";  ///< "double" or "float"; for C also "q15" or "q31" (fixed point)
   std::string version;          ///< the generator's version, stamped in the header
 };
 
@@ -27,7 +27,9 @@ struct CodegenError : std::runtime_error {
 
 /// The C99 header: PREFIX_inputs, PREFIX_outputs, PREFIX_evaluate(const
 /// PREFIX_inputs*) and the batch forms, bit for bit what generate_header's
-/// evaluate() computes for the same scalar type. Throws CodegenError.
+/// evaluate() computes for the same scalar type. With scalar q15 or q31 the
+/// evaluator is integer-only (Q formats in the header's comment) and the
+/// header adds PREFIX_inputs_from_real and PREFIX_outputs_to_real. Throws CodegenError.
 [[nodiscard]] std::string generate_c_header(const Program& program, const CodegenOptions& options);
 
 }  // namespace fuzzy

@@ -17,6 +17,7 @@ struct ConjunctionSpec {
   double (*combine)(double strength, double membership);
   /// generated code over {a} and {b}; {lo} and {hi} name the header's min and max
   std::string_view code;
+  std::string_view fixed;  ///< the same in fixed point ({mul}: the Q product)
   std::string_view fll;  ///< fuzzylite's T-norm
   std::string_view fis;  ///< MATLAB FIS AndMethod
 };
@@ -26,6 +27,7 @@ struct AggregationSpec {
   std::string_view keyword;
   double (*combine)(double activation, double strength);
   std::string_view code;  ///< generated code over {a} and {b}, as for conjunctions
+  std::string_view fixed;  ///< the same in fixed point ({add}: the sum saturated at 1)
   /// How fuzzylite (whose Takagi–Sugeno average runs over rules) keeps it: the
   /// S-norm joining one term's rules into one, or empty to export rule by rule.
   std::string_view fll_disjunction;
@@ -43,25 +45,30 @@ struct DefuzzifierSpec {
   /// generated code over {num} and {den}; {hi} names the header's max and
   /// {tiny} the scalar type's smallest positive (denormal) value
   std::string_view code;
+  /// In fixed point: {div}, the Q quotient, or nothing ({num} itself); and
+  /// whether the result stays within the hull of the singletons (an average),
+  /// which sets the output's Q scale, or reaches their sum.
+  std::string_view fixed;
+  bool averages;
   std::string_view meaning;
   std::string_view fll;  ///< fuzzylite's defuzzifier
   std::string_view fis;  ///< MATLAB FIS DefuzzMethod
 };
 
 inline constexpr std::array conjunction_specs{
-    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "{lo}({a}, {b})", "Minimum", "min"},
-    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "AlgebraicProduct", "prod"},
+    ConjunctionSpec{"min", [](double a, double b) { return std::min(a, b); }, "{lo}({a}, {b})", "{lo}({a}, {b})", "Minimum", "min"},
+    ConjunctionSpec{"prod", [](double a, double b) { return a * b; }, "{a} * {b}", "{mul}({a}, {b})", "AlgebraicProduct", "prod"},
 };
 
 inline constexpr std::array aggregation_specs{
-    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "{hi}({a}, {b})", "Maximum", "max"},
-    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", "", "sum"},  // Σ over a term's rules is Σ over rules
+    AggregationSpec{"max", [](double a, double b) { return std::max(a, b); }, "{hi}({a}, {b})", "{hi}({a}, {b})", "Maximum", "max"},
+    AggregationSpec{"sum", [](double a, double b) { return a + b; }, "{a} + {b}", "{add}({a}, {b})", "", "sum"},  // Σ over a term's rules is Σ over rules
 };
 
 inline constexpr std::array defuzzifier_specs{
-    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / {hi}({den}, {tiny})",
+    DefuzzifierSpec{"weighted_average", [](double num, double den) { return num / den; }, "{num} / {hi}({den}, {tiny})", "{div}({num}, {den})", true,
                     "sum(act * value) / sum(act) over the output's terms", "WeightedAverage TakagiSugeno", "wtaver"},
-    DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}",
+    DefuzzifierSpec{"weighted_sum", [](double num, double) { return num; }, "{num}", "{num}", false,
                     "sum(act * value) over the output's terms", "WeightedSum TakagiSugeno", "wtsum"},
 };
 

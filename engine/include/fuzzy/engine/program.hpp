@@ -30,6 +30,7 @@ struct Program {
   struct Input {
     std::string name;
     std::string unit;
+    Range extent;  ///< where its memberships change (fuzzy::extent): beyond it each is constant
   };
   struct Membership {
     std::uint32_t input = 0;
