@@ -122,6 +122,16 @@ void write_output(const std::string& path, const std::string& text) {
   }
 }
 
+int write_or_report(const std::string& path, const std::string& text) {
+  try {
+    write_output(path, text);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return exit_bad_input;
+  }
+  return exit_ok;
+}
+
 bool wants_help(Args args) {
   return std::any_of(args.begin(), args.end(), [](std::string_view a) { return a == "-h" || a == "--help"; });
 }

@@ -51,6 +51,9 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
 /// keeps its permissions; a new one is readable by all. "-" is stdout.
 void write_output(const std::string& path, const std::string& text);
 
+/// write_output, printing why it failed: exit_ok, or exit_bad_input after the message.
+int write_or_report(const std::string& path, const std::string& text);
+
 /// True for -h / --help.
 bool wants_help(Args args);
 

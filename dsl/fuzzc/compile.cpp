@@ -74,13 +74,7 @@ int run_compile(Args args) {
     fmt::print(stderr, "{}: error: {}\n", rules, e.what());
     return exit_bad_input;
   }
-  try {
-    write_output(out_path, header);
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return exit_bad_input;
-  }
-  return exit_ok;
+  return write_or_report(out_path, header);
 }
 
 int run_ir(Args args) {

@@ -83,13 +83,7 @@ int run_plot(Args args) {
     svg = fuzzy::plot::maps_svg(model, maps);
   }
   if (what == "explain") svg = fuzzy::plot::explain_svg(model, every_input(model, line, "plot"));
-  try {
-    write_output(output, svg);
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return exit_bad_input;
-  }
-  return exit_ok;
+  return write_or_report(output, svg);
 }
 
 }  // namespace fuzzc

@@ -115,13 +115,7 @@ int run_report(Args args) {
   const std::size_t resolution = resolution_option(line, "report", 201);
   std::vector<std::string> warnings;
   const fuzzy::Model model = load_model(path, &warnings);
-  try {
-    write_output(output, page(path, model, warnings, resolution));
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return exit_bad_input;
-  }
-  return exit_ok;
+  return write_or_report(output, page(path, model, warnings, resolution));
 }
 
 }  // namespace fuzzc

@@ -74,6 +74,7 @@ class CWriter : codegen_detail::Emitter {
     }
     line("");
     structs();
+    inline_macro();
     if (fixed_) {
       fixed_arithmetic();
       fixed_evaluate();
@@ -164,11 +165,6 @@ class CWriter : codegen_detail::Emitter {
     const std::string a = x_ + "_acc_";
     const std::string in = x_ + "_INLINE_";
     const int sign = acc_bits() - 1;
-    line("#if defined(__GNUC__)");
-    line("#define {} static inline __attribute__((always_inline))", in);
-    line("#else");
-    line("#define {} static inline", in);
-    line("#endif");
     line("/* lo and hi keep their first argument unless the second is smaller (larger),");
     line(" * through the sign of the difference: no comparison, so no branch on any core. */");
     line("{2} {0} {1}_lo_({0} a, {0} b) {{", a, x_, in);
@@ -325,6 +321,15 @@ class CWriter : codegen_detail::Emitter {
     line("");
   }
 
+  /// NS_INLINE_: the arithmetic's helpers, inlined even at -Os (a call would hide them from the checks).
+  void inline_macro() {
+    line("#if defined(__GNUC__)");
+    line("#define {}_INLINE_ static inline __attribute__((always_inline))", x_);
+    line("#else");
+    line("#define {}_INLINE_ static inline", x_);
+    line("#endif");
+  }
+
   void arithmetic() {
     const std::string s = x_ + "_scalar";
     const std::string in = x_ + "_INLINE_";
@@ -338,7 +343,6 @@ class CWriter : codegen_detail::Emitter {
     line(" * reaches them but hi(0, NaN) = 0, and no -0 but hi(0, -0) = +0): GCC turns the");
     line(" * masks' clamp into a jump there. */");
     line("#if defined(__GNUC__)");
-    line("#define {} static inline __attribute__((always_inline))", in);
     line("typedef {0} {1}_lane_ __attribute__((vector_size(sizeof({0}))));", s, x_);
     line("typedef {} {}_mask_ __attribute__((vector_size(sizeof({}))));", single_ ? "int" : "long long", x_, s);
     line("{2} {0} {1}_pick_({1}_mask_ second, {0} a, {0} b) {{", s, x_, in);
@@ -369,7 +373,6 @@ class CWriter : codegen_detail::Emitter {
     line("  return {0}_pick_(zero < vd, fallback, value);", x_);
     line("}}");
     line("#else");
-    line("#define {} static inline", in);
     line("{2} {0} {1}_lo_({0} a, {0} b) {{ return b < a ? b : a; }}", s, x_, in);
     line("{2} {0} {1}_hi_({0} a, {0} b) {{ return a < b ? b : a; }}", s, x_, in);
     line("{2} {0} {1}_fired_or_({0} den, {0} value, {0} fallback) {{ return ({0})0 < den ? value : fallback; }}", s, x_, in);

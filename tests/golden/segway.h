@@ -33,6 +33,11 @@ typedef struct segway_outputs {
   segway_scalar e_left;  /**< [V] */
 } segway_outputs;
 
+#if defined(__GNUC__)
+#define segway_INLINE_ static inline __attribute__((always_inline))
+#else
+#define segway_INLINE_ static inline
+#endif
 /* fuzzc's arithmetic: lo and hi keep their first argument unless the second is
  * smaller (larger); a membership is clamp(min(rise, fall), 0, 1), so NaN belongs to
  * no term. Under GCC and clang each is a select on one-lane vectors, which the
@@ -42,7 +47,6 @@ typedef struct segway_outputs {
  * reaches them but hi(0, NaN) = 0, and no -0 but hi(0, -0) = +0): GCC turns the
  * masks' clamp into a jump there. */
 #if defined(__GNUC__)
-#define segway_INLINE_ static inline __attribute__((always_inline))
 typedef segway_scalar segway_lane_ __attribute__((vector_size(sizeof(segway_scalar))));
 typedef long long segway_mask_ __attribute__((vector_size(sizeof(segway_scalar))));
 segway_INLINE_ segway_scalar segway_pick_(segway_mask_ second, segway_scalar a, segway_scalar b) {
@@ -73,7 +77,6 @@ segway_INLINE_ segway_scalar segway_fired_or_(segway_scalar den, segway_scalar v
   return segway_pick_(zero < vd, fallback, value);
 }
 #else
-#define segway_INLINE_ static inline
 segway_INLINE_ segway_scalar segway_lo_(segway_scalar a, segway_scalar b) { return b < a ? b : a; }
 segway_INLINE_ segway_scalar segway_hi_(segway_scalar a, segway_scalar b) { return a < b ? b : a; }
 segway_INLINE_ segway_scalar segway_fired_or_(segway_scalar den, segway_scalar value, segway_scalar fallback) { return (segway_scalar)0 < den ? value : fallback; }
