@@ -5,6 +5,7 @@ add_library(fuzzc_dsl
   src/parse.cpp
   src/lower.cpp
   src/formatter.cpp
+  src/parameters.cpp
 )
 add_library(fuzzc::dsl ALIAS fuzzc_dsl)
 target_include_directories(fuzzc_dsl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
