@@ -7,10 +7,12 @@ add_executable(segway_bench segway_bench.cpp fuzzylite_engine.cpp)
 target_include_directories(segway_bench PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(segway_bench PRIVATE benchmark::benchmark fuzzc::dsl fuzzc::engine fuzzc::codegen fuzzc::plant anexo_b_oracle
                                            ${FUZZYLITE_LIBRARY} fmt::fmt)
-target_compile_definitions(segway_bench PRIVATE FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy")
+target_compile_definitions(segway_bench PRIVATE FUZZC_SEGWAY_RULES="${PROJECT_SOURCE_DIR}/rules/segway.fuzzy"
+                                                 FUZZC_SEGWAY_TUNED_RULES="${PROJECT_SOURCE_DIR}/rules/segway_tuned.fuzzy")
 fuzzc_describe_build(TARGET segway_bench)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float)
+fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway_tuned.fuzzy NAMESPACE segway_tuned)
 # The C99 forms, double and fixed point, beside the C++ header.
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy LANG c)
 fuzzc_generate(TARGET segway_bench RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q15 SCALAR q15 LANG c)

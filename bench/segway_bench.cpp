@@ -4,6 +4,9 @@
 //   run24s/*     a whole 24 s closed-loop run, 2400 steps
 //   batch4096/*  4096 states: a scalar loop against the two batch forms
 //   sweep/*      (q, M1) closed-loop runs on every core, one at a time and batched
+//   hold300s/*   what fuzzc tune scores a candidate by: the weakest of three
+//                users' held torque over 300 s on the nonlinear plant (one
+//                thread), through the tuner's evaluator and the generated header
 // The inputs are a ring of realistic states (the fuzzy loop's own on the thesis
 // scenario, q = 0.8, 1.0, 1.2), so no step sees the input of the one before.
 
@@ -19,11 +22,13 @@
 #include "fuzzy/engine/evaluator.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
+#include "fuzzy/plant/holding.hpp"
 #include "fuzzy/plant/lqr.hpp"
 #include "fuzzy/plant/nonlinear_loop.hpp"
 #include "fuzzylite_engine.hpp"
 #include "segway.hpp"
 #include "segway_float.hpp"
+#include "segway_tuned.hpp"
 #include "segway.h"
 #include "segway_q15.h"
 
@@ -306,6 +311,48 @@ void sweep_q_m1_batched(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * torques);
 }
 
+// ---- the tuner's objective -------------------------------------------------------
+
+/// plant::held_torques for q = 0.8, 1, 1.2 (weakest only, as the objective asks)
+/// with rules/segway_tuned.fuzzy, its runs through `controller` on one thread.
+void hold_benchmark(benchmark::State& state, const BatchFuzzyController& controller) {
+  const std::vector<Parameters> users{thesis_parameters(0.8, bd_anexo_b), thesis_parameters(1.0, bd_anexo_b), thesis_parameters(1.2, bd_anexo_b)};
+  HoldingTest test;
+  test.conditions.voltage_limit = 24;
+  std::size_t runs = 0;
+  for (auto _ : state) {
+    const auto held = held_torques(users, test, [&](const std::vector<HoldingRun>& batch) {
+      runs += batch.size();
+      return holds(batch, controller, test);
+    }, true);
+    benchmark::DoNotOptimize(held);
+  }
+  state.counters["runs"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kAvgIterations);
+}
+
+void hold300s_evaluator(benchmark::State& state) {
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto tuned = fuzzy::dsl::load(fuzzy::dsl::read_source(FUZZC_SEGWAY_TUNED_RULES), diagnostics);
+  if (!tuned) throw std::runtime_error("cannot load " FUZZC_SEGWAY_TUNED_RULES);
+  fuzzy::Evaluator evaluator(fuzzy::compile(*tuned));
+  hold_benchmark(state, [&](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+    std::array<double, 5> x{};
+    std::array<double, 2> e{};
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t i = 0; i < 5; ++i) x[i] = in[i][r];
+      evaluator.evaluate(x, e);
+      out[0][r] = e[0];
+      out[1][r] = e[1];
+    }
+  });
+}
+
+void hold300s_header(benchmark::State& state) {
+  hold_benchmark(state, [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+    segway_tuned::evaluate(segway_tuned::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway_tuned::OutputArrays{out[0], out[1]}, n);
+  });
+}
+
 }  // namespace
 
 BENCHMARK(step_fuzzylite)->Name("step/fuzzylite");
@@ -325,6 +372,8 @@ BENCHMARK(batch4096_scalar_loop)->Name("batch4096/scalar_loop")->Unit(benchmark:
 BENCHMARK(batch4096_array_of_structs)->Name("batch4096/array_of_structs")->Unit(benchmark::kMicrosecond);
 BENCHMARK(batch4096_struct_of_arrays)->Name("batch4096/struct_of_arrays")->Unit(benchmark::kMicrosecond);
 BENCHMARK(sweep_q_m1)->Name("sweep/q_m1")->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(hold300s_evaluator)->Name("hold300s/evaluator")->Unit(benchmark::kMillisecond);
+BENCHMARK(hold300s_header)->Name("hold300s/header")->Unit(benchmark::kMillisecond);
 BENCHMARK(sweep_q_m1_batched)->Name("sweep/q_m1_batched")->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 namespace {

@@ -11,6 +11,7 @@ add_library(fuzzc_plant
   src/closed_loop.cpp
   src/nonlinear.cpp
   src/nonlinear_loop.cpp
+  src/holding.cpp
 )
 add_library(fuzzc::plant ALIAS fuzzc_plant)
 target_include_directories(fuzzc_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -18,12 +19,13 @@ target_include_directories(fuzzc_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(fuzzc_plant PUBLIC Eigen3::Eigen fuzzc::engine)
 target_compile_features(fuzzc_plant PUBLIC cxx_std_20)
 
-# segway-sim: the closed-loop comparison, with the fuzzy controller that fuzzc
-# generates from rules/segway.fuzzy at build time.
+# segway-sim: the closed-loop comparison, with the fuzzy controllers that fuzzc
+# generates from rules/segway.fuzzy and rules/segway_tuned.fuzzy at build time.
 add_executable(segway-sim sim/main.cpp sim/plots.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(segway-sim PRIVATE fuzzc::plant fuzzc::engine fuzzc::plot fmt::fmt Threads::Threads)
 fuzzc_generate(TARGET segway-sim RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
+fuzzc_generate(TARGET segway-sim RULES ${PROJECT_SOURCE_DIR}/rules/segway_tuned.fuzzy NAMESPACE segway_tuned)
 fuzzc_describe_build(TARGET segway-sim)
 fuzzc_manual_page(TARGET segway-sim SUMMARY "the thesis's closed loops of a two-wheeled vehicle for a standing user")
 

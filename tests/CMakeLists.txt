@@ -16,6 +16,7 @@ add_executable(fuzzc_tests
   dsl/fis_interop_test.cpp
   dsl/stress_test.cpp
   dsl/formatter_test.cpp
+  dsl/parameters_test.cpp
 
 )
 target_link_libraries(fuzzc_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen anexo_b_oracle fmt::fmt)
@@ -31,11 +32,13 @@ add_subdirectory(install)
 add_subdirectory(plot)
 add_subdirectory(arm)
 
-# The plant, the LQR and the closed loops; the fuzzy loop uses the generated header.
-add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp plant/nonlinear_loop_test.cpp)
+# The plant, the LQR and the closed loops; the fuzzy loops use the generated headers.
+add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp plant/nonlinear_loop_test.cpp plant/holding_test.cpp
+                           plant/tuned_test.cpp)
 target_link_libraries(plant_tests PRIVATE catch_main fuzzc::plant fuzzc::engine anexo_b_oracle)
 target_compile_definitions(plant_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fuzzc_generate(TARGET plant_tests RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
+fuzzc_generate(TARGET plant_tests RULES ${PROJECT_SOURCE_DIR}/rules/segway_tuned.fuzzy NAMESPACE segway_tuned)
 catch_discover_tests(plant_tests)
 
 if(FUZZC_SANITIZE)

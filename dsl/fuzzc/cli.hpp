@@ -96,7 +96,7 @@ class CommandLine {
 
 // Each subcommand: its entry point and its --help text (main prints it).
 extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, ir_help, plot_help, report_help,
-    table_help;
+    table_help, tune_help;
 int run_check(Args args);
 int run_eval(Args args);
 int run_export(Args args);
@@ -107,5 +107,6 @@ int run_compile(Args args);
 int run_ir(Args args);
 int run_plot(Args args);
 int run_report(Args args);
+int run_tune(Args args);
 
 }  // namespace fuzzc

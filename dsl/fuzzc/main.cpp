@@ -27,6 +27,7 @@ constexpr std::array commands{
     Command{"plot", "draw memberships, control surfaces, rule maps or one evaluation as SVG", fuzzc::run_plot, fuzzc::plot_help},
     Command{"report", "write one offline HTML page with every picture and warning", fuzzc::run_report, fuzzc::report_help},
     Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table, fuzzc::table_help},
+    Command{"tune", "search a vehicle controller's numbers on the nonlinear plant (NLopt)", fuzzc::run_tune, fuzzc::tune_help},
     Command{"ir", "print the flat IR the evaluators and generators read", fuzzc::run_ir, fuzzc::ir_help},
 };
 

@@ -8,11 +8,9 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <random>
-#include <thread>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -21,16 +19,18 @@
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/lqr.hpp"
 #include "fuzzy/plant/nonlinear_loop.hpp"
+#include "fuzzy/plant/parallel.hpp"
 #include "fuzzy/plot/svg.hpp"
 #include "plots.hpp"
-#include "segway.hpp"  // generated from rules/segway.fuzzy at build time
+#include "segway.hpp"        // generated from rules/segway.fuzzy at build time
+#include "segway_tuned.hpp"  // and from rules/segway_tuned.fuzzy (fuzzc tune)
 
 namespace {
 
 using namespace fuzzy::plant;
 
 constexpr int exit_ok = 0, exit_bad_input = 1, exit_usage = 2;
-constexpr std::array<std::string_view, 4> controllers{"fuzzy", "lqr", "lqr-discrete", "lqr-corrected"};
+constexpr std::array<std::string_view, 5> controllers{"fuzzy", "fuzzy-tuned", "lqr", "lqr-discrete", "lqr-corrected"};
 
 struct Usage : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -44,7 +44,7 @@ sampled at 100 Hz. With no command: every controller for users q = 0.8, 1.0,
 ./plots.
 
 commands:
-  run --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
+  run --controller C [--q Q] [--bd BD]
       [--scenario thesis|m1:VALUE|FILE.csv] [--csv OUT.csv] [--plots DIR]
   model [--model thesis|linear] [--q Q] [--bd BD]
       A, B, N, eigenvalues, ranks and the LQR recomputed beside K_ot; linear is
@@ -57,14 +57,16 @@ commands:
   rhs --model thesis|linear|nonlinear [--q Q] [--bd BD] --csv IN.csv
       x_dot at each row of IN.csv (columns phi1,phi1_dot,phi3,phi3_dot,
       alphaD_dot,alphaE_dot,eD,eE,M1; M1 physical, not scaled by q^3), as CSV
-  limits --controller fuzzy|lqr|lqr-discrete [--q Q] [--bd BD]
-  sweep --controller fuzzy|lqr|lqr-discrete [--q 0.6:1.4:0.01] [--m1 0:40:0.25]
+  limits --controller C [--q Q] [--bd BD] [--seconds 24]
+      the largest constant M1 held for that long (--model ... as below)
+  sweep --controller C[,C...] [--q 0.6:1.4:0.01] [--m1 0:40:0.25] [--seconds 24]
       [--bd BD] [--csv OUT.csv] [--plot OUT.svg]
-      every (q, constant M1) for 24 s: bounded or diverged, with the peak lean,
-      as CSV and as a heatmap
+      every (q, constant M1) for that long: bounded or not, with the peak lean,
+      as CSV and as heatmaps, one per controller side by side
 
 controllers:
   fuzzy         rules/segway.fuzzy (compiled by fuzzc), reading the state directly (Anexo B)
+  fuzzy-tuned   rules/segway_tuned.fuzzy: the same rules, numbers from 'fuzzc tune'
   lqr           the published K_ot with the published observer K_o, continuous (Anexo A)
   lqr-discrete  state feedback held over each sample, K from the discrete Riccati
                 equation at 100 Hz with Section 6.1's weights (designed at q = 1)
@@ -90,12 +92,32 @@ A FILE.csv scenario has columns t,M1,h,f, one row per 0.01 s from t = 0.
 Exit status: 0 success, 1 bad input, 2 bad usage.
 )";
 
-std::array<double, 2> fuzzy_voltages(const WheelInputs& w) {
-  const auto out = segway::evaluate(segway::Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
+/// A generated controller (segway::Inputs or segway_tuned::Inputs; evaluate found by ADL).
+template <class Inputs>
+std::array<double, 2> voltages(const WheelInputs& w) {
+  const auto out = evaluate(Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
   return {out.e_right, out.e_left};
 }
 
-double default_bd(std::string_view controller) { return controller == "fuzzy" ? bd_anexo_b : bd_anexo_a; }
+bool is_fuzzy(std::string_view controller) { return controller.starts_with("fuzzy"); }
+
+using FuzzyController = std::array<double, 2> (*)(const WheelInputs&);
+FuzzyController fuzzy_controller(std::string_view controller) {
+  return controller == "fuzzy-tuned" ? voltages<segway_tuned::Inputs> : voltages<segway::Inputs>;
+}
+
+/// The header's structure-of-arrays form, for runs advanced together.
+BatchFuzzyController fuzzy_batch(std::string_view controller) {
+  if (controller == "fuzzy-tuned")
+    return [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+      segway_tuned::evaluate(segway_tuned::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway_tuned::OutputArrays{out[0], out[1]}, n);
+    };
+  return [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
+    segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
+  };
+}
+
+double default_bd(std::string_view controller) { return is_fuzzy(controller) ? bd_anexo_b : bd_anexo_a; }
 
 /// The 100 Hz LQR gain, designed once like K_ot: q = 1, Anexo A's friction.
 const Matrix26& discrete_gain() {
@@ -131,8 +153,8 @@ Trajectory simulate(std::string_view controller, const Parameters& p, const Scen
   if (plant.model == "nonlinear") {
     const Matrix62 S = command_offsets();
     const Matrix26 K = gain_of(controller);
-    if (controller == "fuzzy")
-      run_nonlinear(p, scenario, [](const Vector6& x, double h, double f) { return fuzzy_voltages(wheel_inputs(x, h, f)); },
+    if (is_fuzzy(controller))
+      run_nonlinear(p, scenario, [fuzzy = fuzzy_controller(controller)](const Vector6& x, double h, double f) { return fuzzy(wheel_inputs(x, h, f)); },
                     plant.conditions, t);
     else
       run_nonlinear(p, scenario, [&](const Vector6& x, double h, double f) {
@@ -142,7 +164,10 @@ Trajectory simulate(std::string_view controller, const Parameters& p, const Scen
     t.controller = controller;
   } else {
     const LinearModel model = plant.model == "linear" ? linearise_at_rest(p) : linearise(p);
-    if (controller == "fuzzy") t = run_fuzzy(sample(model), scenario, fuzzy_voltages);
+    if (is_fuzzy(controller)) {
+      t = run_fuzzy(sample(model), scenario, fuzzy_controller(controller));
+      t.controller = controller;
+    }
     else if (controller == "lqr") t = run_lqr_observer(model, scenario, published_K(), published_observer_gain());
     else if (controller == "lqr-discrete") t = run_lqr_discrete(sample(model), scenario, discrete_gain());
     else {
@@ -159,18 +184,6 @@ Trajectory simulate(std::string_view controller, double q, double bd, const Scen
   return simulate(controller, thesis_parameters(q, bd), scenario, plant);
 }
 
-/// Calls work(i) for i = 0 .. n - 1 on every core; each i once, in no set order.
-void parallel_for(std::size_t n, const std::function<void(std::size_t)>& work) {
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) work(i);
-  };
-  std::vector<std::thread> helpers(std::max(1u, std::thread::hardware_concurrency()) - 1);
-  for (auto& h : helpers) h = std::thread(worker);
-  worker();
-  for (auto& h : helpers) h.join();
-}
-
 struct Options {
   std::string controller;
   double q = 1.0;
@@ -181,6 +194,7 @@ struct Options {
   PlantChoice plant;
   std::size_t runs = 200;  // montecarlo
   double spread = 0.1;
+  double seconds = 24.0;  // limits
 };
 
 
@@ -208,7 +222,18 @@ std::array<double, 6> noise_levels(std::string_view option, std::string_view tex
   return levels;
 }
 
-Options parse(const std::vector<std::string_view>& args, std::initializer_list<std::string_view> allowed) {
+/// The controllers of a comma-separated --controller.
+std::vector<std::string_view> listed(std::string_view text) {
+  std::vector<std::string_view> names;
+  for (std::size_t at = 0; at <= text.size();) {
+    const auto comma = std::min(text.find(',', at), text.size());
+    names.push_back(text.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return names;
+}
+
+Options parse(const std::vector<std::string_view>& args, std::initializer_list<std::string_view> allowed, bool several_controllers = false) {
   Options o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const auto option = args[i];
@@ -233,15 +258,20 @@ Options parse(const std::vector<std::string_view>& args, std::initializer_list<s
     if (option == "--encoder") o.plant.conditions.encoder_counts = static_cast<int>(number(option, value));
     if (option == "--delay") o.plant.conditions.delay = number(option, value) != 0;
     if (option == "--seed") o.plant.conditions.seed = static_cast<unsigned>(number(option, value));
+    if (option == "--seconds") o.seconds = number(option, value);
     if (option == "--substeps") o.plant.conditions.substeps = std::max(1, static_cast<int>(number(option, value)));
   }
   if (!(o.q > 0)) throw Usage("--q must be positive");
   if (o.plant.model != "thesis" && o.plant.model != "linear" && o.plant.model != "nonlinear")
     throw Usage(fmt::format("unknown model '{}'; use thesis, linear or nonlinear", o.plant.model));
-  if (std::find(allowed.begin(), allowed.end(), "--controller") != allowed.end() &&
-      std::find(controllers.begin(), controllers.end(), o.controller) == controllers.end())
-    throw Usage(o.controller.empty() ? "which --controller? fuzzy, lqr, lqr-discrete or lqr-corrected"
-                                     : fmt::format("unknown controller '{}'; use fuzzy, lqr, lqr-discrete or lqr-corrected", o.controller));
+  if (std::find(allowed.begin(), allowed.end(), "--controller") != allowed.end()) {
+    if (o.controller.empty()) throw Usage("which --controller? fuzzy, fuzzy-tuned, lqr, lqr-discrete or lqr-corrected");
+    const auto names = listed(o.controller);
+    if (names.size() > 1 && !several_controllers) throw Usage(fmt::format("--controller '{}': this command runs one controller", o.controller));
+    for (const auto name : names)
+      if (std::find(controllers.begin(), controllers.end(), name) == controllers.end())
+        throw Usage(fmt::format("unknown controller '{}'; use fuzzy, fuzzy-tuned, lqr, lqr-discrete or lqr-corrected", name));
+  }
   return o;
 }
 
@@ -281,22 +311,22 @@ std::string divergence_note(const Trajectory& t) {
   return t.diverged_at ? fmt::format("diverged at t = {:.2f} s (a state passed ±{})", *t.diverged_at, divergence_bound) : "";
 }
 
-/// Whether `controller` holds a constant M1 for 24 s: no state past the bound, the user not fallen.
-bool holds(std::string_view controller, double q, double bd, double M1, const PlantChoice& plant) {
-  const Trajectory t = simulate(controller, q, bd, constant_torque(M1), plant);
+/// Whether `controller` holds a constant M1 for `seconds`: no state past the bound, the user not fallen.
+bool holds(std::string_view controller, double q, double bd, double M1, const PlantChoice& plant, double seconds) {
+  const Trajectory t = simulate(controller, q, bd, constant_torque(M1, seconds), plant);
   return !t.diverged_at && !t.fell_at;
 }
 
 constexpr double limit_search_upper = 1000.0;
 
-std::string bisected_limit(std::string_view controller, double q, double bd, const PlantChoice& plant) {
-  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m, plant); }, limit_search_upper);
+std::string bisected_limit(std::string_view controller, double q, double bd, const PlantChoice& plant, double seconds = 24.0) {
+  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m, plant, seconds); }, limit_search_upper);
   return limit >= limit_search_upper ? fmt::format(">= {:.0f}", limit_search_upper) : fmt::format("{:.2f}", limit);
 }
 
 std::string limit_text(std::string_view controller, double q, double bd, const PlantChoice& plant) {
   // a stable linear loop holds every constant M1
-  if (controller != "fuzzy" && plant.model != "nonlinear") return "any (linear)";
+  if (!is_fuzzy(controller) && plant.model != "nonlinear") return "any (linear)";
   return bisected_limit(controller, q, bd, plant);
 }
 
@@ -304,20 +334,24 @@ std::string seconds(const std::optional<double>& t, double window) {
   return t ? fmt::format("{:.2f} s", *t) : fmt::format("> {:.2f} s", window);
 }
 
-void print_table(const std::vector<std::string_view>& rows, const PlantChoice& plant, const std::string& dir, const std::string& prefix) {
-  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "controller", "q", "bd", "forward", "turn",
-             "|phi1| max", "|phi3| max", "|u| max", "M1 limit");
-  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}\n", "", "", "", "response", "response", "[rad]", "[rad]", "[V]",
-             "[N·m]");
+/// The comparison table; with `held_seconds`, a column of the largest constant M1 held that long too.
+void print_table(const std::vector<std::string_view>& rows, const PlantChoice& plant, const std::string& dir, const std::string& prefix,
+                 std::optional<double> held_seconds = std::nullopt) {
+  const std::string held_head = held_seconds ? fmt::format(" {:>12}", fmt::format("held {:.0f} s", *held_seconds)) : "";
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}{}\n", "controller", "q", "bd", "forward", "turn",
+             "|phi1| max", "|phi3| max", "|u| max", "M1 limit", held_head);
+  fmt::print("{:<13} {:>4} {:>8} {:>12} {:>12} {:>10} {:>10} {:>9} {:>12}{}\n", "", "", "", "response", "response", "[rad]", "[rad]", "[V]",
+             "[N·m]", held_seconds ? fmt::format(" {:>12}", "[N·m]") : "");
   for (const auto controller : rows) {
     for (const double q : {0.8, 1.0, 1.2}) {
       const double bd = default_bd(controller);
       const Scenario scenario = thesis_scenario(q);
       const Trajectory t = simulate(controller, q, bd, scenario, plant);
       const Summary s = summarise(t);
-      fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}  {}\n", controller, q, bd,
+      const std::string held = held_seconds ? fmt::format(" {:>12}", bisected_limit(controller, q, bd, plant, *held_seconds)) : "";
+      fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}{}  {}\n", controller, q, bd,
                  seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
-                 limit_text(controller, q, bd, plant), divergence_note(t));
+                 limit_text(controller, q, bd, plant), held, divergence_note(t));
       write_file(fmt::format("{}/{}{}_q{:.1f}.svg", dir, prefix, controller, q), segway_sim::figure(t, scenario));
     }
   }
@@ -336,8 +370,9 @@ int main_job() {
   nonlinear.conditions.voltage_limit = 24;
   fmt::print("\nThe same on the nonlinear plant (docs/plant.md), voltages saturated at ±24 V; lqr is K_ot as\n");
   fmt::print("state feedback, lqr-corrected the 100 Hz LQR designed on the corrected linear model. M1 limit:\n");
-  fmt::print("also without the user falling (|phi3| or |phi1 + phi3| past pi/2).\n\n");
-  print_table({"fuzzy", "lqr", "lqr-corrected"}, nonlinear, dir, "nonlinear_");
+  fmt::print("also without the user falling (|phi3| or |phi1 + phi3| past pi/2); held 300 s: the same over 300 s.\n");
+  fmt::print("fuzzy-tuned: rules/segway_tuned.fuzzy, the thesis's rules with the numbers 'fuzzc tune' found (README).\n\n");
+  print_table({"fuzzy", "fuzzy-tuned", "lqr", "lqr-corrected"}, nonlinear, dir, "nonlinear_", 300.0);
   fmt::print("\nPlots: {0}/<controller>_q<q>.svg and {0}/nonlinear_<controller>_q<q>.svg (angles, wheel speeds,\n"
              "voltages, commands, the user's silhouette).\n", dir);
   return exit_ok;
@@ -416,61 +451,78 @@ std::vector<double> grid(std::string_view option, std::string_view text) {
   return values;
 }
 
-int sweep(const std::vector<std::string_view>& args) {
-  const Options o = parse(args, {"--controller", "--q", "--m1", "--bd", "--csv", "--plot", "--model", "--saturation", "--current-limit", "--noise",
-                                  "--encoder", "--delay", "--seed", "--substeps"});
-  const auto qs = grid("--q", o.q_grid), torques = grid("--m1", o.m1_grid);
-  const double bd = o.bd.value_or(default_bd(o.controller));
-  fuzzy::plot::Heatmap map;
-  map.x = {torques.front(), torques.back()};
-  map.y = {qs.front(), qs.back()};
-  map.columns = torques.size();
-  map.rows = qs.size();
-  map.label = "peak lean [rad]";
-  map.diverging = false;
-  // Each (q, M1) run on its own: spread over the cores, gathered in grid order.
-  struct Cell {
-    const char* status = "bounded";
-    double lean = 0;  ///< the trunk from vertical, |phi1 + phi3|
-  };
-  std::vector<Cell> cells(qs.size() * torques.size());
-  if (o.controller == "fuzzy" && o.plant.model != "nonlinear") {
+/// One controller's map: each (q, M1) run, bounded or not, with its peak lean.
+struct SweepCell {
+  const char* status = "bounded";
+  double lean = 0;  ///< the trunk from vertical, |phi1 + phi3|
+};
+
+std::vector<SweepCell> sweep_cells(std::string_view controller, const std::vector<double>& qs, const std::vector<double>& torques, double bd,
+                                   const PlantChoice& plant, double seconds) {
+  std::vector<SweepCell> cells(qs.size() * torques.size());
+  if (is_fuzzy(controller) && plant.model != "nonlinear") {
     // A user's torques advance together through the header's structure-of-arrays form.
-    const BatchFuzzyController batch = [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-      segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
-    };
+    const BatchFuzzyController batch = fuzzy_batch(controller);
     parallel_for(qs.size(), [&](std::size_t row) {
       const Parameters p = thesis_parameters(qs[row], bd);
-      const auto runs = sweep_fuzzy(sample(linear_model(o.plant.model, p)), torques, 24.0, batch);
+      const auto runs = sweep_fuzzy(sample(linear_model(plant.model, p)), torques, seconds, batch);
       for (std::size_t c = 0; c < runs.size(); ++c)
         cells[row * torques.size() + c] = {runs[c].diverged_at ? "diverged" : "bounded", runs[c].peak_lean};
     });
-  } else parallel_for(cells.size(), [&](std::size_t i) {
-    const Trajectory t = simulate(o.controller, qs[i / torques.size()], bd, constant_torque(torques[i % torques.size()]), o.plant);
+    return cells;
+  }
+  // Each (q, M1) run on its own: spread over the cores, gathered in grid order.
+  parallel_for(cells.size(), [&](std::size_t i) {
+    const Trajectory t = simulate(controller, qs[i / torques.size()], bd, constant_torque(torques[i % torques.size()], seconds), plant);
     for (const auto& x : t.x) cells[i].lean = std::max(cells[i].lean, std::abs(x[0] + x[2]));
     cells[i].status = t.fell_at ? "fell" : t.diverged_at ? "diverged" : "bounded";
   });
+  return cells;
+}
 
-  std::string csv = "q,M1,status,peak_lean\n";
-  std::size_t bounded = 0;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const bool held = std::string_view(cells[i].status) == "bounded";
-    bounded += held;
-    map.values.push_back(held ? cells[i].lean : std::nan(""));
-    csv += fmt::format("{},{},{},{}\n", fuzzy::csv::format_number(qs[i / torques.size()]), fuzzy::csv::format_number(torques[i % torques.size()]),
-                       cells[i].status, fuzzy::csv::format_number(cells[i].lean));
-  }
-  fmt::print("{} bd = {}{}: {} of {} runs (q {} x M1 {}, 24 s each) bounded, the rest {}\n", o.controller, bd,
-             o.plant.model == "thesis" ? "" : ", " + o.plant.model + " plant", bounded, qs.size() * torques.size(), o.q_grid, o.m1_grid,
-             o.plant.model == "nonlinear" ? "fell or diverged" : "diverged");
-  if (!o.csv.empty()) write_file(o.csv, csv);
-  if (!o.plot.empty()) {
-    auto panel = fuzzy::plot::panel(fmt::format("{} ({} plant): peak lean |phi1 + phi3| over 24 s (grey: fell or diverged)", o.controller, o.plant.model), "constant M1 [N·m]",
-                                    "q (user's size)");
+int sweep(const std::vector<std::string_view>& args) {
+  const Options o = parse(args, {"--controller", "--q", "--m1", "--bd", "--csv", "--plot", "--model", "--saturation", "--current-limit", "--noise",
+                                  "--encoder", "--delay", "--seed", "--substeps", "--seconds"}, true);
+  const auto qs = grid("--q", o.q_grid), torques = grid("--m1", o.m1_grid);
+  std::string csv = "controller,q,M1,status,peak_lean\n";
+  std::vector<fuzzy::plot::Panel> panels;
+  for (const auto controller : listed(o.controller)) {
+    const double bd = o.bd.value_or(default_bd(controller));
+    const auto cells = sweep_cells(controller, qs, torques, bd, o.plant, o.seconds);
+    fuzzy::plot::Heatmap map;
+    map.x = {torques.front(), torques.back()};
+    map.y = {qs.front(), qs.back()};
+    map.columns = torques.size();
+    map.rows = qs.size();
+    map.label = "peak lean [rad]";
+    map.diverging = false;
+    std::size_t bounded = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const bool held = std::string_view(cells[i].status) == "bounded";
+      bounded += held;
+      map.values.push_back(held ? cells[i].lean : std::nan(""));
+      csv += fmt::format("{},{},{},{},{}\n", controller, fuzzy::csv::format_number(qs[i / torques.size()]),
+                         fuzzy::csv::format_number(torques[i % torques.size()]), cells[i].status, fuzzy::csv::format_number(cells[i].lean));
+    }
+    fmt::print("{} bd = {}{}: {} of {} runs (q {} x M1 {}, {} s each) bounded, the rest {}\n", controller, bd,
+               o.plant.model == "thesis" ? "" : ", " + o.plant.model + " plant", bounded, cells.size(), o.q_grid, o.m1_grid, o.seconds,
+               o.plant.model == "nonlinear" ? "fell or diverged" : "diverged");
+    auto panel = fuzzy::plot::panel(fmt::format("{} (bd = {})", controller, bd), "constant M1 [N·m]", "q (user's size)");
     panel.heatmap = std::move(map);
-    write_file(o.plot, fuzzy::plot::render_svg(fmt::format("Where {} holds a constant hip torque (bd = {})", o.controller, bd), {panel},
-                                               {1, 820, 560}));
+    panels.push_back(std::move(panel));
   }
+  // One colour scale for every map, so that side by side they compare.
+  fuzzy::plot::Interval leans{0, 0};
+  for (const auto& p : panels)
+    for (const double v : p.heatmap->values)
+      if (std::isfinite(v)) leans.high = std::max(leans.high, v);
+  for (auto& p : panels) p.heatmap->scale = leans;
+  if (!o.csv.empty()) write_file(o.csv, csv);
+  if (!o.plot.empty())
+    write_file(o.plot, fuzzy::plot::render_svg(fmt::format("Peak lean |phi1 + phi3| under a constant hip torque held {} s, {} plant (grey: {})",
+                                                           o.seconds, o.plant.model,
+                                                           o.plant.model == "nonlinear" ? "fell or diverged" : "diverged"),
+                                               panels, {static_cast<int>(panels.size()), 820, 560}));
   return exit_ok;
 }
 
@@ -553,12 +605,12 @@ int montecarlo(std::vector<std::string_view> args) {
 
 int limits(const std::vector<std::string_view>& args) {
   const Options o = parse(args, {"--controller", "--q", "--bd", "--model", "--saturation", "--current-limit", "--noise", "--encoder", "--delay",
-                                  "--seed", "--substeps"});
+                                  "--seed", "--substeps", "--seconds"});
   const double bd = o.bd.value_or(default_bd(o.controller));
-  fmt::print("{} q = {} bd = {}: largest constant M1 with every state within ±{} for 24 s (h = f = 0), by bisection to 0.01 N·m:\n",
-             o.controller, o.q, bd, divergence_bound);
-  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd, o.plant));
-  if (o.controller != "fuzzy" && o.plant.model != "nonlinear") {
+  fmt::print("{} q = {} bd = {}: largest constant M1 with every state within ±{}{} for {} s (h = f = 0), by bisection to 0.01 N·m:\n",
+             o.controller, o.q, bd, divergence_bound, o.plant.model == "nonlinear" ? " and the user standing" : "", o.seconds);
+  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd, o.plant, o.seconds));
+  if (!is_fuzzy(o.controller) && o.plant.model != "nonlinear") {
     const LinearModel m = linear_model(o.plant.model, thesis_parameters(o.q, bd));
     const Matrix26 K = gain_of(o.controller);
     const Vector6 steady = -(m.A + m.B * K).inverse() * m.N.col(0);

@@ -206,3 +206,35 @@ if(XMLLINT)
            COMMAND ${XMLLINT} --noout ${sim_dir}/plots/fuzzy_q1.0.svg ${sim_dir}/plots/nonlinear_lqr-corrected_q1.2.svg ${sim_dir}/sweep.svg)
   set_tests_properties(cli.sim_pictures_valid_svg PROPERTIES FIXTURES_REQUIRED sim_pictures)
 endif()
+
+# fuzzc tune: the command line, a short search, and rules/segway_tuned.fuzzy reproduced.
+fuzzc_cli_test(tune_help EXIT 0 STDOUT "usage: fuzzc tune FILE.fuzzy --vary GROUP" COMMAND $<TARGET_FILE:fuzzc> tune --help)
+fuzzc_cli_test(tune_without_vary EXIT 2 STDERR "tune: what may move\\? give at least one --vary"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} -o unused.fuzzy)
+fuzzc_cli_test(tune_without_output EXIT 2 STDERR "tune: where should the tuned file go\\? give -o OUT.fuzzy"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3)
+fuzzc_cli_test(tune_unknown_target EXIT 2 STDERR "tune: --vary phi3,phi4: 'phi4' names no number"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3,phi4 -o unused.fuzzy)
+fuzzc_cli_test(tune_target_twice EXIT 2 STDERR "tune: --vary phi3.Z: 'phi3.Z' moves already with --vary phi3"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3 --vary phi3.Z -o unused.fuzzy)
+fuzzc_cli_test(tune_bad_bounds EXIT 2 STDERR "tune: --vary phi3=2:1: the factor's bounds are LOW:HIGH with 0 < LOW <= HIGH"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3=2:1 -o unused.fuzzy)
+fuzzc_cli_test(tune_past_the_voltage_limit EXIT 2 STDERR "tune: --vary e_right.PB=1.5:2: its singletons pass the 24 V limit for every factor from 1.5"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary e_right.PB=1.5:2 -o unused.fuzzy)
+fuzzc_cli_test(tune_not_a_vehicle EXIT 1 STDERR "minimal.fuzzy: error: it reads 1 input; tune drives the vehicle"
+  COMMAND $<TARGET_FILE:fuzzc> tune tests/dsl/cases/good/minimal.fuzzy --vary x -o unused.fuzzy)
+add_test(NAME cli.tune_short_run
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DSOURCE=${segway} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tune_run
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_run.cmake)
+# The documented search, start to finish (minutes; not under the sanitizers,
+# which change no number and would take an hour).
+set(segway_tune_command
+  tune rules/segway.fuzzy --vary phi3=1:40 --vary phi3_dot=0.05:8 --vary vel_*=0.5:16 --vary curv=0.25:16
+  --vary e_*.?M=0.25:4 --vary e_*.?S=0.05:2 --seed 1)
+if(NOT FUZZC_SANITIZE)
+  fuzzc_cli_test(tune_reproduces_segway_tuned EXIT 0
+    STDOUT_FILE ${PROJECT_SOURCE_DIR}/rules/segway_tuned.fuzzy
+    REFRESH "build/dsl/fuzzc/fuzzc tune rules/segway.fuzzy --vary phi3=1:40 --vary phi3_dot=0.05:8 --vary 'vel_*=0.5:16' --vary curv=0.25:16 --vary 'e_*.?M=0.25:4' --vary 'e_*.?S=0.05:2' --seed 1 -o rules/segway_tuned.fuzzy"
+    COMMAND $<TARGET_FILE:fuzzc> ${segway_tune_command} -o -)
+  set_tests_properties(cli.tune_reproduces_segway_tuned PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <tuple>
 
 #include "../points.hpp"
 #include "../support.hpp"
@@ -100,4 +101,38 @@ TEST_CASE("a byte-order mark and CRLF line ends give the same model", "[segway]"
   for (const double phi3 : {-0.02, -0.004, 0.0, 0.007})
     CHECK(fuzzy::evaluate(windows, std::vector{phi3, 0.01, -0.2, 0.3, 0.05}) ==
           fuzzy::evaluate(plain, std::vector{phi3, 0.01, -0.2, 0.3, 0.05}));
+}
+
+TEST_CASE("rules/segway_tuned.fuzzy is the thesis's controller with other numbers: the same terms, shapes and rules", "[segway][tuned]") {
+  const auto thesis = test::segway_model();
+  const auto source = fuzzy::dsl::read_source(test::repository_path("rules/segway_tuned.fuzzy"));
+  const auto tuned = test::model_from(source.text, source.name);
+  REQUIRE(tuned.inputs.size() == thesis.inputs.size());
+  bool moved = false;
+  for (std::size_t i = 0; i < thesis.inputs.size(); ++i) {
+    REQUIRE(tuned.inputs[i].name == thesis.inputs[i].name);
+    REQUIRE(tuned.inputs[i].terms.size() == thesis.inputs[i].terms.size());
+    for (std::size_t t = 0; t < thesis.inputs[i].terms.size(); ++t) {
+      CHECK(tuned.inputs[i].terms[t].name == thesis.inputs[i].terms[t].name);
+      CHECK(tuned.inputs[i].terms[t].shape == thesis.inputs[i].terms[t].shape);
+      moved |= tuned.inputs[i].terms[t].breakpoints != thesis.inputs[i].terms[t].breakpoints;
+    }
+  }
+  REQUIRE(tuned.outputs.size() == thesis.outputs.size());
+  for (std::size_t o = 0; o < thesis.outputs.size(); ++o) {
+    REQUIRE(tuned.outputs[o].terms.size() == thesis.outputs[o].terms.size());
+    for (std::size_t t = 0; t < thesis.outputs[o].terms.size(); ++t) {
+      CHECK(tuned.outputs[o].terms[t].name == thesis.outputs[o].terms[t].name);
+      CHECK(std::abs(tuned.outputs[o].terms[t].value) <= 24);
+    }
+  }
+  CHECK(moved);
+  REQUIRE(tuned.rules.size() == thesis.rules.size());
+  for (std::size_t r = 0; r < thesis.rules.size(); ++r) {
+    CHECK(tuned.rules[r].conditions == thesis.rules[r].conditions);
+    CHECK(tuned.rules[r].output == thesis.rules[r].output);
+    CHECK(tuned.rules[r].term == thesis.rules[r].term);
+  }
+  CHECK(std::tie(tuned.operators.conjunction, tuned.operators.aggregation, tuned.operators.defuzzifier) ==
+        std::tie(thesis.operators.conjunction, thesis.operators.aggregation, thesis.operators.defuzzifier));
 }

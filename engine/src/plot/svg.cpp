@@ -140,6 +140,7 @@ std::string contour_path(const Heatmap& m, double level, const Frame& f) {
 void draw_heatmap(std::string& out, const Heatmap& m, const Frame& f) {
   Range values;
   for (const double v : m.values) values.add(v);
+  if (m.scale) values.add(m.scale->low), values.add(m.scale->high);
   values.settle();
   std::vector<std::uint8_t> rgb;
   rgb.reserve(m.values.size() * 3);

@@ -40,6 +40,7 @@ struct Heatmap {
   std::string label;           ///< the colour bar's
   std::vector<double> contours;
   bool diverging = true;       ///< blue below 0, red above, white at 0; else a sequential scale
+  std::optional<Interval> scale;  ///< values the colours span besides the data's (maps side by side share one)
 };
 
 /// A grid of labelled cells over categorical axes, each coloured by its value
