@@ -43,8 +43,8 @@ what may move:
       output (its singletons) or VARIABLE.TERM (one term's numbers); either
       name may be a shell pattern ('e_*.?M': PM and NM of both outputs).
       Targets of one group move together: 'vel_right,vel_left' (or 'vel_*')
-      keeps the wheels alike. No singleton passes the voltage limit and each output's
-      singletons keep their order.
+      keeps the wheels alike. No singleton passes the voltage limit and
+      each output's singletons keep their order.
 objective (maximised):
   --objective held-torque|scenario
       held-torque (default): the smallest over the users of the largest
@@ -56,7 +56,6 @@ objective (maximised):
                       holds M, the penalties decide (default: no target)
   --lean-weight W     per rad·s of the thesis scenario's integral of
                       |phi1| + |phi3|, averaged over the users (default 0.1)
-  --voltage-weight W  per volt of the scenario's largest |e| (default 0.01)
   --tracking-weight W per rad of its integral of the wheel-speed errors the
                       controller reads, |vel_right| + |vel_left|, averaged
                       over the users (default 0.1)
@@ -64,6 +63,7 @@ objective (maximised):
                       the sum of |e[k] - e[k-1]| over both motors, averaged
                       over the users (default 0.0001): a controller that
                       holds much by switching ±24 V at 100 Hz scores less
+  --voltage-weight W  per volt of the scenario's largest |e| (default 0.01)
   Constraints: in the thesis scenario every user stays standing, with peaks
   of |phi1 + phi3| (the trunk from vertical) and |phi1| (against the frame)
   no larger than under FILE's own numbers. A candidate breaking one scores

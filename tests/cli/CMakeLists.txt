@@ -238,3 +238,12 @@ if(NOT FUZZC_SANITIZE)
     COMMAND $<TARGET_FILE:fuzzc> ${segway_tune_command} -o -)
   set_tests_properties(cli.tune_reproduces_segway_tuned PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 endif()
+# The objective's options reach the score: the report states the one searched.
+fuzzc_cli_test(tune_objective_options EXIT 0
+  STDOUT "Score: the smallest torque held for 20 s with every rung of 1 N·m below it \\(to 0.5 N·m; counted up to 1 N·m\\) less 0.2 per rad·s"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3=1:2 --users 1 --hold-seconds 20 --step 1 --tolerance 0.5 --torque-target 1
+          --lean-weight 0.2 --global none --local cobyla --local-evaluations 2 -o ${CMAKE_CURRENT_BINARY_DIR}/objective_options.fuzzy)
+fuzzc_cli_test(tune_scenario_objective EXIT 0
+  STDOUT "Score: minus 0.1 per rad·s .*\\| 1 \\| - → - \\|"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${segway} --vary phi3=1:2 --users 1 --objective scenario
+          --global none --local cobyla --local-evaluations 2 -o ${CMAKE_CURRENT_BINARY_DIR}/scenario_objective.fuzzy)
