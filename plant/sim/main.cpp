@@ -319,15 +319,14 @@ bool holds(std::string_view controller, double q, double bd, double M1, const Pl
 
 constexpr double limit_search_upper = 1000.0;
 
-std::string bisected_limit(std::string_view controller, double q, double bd, const PlantChoice& plant, double seconds = 24.0) {
-  const double limit = largest_bounded_torque([&](double m) { return holds(controller, q, bd, m, plant, seconds); }, limit_search_upper);
-  return limit >= limit_search_upper ? fmt::format(">= {:.0f}", limit_search_upper) : fmt::format("{:.2f}", limit);
+/// The largest constant M1 in [0, upper] held for `seconds`, by bisection to 0.01 N·m.
+double bisected_limit(std::string_view controller, double q, double bd, const PlantChoice& plant, double seconds = 24.0,
+                      double upper = limit_search_upper) {
+  return largest_bounded_torque([&](double m) { return holds(controller, q, bd, m, plant, seconds); }, upper);
 }
 
-std::string limit_text(std::string_view controller, double q, double bd, const PlantChoice& plant) {
-  // a stable linear loop holds every constant M1
-  if (!is_fuzzy(controller) && plant.model != "nonlinear") return "any (linear)";
-  return bisected_limit(controller, q, bd, plant);
+std::string limit_string(double limit) {
+  return limit >= limit_search_upper ? fmt::format(">= {:.0f}", limit_search_upper) : fmt::format("{:.2f}", limit);
 }
 
 std::string seconds(const std::optional<double>& t, double window) {
@@ -348,10 +347,15 @@ void print_table(const std::vector<std::string_view>& rows, const PlantChoice& p
       const Scenario scenario = thesis_scenario(q);
       const Trajectory t = simulate(controller, q, bd, scenario, plant);
       const Summary s = summarise(t);
-      const std::string held = held_seconds ? fmt::format(" {:>12}", bisected_limit(controller, q, bd, plant, *held_seconds)) : "";
+      // A stable linear loop holds every constant M1.
+      const bool any = !is_fuzzy(controller) && plant.model != "nonlinear";
+      const double limit = any ? INFINITY : bisected_limit(controller, q, bd, plant);
+      // Held longer, never more: the 24 s limit bounds the search.
+      const std::string held =
+          held_seconds ? fmt::format(" {:>12}", limit_string(bisected_limit(controller, q, bd, plant, *held_seconds, limit))) : "";
       fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}{}  {}\n", controller, q, bd,
                  seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
-                 limit_text(controller, q, bd, plant), held, divergence_note(t));
+                 any ? "any (linear)" : limit_string(limit), held, divergence_note(t));
       write_file(fmt::format("{}/{}{}_q{:.1f}.svg", dir, prefix, controller, q), segway_sim::figure(t, scenario));
     }
   }
@@ -609,7 +613,7 @@ int limits(const std::vector<std::string_view>& args) {
   const double bd = o.bd.value_or(default_bd(o.controller));
   fmt::print("{} q = {} bd = {}: largest constant M1 with every state within ±{}{} for {} s (h = f = 0), by bisection to 0.01 N·m:\n",
              o.controller, o.q, bd, divergence_bound, o.plant.model == "nonlinear" ? " and the user standing" : "", o.seconds);
-  fmt::print("  {} N·m\n", bisected_limit(o.controller, o.q, bd, o.plant, o.seconds));
+  fmt::print("  {} N·m\n", limit_string(bisected_limit(o.controller, o.q, bd, o.plant, o.seconds)));
   if (!is_fuzzy(o.controller) && o.plant.model != "nonlinear") {
     const LinearModel m = linear_model(o.plant.model, thesis_parameters(o.q, bd));
     const Matrix26 K = gain_of(o.controller);

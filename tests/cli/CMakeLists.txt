@@ -87,8 +87,9 @@ add_test(NAME cli.compile_keeps_output_on_error
 
 # segway-sim, in a folder of its own since it writes plots/ there
 set(sim_dir ${CMAKE_CURRENT_BINARY_DIR}/sim)
+# The main job: the thesis's table, then the nonlinear plant's with the tuned controller and the 300 s column.
 fuzzc_cli_test(sim_main_job EXIT 0 WORKDIR ${sim_dir}
-  STDOUT "fuzzy +1.0 +0.0035 .* 7.28 .*lqr +1.0 +0.00035 .*any \\(linear\\).*Plots: plots/"
+  STDOUT "fuzzy +1.0 +0.0035 .* 7.28 .*lqr +1.0 +0.00035 .*any \\(linear\\).*on the nonlinear plant.*held 300 s.*fuzzy +1.0 +0.0035 .* 4.16 +1.65 .*fuzzy-tuned +1.0 +0.0035 .* 23.2[0-9] +23.2[0-9] .*lqr-corrected +1.0 +0.00035 .*Plots: plots/"
   COMMAND $<TARGET_FILE:segway-sim>)
 fuzzc_cli_test(sim_divergence_reported EXIT 0 WORKDIR ${sim_dir}
   STDOUT "diverged at t = 14.52 s"
@@ -180,9 +181,6 @@ fuzzc_cli_test(sim_sweep_bad_grid EXIT 2 WORKDIR ${sim_dir} STDERR "--m1 takes L
   COMMAND $<TARGET_FILE:segway-sim> sweep --controller lqr --m1 40)
 
 # The nonlinear plant from the command line
-fuzzc_cli_test(sim_main_job_nonlinear EXIT 0 WORKDIR ${sim_dir}
-  STDOUT "on the nonlinear plant.*fuzzy +1.0 +0.0035 .*lqr-corrected +1.0 +0.00035 "
-  COMMAND $<TARGET_FILE:segway-sim>)
 fuzzc_cli_test(sim_model_linear EXIT 0 WORKDIR ${sim_dir}
   STDOUT "nonlinear plant linearised at rest.*open-loop eigenvalues:  3.74"
   COMMAND $<TARGET_FILE:segway-sim> model --model linear)
