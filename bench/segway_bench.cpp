@@ -22,6 +22,7 @@
 #include "fuzzy/engine/evaluator.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
+#include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/holding.hpp"
 #include "fuzzy/plant/lqr.hpp"
 #include "fuzzy/plant/nonlinear_loop.hpp"
@@ -299,9 +300,7 @@ void sweep_q_m1_batched(benchmark::State& state) {
   for (int u = 0; u < users; ++u) plants.push_back(fuzzy_plant(0.8 + 0.05 * u));
   std::vector<double> m1;
   for (int t = 0; t < torques; ++t) m1.push_back(0.2 * t);
-  const BatchFuzzyController controller = [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
-  };
+  const BatchFuzzyController controller = generated_batch<segway::InputArrays, segway::OutputArrays>();
   int next = state.thread_index();
   for (auto _ : state) {
     auto runs = sweep_fuzzy(plants[static_cast<std::size_t>(next % users)], m1, 24.0, controller);
@@ -348,9 +347,7 @@ void hold300s_evaluator(benchmark::State& state) {
 }
 
 void hold300s_header(benchmark::State& state) {
-  hold_benchmark(state, [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    segway_tuned::evaluate(segway_tuned::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway_tuned::OutputArrays{out[0], out[1]}, n);
-  });
+  hold_benchmark(state, generated_batch<segway_tuned::InputArrays, segway_tuned::OutputArrays>());
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
+#include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/lqr.hpp"
 #include "fuzzy/plant/nonlinear_loop.hpp"
 #include "fuzzy/plant/parallel.hpp"
@@ -92,29 +93,17 @@ A FILE.csv scenario has columns t,M1,h,f, one row per 0.01 s from t = 0.
 Exit status: 0 success, 1 bad input, 2 bad usage.
 )";
 
-/// A generated controller (segway::Inputs or segway_tuned::Inputs; evaluate found by ADL).
-template <class Inputs>
-std::array<double, 2> voltages(const WheelInputs& w) {
-  const auto out = evaluate(Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
-  return {out.e_right, out.e_left};
-}
-
 bool is_fuzzy(std::string_view controller) { return controller.starts_with("fuzzy"); }
 
 using FuzzyController = std::array<double, 2> (*)(const WheelInputs&);
 FuzzyController fuzzy_controller(std::string_view controller) {
-  return controller == "fuzzy-tuned" ? voltages<segway_tuned::Inputs> : voltages<segway::Inputs>;
+  return controller == "fuzzy-tuned" ? generated_voltages<segway_tuned::Inputs> : generated_voltages<segway::Inputs>;
 }
 
 /// The header's structure-of-arrays form, for runs advanced together.
 BatchFuzzyController fuzzy_batch(std::string_view controller) {
-  if (controller == "fuzzy-tuned")
-    return [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-      segway_tuned::evaluate(segway_tuned::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway_tuned::OutputArrays{out[0], out[1]}, n);
-    };
-  return [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
-  };
+  return controller == "fuzzy-tuned" ? generated_batch<segway_tuned::InputArrays, segway_tuned::OutputArrays>()
+                                     : generated_batch<segway::InputArrays, segway::OutputArrays>();
 }
 
 double default_bd(std::string_view controller) { return is_fuzzy(controller) ? bd_anexo_b : bd_anexo_a; }

@@ -9,6 +9,7 @@
 #include "anexo_b.hpp"
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
+#include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/lqr.hpp"
 #include "segway.hpp"
 
@@ -17,10 +18,7 @@ using namespace fuzzy::plant;
 
 namespace {
 
-std::array<double, 2> generated(const WheelInputs& w) {
-  const auto o = segway::evaluate(segway::Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
-  return {o.e_right, o.e_left};
-}
+const auto generated = generated_voltages<segway::Inputs>;
 
 std::array<double, 2> thesis_controller(const WheelInputs& w) {
   const auto o = oracle::anexo_b({w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
@@ -95,9 +93,7 @@ TEST_CASE("the batched sweep equals one run at a time", "[plant][fuzzy][sweep]")
   const auto plant = sample(linearise(thesis_parameters(1.1, bd_anexo_b)));
   std::vector<double> torques;
   for (int t = 0; t < 37; ++t) torques.push_back(0.3 * t);  // 37: not a multiple of any vector width
-  const auto runs = sweep_fuzzy(plant, torques, 24.0, [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
-  });
+  const auto runs = sweep_fuzzy(plant, torques, 24.0, generated_batch<segway::InputArrays, segway::OutputArrays>());
   REQUIRE(runs.size() == torques.size());
   std::size_t diverged = 0;
   for (const auto& run : runs) {

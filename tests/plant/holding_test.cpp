@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/holding.hpp"
 #include "segway.hpp"  // rules/segway.fuzzy, generated at build time
 
@@ -11,14 +12,8 @@ using namespace fuzzy::plant;
 
 namespace {
 
-std::array<double, 2> thesis_fuzzy(const WheelInputs& w) {
-  const auto out = segway::evaluate(segway::Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
-  return {out.e_right, out.e_left};
-}
-
-const BatchFuzzyController batch = [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-  segway::evaluate(segway::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway::OutputArrays{out[0], out[1]}, n);
-};
+const auto thesis_fuzzy = generated_voltages<segway::Inputs>;
+const BatchFuzzyController batch = generated_batch<segway::InputArrays, segway::OutputArrays>();
 
 HoldingTest saturated(double seconds) {
   HoldingTest test;

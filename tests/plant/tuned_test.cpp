@@ -6,6 +6,7 @@
 
 #include <utility>
 
+#include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/holding.hpp"
 #include "segway.hpp"
 #include "segway_tuned.hpp"
@@ -13,12 +14,6 @@
 using namespace fuzzy::plant;
 
 namespace {
-
-template <class Inputs>
-std::array<double, 2> voltages(const WheelInputs& w) {
-  const auto out = evaluate(Inputs{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv});
-  return {out.e_right, out.e_left};
-}
 
 Conditions at_24_volts() {
   Conditions c;
@@ -29,7 +24,7 @@ Conditions at_24_volts() {
 template <class Inputs>
 Trajectory run(double q, const Scenario& s) {
   Trajectory t;
-  run_nonlinear(thesis_parameters(q, bd_anexo_b), s, [](const Vector6& x, double h, double f) { return voltages<Inputs>(wheel_inputs(x, h, f)); },
+  run_nonlinear(thesis_parameters(q, bd_anexo_b), s, [](const Vector6& x, double h, double f) { return generated_voltages<Inputs>(wheel_inputs(x, h, f)); },
                 at_24_volts(), t);
   return t;
 }
@@ -60,9 +55,7 @@ TEST_CASE("the tuned controller holds the thesis's 7.2 N·m for 300 s at every q
   for (int k = 1; k <= 29; ++k) rungs.push_back({&p, 0.25 * k});
   HoldingTest test;
   test.conditions = at_24_volts();
-  const auto verdict = holds(rungs, [](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    segway_tuned::evaluate(segway_tuned::InputArrays{in[0], in[1], in[2], in[3], in[4]}, segway_tuned::OutputArrays{out[0], out[1]}, n);
-  }, test);
+  const auto verdict = holds(rungs, generated_batch<segway_tuned::InputArrays, segway_tuned::OutputArrays>(), test);
   CHECK(std::count(verdict.begin(), verdict.end(), 1) == 29);
   // The thesis's numbers drop the user well below it.
   CHECK(run<segway::Inputs>(q, constant_torque(7.2, 300)).fell_at.has_value());
