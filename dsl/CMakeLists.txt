@@ -6,6 +6,7 @@ add_library(fuzzc_dsl
   src/lower.cpp
   src/formatter.cpp
   src/parameters.cpp
+  src/fll_reader.cpp
 )
 add_library(fuzzc::dsl ALIAS fuzzc_dsl)
 target_include_directories(fuzzc_dsl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -7,6 +7,9 @@ add_library(fuzzc_engine
   src/compile.cpp
   src/dump.cpp
   src/evaluator.cpp
+  src/formula.cpp
+  src/system_specs.cpp
+  src/inference.cpp
 )
 add_library(fuzzc::engine ALIAS fuzzc_engine)
 target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
 
 namespace fuzzc {
@@ -87,6 +88,18 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
     for (const auto& d : diagnostics.items())
       if (d.severity == fuzzy::dsl::Severity::warning) warnings->push_back(fuzzy::dsl::format(*source, d));
   return std::move(*model);
+}
+
+bool is_fll(std::string_view path) { return path.ends_with(".fll"); }
+
+fuzzy::System load_fll(const std::string& path) {
+  const auto source = read_or_report(path);
+  if (!source) throw InputError(path);
+  fuzzy::dsl::Diagnostics diagnostics;
+  auto system = fuzzy::dsl::read_fll(*source, diagnostics);
+  report(*source, diagnostics);
+  if (!system) throw InputError(path);
+  return std::move(*system);
 }
 
 void write_output(const std::string& path, const std::string& text) {

@@ -12,6 +12,7 @@
 
 #include "fuzzy/dsl/diagnostics.hpp"
 #include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/system.hpp"
 
 namespace fuzzc {
 
@@ -44,6 +45,12 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
 /// there was an error (warnings alone do not stop it). With `warnings`, also
 /// appends each warning there as it was printed (without colour).
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+/// Whether `path` names a fuzzylite FLL file (by its extension).
+bool is_fll(std::string_view path);
+
+/// Reads an FLL file, printing every diagnostic; throws InputError when there was an error.
+fuzzy::System load_fll(const std::string& path);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a
 /// rename, so readers see the old file or the new one, never a part; on an

@@ -1,70 +1,114 @@
-// fuzzc eval FILE.fuzzy --csv IN.csv: the reference interpreter over a table of inputs.
+// fuzzc eval FILE.fuzzy|FILE.fll --csv IN.csv: the reference interpreter over a table of inputs.
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <span>
+#include <optional>
 #include <vector>
 
 #include "cli.hpp"
 #include "fuzzy/dsl/diagnostics.hpp"
 #include "fuzzy/engine/csv.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 
 namespace fuzzc {
 
-const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy --csv IN.csv
+const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy|FILE.fll --csv IN.csv
 
 Evaluates the rules of FILE.fuzzy with the reference interpreter at every row
 of IN.csv ('-' reads standard input) and writes a CSV to standard output.
+
+A fuzzylite file (.fll) means what fuzzylite 6 computes: its rows are
+evaluated in order on one state, as fuzzylite's engine would see them, so an
+output with lock-previous keeps its last value through rows where no rule
+fires.
 
 IN.csv's header names the input variables, in any order; other columns are
 ignored. The output has the inputs (in the file's declaration order) followed
 by one column per output, each number the shortest text that reads back to
 the same double.
 )";
-int run_eval(Args args) {
-  const CommandLine line("eval", args, {"--csv"});
-  const std::string rules = line.file();
-  const std::string table_path = line.value("--csv");
-  if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
+namespace {
 
-  const fuzzy::Model model = load_model(rules);
+/// The rows of `table_path` as numbers for the inputs `names`; nothing after printing why.
+std::optional<std::vector<std::vector<double>>> read_rows(const std::string& table_path, const std::vector<std::string>& names) {
   fuzzy::dsl::Source table_source;
   try {
     table_source = fuzzy::dsl::read_source(table_path == "-" ? "/dev/stdin" : table_path);
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
-    return exit_bad_input;
+    return std::nullopt;
   }
-  std::vector<std::string> names;
-  for (const auto& input : model.inputs) names.push_back(input.name);
-  std::vector<std::vector<double>> rows;
   try {
-    rows = fuzzy::csv::numbers(fuzzy::csv::parse(table_source.text), names);
+    return fuzzy::csv::numbers(fuzzy::csv::parse(table_source.text), names);
   } catch (const fuzzy::csv::Error& e) {
     if (e.line() == 0)
       fmt::print(stderr, "{}: error: {}\n", table_path, e.what());
     else
       fmt::print(stderr, "{}:{}: error: {}\n", table_path, e.line(), e.what());
-    return exit_bad_input;
+    return std::nullopt;
   }
+}
 
+/// Writes the inputs and outputs of every row, `evaluate` giving the outputs of one.
+template <class Evaluate>
+void write_table(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
+                 const std::vector<std::vector<double>>& rows, Evaluate evaluate) {
   std::string out;
   const auto cell = [&out](std::size_t column, std::string_view text) {
     if (column > 0) out += ',';
     out += text;
   };
-  for (std::size_t i = 0; i < names.size(); ++i) cell(i, names[i]);
-  for (std::size_t o = 0; o < model.outputs.size(); ++o) cell(names.size() + o, model.outputs[o].name);
+  for (std::size_t i = 0; i < inputs.size(); ++i) cell(i, inputs[i]);
+  for (std::size_t o = 0; o < outputs.size(); ++o) cell(inputs.size() + o, outputs[o]);
   out += '\n';
-  fuzzy::Trace trace;
   for (const auto& row : rows) {
-    fuzzy::evaluate(model, row, trace);
+    const std::span<const double> y = evaluate(row);
     for (std::size_t i = 0; i < row.size(); ++i) cell(i, fuzzy::csv::format_number(row[i]));
-    for (std::size_t o = 0; o < trace.outputs.size(); ++o) cell(row.size() + o, fuzzy::csv::format_number(trace.outputs[o]));
+    for (std::size_t o = 0; o < y.size(); ++o) cell(row.size() + o, fuzzy::csv::format_number(y[o]));
     out += '\n';
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
+}
+
+int eval_fll(const std::string& path, const std::string& table_path) {
+  const fuzzy::System system = load_fll(path);
+  std::vector<std::string> inputs, outputs;
+  for (const auto& in : system.inputs) inputs.push_back(in.name);
+  for (const auto& out : system.outputs) outputs.push_back(out.name);
+  const auto rows = read_rows(table_path, inputs);
+  if (!rows) return exit_bad_input;
+  fuzzy::SystemState state = fuzzy::initial_state(system);
+  fuzzy::SystemTrace trace;
+  write_table(inputs, outputs, *rows, [&](const std::vector<double>& row) {
+    fuzzy::evaluate(system, row, state, trace);
+    return std::span<const double>(trace.outputs);
+  });
+  return exit_ok;
+}
+
+}  // namespace
+
+int run_eval(Args args) {
+  const CommandLine line("eval", args, {"--csv"});
+  const std::string rules = line.file();
+  const std::string table_path = line.value("--csv");
+  if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
+  if (is_fll(rules)) return eval_fll(rules, table_path);
+
+  const fuzzy::Model model = load_model(rules);
+  std::vector<std::string> inputs, outputs;
+  for (const auto& input : model.inputs) inputs.push_back(input.name);
+  for (const auto& output : model.outputs) outputs.push_back(output.name);
+  const auto rows = read_rows(table_path, inputs);
+  if (!rows) return exit_bad_input;
+  fuzzy::Trace trace;
+  write_table(inputs, outputs, *rows, [&](const std::vector<double>& row) {
+    fuzzy::evaluate(model, row, trace);
+    return std::span<const double>(trace.outputs);
+  });
   return exit_ok;
 }
 

@@ -1,0 +1,740 @@
+// fuzzylite's FLL, read line by line as fuzzylite's FllImporter does
+// (`key: value`, `#` comments, blocks opened by InputVariable, OutputVariable
+// and RuleBlock), with every word's place kept for the messages. Rules and
+// formulas are read once every variable is known.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+#include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/engine/spec_list.hpp"
+
+namespace fuzzy::dsl {
+namespace {
+
+struct Word {
+  std::string_view text;
+  std::size_t byte = 0;  ///< where it starts in the file
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// The words of `text` (which starts at byte `base` of the file), split at
+/// white space; each character of `marks` is a word of its own.
+std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks = {}) {
+  std::vector<Word> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (is_space(text[i])) {
+      ++i;
+    } else if (marks.find(text[i]) != std::string_view::npos) {
+      out.push_back({text.substr(i, 1), base + i});
+      ++i;
+    } else {
+      const std::size_t start = i;
+      while (i < text.size() && !is_space(text[i]) && marks.find(text[i]) == std::string_view::npos) ++i;
+      out.push_back({text.substr(start, i - start), base + start});
+    }
+  }
+  return out;
+}
+
+Word trimmed(std::string_view text, std::size_t base) {
+  std::size_t first = 0, last = text.size();
+  while (first < last && is_space(text[first])) ++first;
+  while (last > first && is_space(text[last - 1])) --last;
+  return {text.substr(first, last - first), base + first};
+}
+
+/// fuzzylite keeps only [A-Za-z0-9_.] of a name.
+std::string valid_name(std::string_view text) {
+  std::string out;
+  for (const char c : text)
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.') out += c;
+  return out;
+}
+
+/// A number as fuzzylite's Op::toScalar reads one: a whole decimal number, nan, inf or -inf.
+std::optional<double> number(std::string_view text) {
+  if (text == "nan" || text == "-nan") return std::nan("");
+  if (text == "inf") return INFINITY;
+  if (text == "-inf") return -INFINITY;
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return std::nullopt;
+  const std::string copy(text);
+  char* end = nullptr;
+  const double value = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size()) return std::nullopt;
+  return value;
+}
+
+/// A rule line kept for the second pass.
+struct PendingRule {
+  std::size_t block;
+  Word text;
+};
+struct PendingFormula {
+  bool output;
+  std::size_t variable;
+  std::size_t term;
+  Word text;
+};
+
+class Reader {
+ public:
+  Reader(const Source& source, Diagnostics& diagnostics) : source_(source), diagnostics_(diagnostics) {}
+
+  std::optional<System> read() {
+    system_.source = source_.name;
+    const std::string_view text = source_.text;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(start, end - start);
+      line = line.substr(0, line.find('#'));
+      read_line(trimmed(line, start));
+      if (end == text.size()) break;
+      start = end + 1;
+    }
+    for (const PendingFormula& f : formulas_) read_formula(f);
+    for (const PendingRule& r : rules_) read_rule(r);
+    check_outputs();
+    if (diagnostics_.has_errors()) return std::nullopt;
+    return std::move(system_);
+  }
+
+ private:
+  enum class Section { none, input, output, block };
+
+  void error(std::size_t byte, std::string message) { diagnostics_.error(position_at(source_.text, byte), std::move(message)); }
+  void warning(std::size_t byte, std::string message) { diagnostics_.warning(position_at(source_.text, byte), std::move(message)); }
+
+  void read_line(Word line) {
+    if (line.text.empty()) return;
+    const std::size_t colon = line.text.find(':');
+    if (colon == std::string_view::npos) {
+      error(line.byte, "expected 'key: value'");
+      return;
+    }
+    const Word key = trimmed(line.text.substr(0, colon), line.byte);
+    const Word value = trimmed(line.text.substr(colon + 1), line.byte + colon + 1);
+    if (key.text == "Engine") {
+      system_.name = std::string(value.text);
+    } else if (key.text == "description" && section_ == Section::none) {
+      system_.description = std::string(value.text);
+    } else if (key.text == "InputVariable") {
+      section_ = Section::input;
+      system_.inputs.push_back({});
+      system_.inputs.back().name = variable_name(value, "input variable");
+    } else if (key.text == "OutputVariable") {
+      section_ = Section::output;
+      system_.outputs.push_back({});
+      system_.outputs.back().name = variable_name(value, "output variable");
+    } else if (key.text == "RuleBlock") {
+      section_ = Section::block;
+      system_.blocks.push_back({});
+      system_.blocks.back().name = std::string(value.text);
+    } else if (section_ == Section::input) {
+      input_key(system_.inputs.back(), key, value);
+    } else if (section_ == Section::output) {
+      output_key(system_.outputs.back(), key, value);
+    } else if (section_ == Section::block) {
+      block_key(system_.blocks.back(), key, value);
+    } else {
+      error(key.byte, fmt::format("'{}' outside a block: expected Engine, description, InputVariable, OutputVariable or RuleBlock", key.text));
+    }
+  }
+
+  std::string variable_name(Word value, std::string_view what) {
+    std::string name = valid_name(value.text);
+    if (name.empty()) {
+      error(value.byte, fmt::format("expected the {}'s name", what));
+    } else if (variable_names_.contains(name)) {
+      error(value.byte, fmt::format("a variable named '{}' is already declared", name));
+    }
+    variable_names_.insert(name);
+    return name;
+  }
+
+  void input_key(SystemInput& in, Word key, Word value) {
+    if (key.text == "description") in.description = std::string(value.text);
+    else if (key.text == "enabled") boolean(value, in.enabled);
+    else if (key.text == "range") range(value, in.low, in.high);
+    else if (key.text == "lock-range") boolean(value, in.lock_range);
+    else if (key.text == "term") term(in.terms, value, false, system_.inputs.size() - 1);
+    else error(key.byte, fmt::format("unknown key '{}' in an InputVariable: expected description, enabled, range, lock-range or term", key.text));
+  }
+
+  void output_key(SystemOutput& out, Word key, Word value) {
+    if (key.text == "description") out.description = std::string(value.text);
+    else if (key.text == "enabled") boolean(value, out.enabled);
+    else if (key.text == "range") range(value, out.low, out.high);
+    else if (key.text == "lock-range") boolean(value, out.lock_range);
+    else if (key.text == "lock-previous" || key.text == "lock-valid") boolean(value, out.lock_previous);
+    else if (key.text == "default") {
+      if (const auto v = number(value.text)) out.default_value = *v;
+      else error(value.byte, fmt::format("expected the default value, a number or nan, not '{}'", value.text));
+    } else if (key.text == "aggregation" || key.text == "accumulation") {
+      out.aggregation = norm(snorm_specs(), value, "S-norm");
+    } else if (key.text == "defuzzifier") defuzzifier(out.defuzzifier, value);
+    else if (key.text == "term") term(out.terms, value, true, system_.outputs.size() - 1);
+    else
+      error(key.byte, fmt::format("unknown key '{}' in an OutputVariable: expected description, enabled, range, lock-range, "
+                                  "aggregation, defuzzifier, default, lock-previous or term", key.text));
+  }
+
+  void block_key(RuleBlock& block, Word key, Word value) {
+    if (key.text == "description") block.description = std::string(value.text);
+    else if (key.text == "enabled") boolean(value, block.enabled);
+    else if (key.text == "conjunction") block.conjunction = norm(tnorm_specs(), value, "T-norm");
+    else if (key.text == "disjunction") block.disjunction = norm(snorm_specs(), value, "S-norm");
+    else if (key.text == "implication") {
+      block.implication = norm(tnorm_specs(), value, "T-norm");
+    } else if (key.text == "activation") activation(block, value);
+    else if (key.text == "rule") rules_.push_back({system_.blocks.size() - 1, value});
+    else
+      error(key.byte, fmt::format("unknown key '{}' in a RuleBlock: expected description, enabled, conjunction, disjunction, "
+                                  "implication, activation or rule", key.text));
+  }
+
+  void boolean(Word value, bool& out) {
+    if (value.text == "true") out = true;
+    else if (value.text == "false") out = false;
+    else error(value.byte, fmt::format("expected true or false, not '{}'", value.text));
+  }
+
+  void range(Word value, double& low, double& high) {
+    const auto w = split_words(value.text, value.byte);
+    if (w.size() != 2) {
+      error(value.byte, "expected the range as two numbers, 'LOW HIGH'");
+      return;
+    }
+    const auto lo = number(w[0].text), hi = number(w[1].text);
+    if (!lo || std::isnan(*lo)) return error(w[0].byte, fmt::format("expected the low end of the range, a number, not '{}'", w[0].text));
+    if (!hi || std::isnan(*hi)) return error(w[1].byte, fmt::format("expected the high end of the range, a number, not '{}'", w[1].text));
+    low = *lo;
+    high = *hi;
+  }
+
+  template <class Specs>
+  std::size_t norm(const Specs& specs, Word value, std::string_view what) {
+    if (value.text == "none" || value.text.empty()) return no_operator;
+    if (const auto i = find_spec(specs, value.text)) return *i;
+    error(value.byte, fmt::format("unknown {} '{}': expected none, {}", what, value.text, keywords_of(specs)));
+    return no_operator;
+  }
+
+  void activation(RuleBlock& block, Word value) {
+    const auto w = split_words(value.text, value.byte);
+    if (w.empty() || w[0].text == "none") return;
+    if (const auto t = find_spec(tnorm_specs(), w[0].text); t && w.size() == 1) {
+      // fuzzylite 5 wrote the implication here; fuzzylite 6 still reads it so.
+      warning(w[0].byte, fmt::format("'activation: {}' is fuzzylite 5's way to say 'implication: {}'", w[0].text, w[0].text));
+      block.implication = *t;
+      return;
+    }
+    const auto a = find_spec(activation_specs(), w[0].text);
+    if (!a) return error(w[0].byte, fmt::format("unknown activation method '{}': expected {}", w[0].text, keywords_of(activation_specs())));
+    block.activation = *a;
+    const ActivationSpec& spec = activation_specs()[*a];
+    const std::size_t given = w.size() - 1;
+    auto& p = block.activation_parameters;
+    const auto count = [&](const Word& word) {
+      const auto n = number(word.text);
+      if (!n || !std::isfinite(*n) || *n < 0 || *n != std::floor(*n) || *n > 1e9)
+        error(word.byte, fmt::format("expected how many rules, a whole number, not '{}'", word.text));
+      else
+        p.count = *n;
+    };
+    const auto real = [&](const Word& word, double& out) {
+      const auto v = number(word.text);
+      if (!v || std::isnan(*v)) error(word.byte, fmt::format("expected a number, not '{}'", word.text));
+      else out = *v;
+    };
+    if (spec.parameters.empty()) {
+      if (given > 0) error(w[1].byte, fmt::format("{} takes no parameters", spec.keyword));
+    } else if (spec.parameters == "n") {
+      if (given != 1) return error(w[0].byte, fmt::format("{} takes how many rules to fire: '{} N'", spec.keyword, spec.keyword));
+      count(w[1]);
+    } else if (spec.parameters == "n threshold") {
+      if (given == 0) return;
+      if (given != 2) return error(w[1].byte, fmt::format("{} takes both parameters or none: '{} N THRESHOLD'", spec.keyword, spec.keyword));
+      count(w[1]);
+      real(w[2], p.threshold);
+    } else {  // comparison value
+      if (given == 0) return;
+      if (given != 2) return error(w[1].byte, fmt::format("{} takes both parameters or none: '{} COMPARISON VALUE'", spec.keyword, spec.keyword));
+      if (const auto c = find_spec(threshold_comparisons(), w[1].text)) p.comparison = *c;
+      else error(w[1].byte, fmt::format("unknown comparison '{}': expected <, <=, ==, !=, >= or >", w[1].text));
+      real(w[2], p.threshold);
+    }
+  }
+
+  void defuzzifier(Defuzzifier& d, Word value) {
+    const auto w = split_words(value.text, value.byte);
+    if (w.empty() || w[0].text == "none") {
+      d = {};
+      return;
+    }
+    if (w.size() > 2) return error(w[2].byte, "a defuzzifier takes one parameter at most");
+    if (const auto i = find_spec(integral_defuzzifier_specs(), w[0].text)) {
+      d = {Defuzzifier::Family::integral, *i};
+      if (w.size() == 2) {
+        const auto n = number(w[1].text);
+        if (!n || *n != std::floor(*n) || *n < 1 || *n > max_resolution)
+          return error(w[1].byte, fmt::format("expected the resolution, a whole number from 1 to {}, not '{}'", max_resolution, w[1].text));
+        d.resolution = static_cast<int>(*n);
+      }
+    } else if (const auto k = find_spec(weighted_defuzzifier_specs(), w[0].text)) {
+      d = {Defuzzifier::Family::weighted, *k};
+      if (w.size() == 2) {
+        const auto* type = std::find(std::begin(weighted_type_names), std::end(weighted_type_names), w[1].text);
+        if (type == std::end(weighted_type_names))
+          return error(w[1].byte, fmt::format("unknown type '{}' of {}: expected Automatic, TakagiSugeno or Tsukamoto", w[1].text, w[0].text));
+        d.type = static_cast<WeightedType>(type - std::begin(weighted_type_names));
+      }
+    } else {
+      error(w[0].byte, fmt::format("unknown defuzzifier '{}': expected none, {}, {}", w[0].text, keywords_of(integral_defuzzifier_specs()),
+                                   keywords_of(weighted_defuzzifier_specs())));
+    }
+  }
+
+  void term(std::vector<Term>& terms, Word value, bool output, std::size_t variable) {
+    const auto w = split_words(value.text, value.byte);
+    if (w.size() < 2) return error(value.byte, "expected a term as 'NAME Class PARAMETERS...'");
+    Term t;
+    t.name = valid_name(w[0].text);
+    if (t.name.empty()) return error(w[0].byte, "expected the term's name");
+    for (const Term& other : terms)
+      if (other.name == t.name) return error(w[0].byte, fmt::format("a term named '{}' is already declared here", t.name));
+    const auto spec = find_spec(term_specs(), w[1].text);
+    if (!spec) return error(w[1].byte, fmt::format("unknown term class '{}': expected {}", w[1].text, keywords_of(term_specs())));
+    t.spec = *spec;
+    const TermSpec& s = term_specs()[*spec];
+    if (s.arity == TermArity::formula) {
+      const std::size_t offset = w[1].byte + w[1].text.size() - value.byte;
+      const Word formula = trimmed(value.text.substr(offset), value.byte + offset);
+      if (formula.text.empty()) return error(w[1].byte, "a Function term needs its formula after 'Function'");
+      t.formula.source = std::string(formula.text);
+      formulas_.push_back({output, variable, terms.size(), formula});
+      terms.push_back(std::move(t));
+      return;
+    }
+    std::vector<double> numbers;
+    for (std::size_t i = 2; i < w.size(); ++i) {
+      const auto v = number(w[i].text);
+      if (!v) return error(w[i].byte, fmt::format("expected a number, not '{}'", w[i].text));
+      if (std::isnan(*v)) return error(w[i].byte, fmt::format("a {} term's parameters must be numbers, not nan", s.keyword));
+      if (std::isinf(*v) && !s.infinite) return error(w[i].byte, fmt::format("a {} term's parameters must be finite", s.keyword));
+      numbers.push_back(*v);
+    }
+    const auto usage = [&] {
+      return fmt::format("{} takes {}{}", s.keyword, s.parameters, s.height ? " [height]" : "");
+    };
+    switch (s.arity) {
+      case TermArity::fixed:
+        if (numbers.size() < s.count) return error(w.back().byte, fmt::format("too few numbers: {}", usage()));
+        if (numbers.size() > s.count + (s.height ? 1 : 0)) return error(w[2 + s.count + (s.height ? 1 : 0)].byte, fmt::format("too many numbers: {}", usage()));
+        break;
+      case TermArity::pairs:
+        if (numbers.size() < 2) return error(w.back().byte, fmt::format("too few numbers: {}", usage()));
+        for (std::size_t k = 1; k < numbers.size() / 2; ++k)
+          if (numbers[2 * k] < numbers[2 * k - 2])
+            return error(w[2 + 2 * k].byte, "a Discrete term's points must be in increasing x (fuzzylite does not sort them)");
+        break;
+      case TermArity::coefficients:
+      case TermArity::formula: break;
+    }
+    if (s.height && (s.arity == TermArity::fixed ? numbers.size() > s.count : numbers.size() % 2 == 1)) {
+      t.height = numbers.back();
+      numbers.pop_back();
+    }
+    if (s.arity == TermArity::coefficients) linear_terms_.push_back({output, variable, terms.size(), w[1]});
+    t.parameters = std::move(numbers);
+    terms.push_back(std::move(t));
+  }
+
+  // ---- second pass: formulas -------------------------------------------------
+
+  class FormulaParser {
+   public:
+    FormulaParser(Reader& reader, const System& system, std::vector<Word> words, Formula& formula)
+        : reader_(reader), system_(system), words_(std::move(words)), formula_(formula) {}
+
+    bool parse(std::size_t end_byte) {
+      end_byte_ = end_byte;
+      if (!expression(0)) return false;
+      if (at_ < words_.size()) return fail(words_[at_].byte, fmt::format("unexpected '{}' in the formula", words_[at_].text));
+      if (max_depth_ > static_cast<int>(formula_depth)) return fail(words_.front().byte, fmt::format("the formula is nested more than {} deep", formula_depth));
+      return true;
+    }
+
+   private:
+    bool fail(std::size_t byte, std::string message) {
+      reader_.error(byte, std::move(message));
+      return false;
+    }
+    const Word* peek() const { return at_ < words_.size() ? &words_[at_] : nullptr; }
+
+    const FormulaFunctionSpec* infix(std::size_t& index) const {
+      const Word* w = peek();
+      if (!w) return nullptr;
+      const auto specs = formula_function_specs();
+      for (std::size_t i = 0; i < specs.size(); ++i)
+        if (specs[i].is_operator && specs[i].arity == 2 && specs[i].keyword == w->text) {
+          index = i;
+          return &specs[i];
+        }
+      return nullptr;
+    }
+
+    void emit(FormulaStep step, int depth_change) {
+      formula_.steps.push_back(step);
+      depth_ += depth_change;
+      max_depth_ = std::max(max_depth_, depth_);
+    }
+
+    /// Precedence climbing over the binary operators; same trees as fuzzylite's shunting-yard.
+    bool expression(int min_precedence) {
+      if (!unary()) return false;
+      std::size_t index = 0;
+      while (const FormulaFunctionSpec* op = infix(index)) {
+        if (op->precedence < min_precedence) break;
+        ++at_;
+        if (!expression(op->right_associative ? op->precedence : op->precedence + 1)) return false;
+        emit({FormulaStep::Kind::function, 0.0, index}, -1);
+      }
+      return true;
+    }
+
+    bool unary() {
+      const Word* w = peek();
+      if (!w) return fail(end_byte_, "the formula ends where a value was expected");
+      const auto specs = formula_function_specs();
+      for (std::size_t i = 0; i < specs.size(); ++i)
+        if (specs[i].is_operator && specs[i].arity == 1 && specs[i].keyword == w->text) {
+          ++at_;
+          if (!unary()) return false;
+          emit({FormulaStep::Kind::function, 0.0, i}, 0);
+          return true;
+        }
+      return primary();
+    }
+
+    bool primary() {
+      const Word w = *peek();
+      ++at_;
+      if (w.text == "(") {
+        if (!expression(0)) return false;
+        return close(w);
+      }
+      if (w.text == "-") return fail(w.byte, "fuzzylite formulas have no unary minus: write '~' or '(0 - ...)'");
+      if (const auto v = number(w.text); v && (std::isdigit(static_cast<unsigned char>(w.text[0])) || w.text[0] == '.')) {
+        emit({FormulaStep::Kind::number, *v, 0}, 1);
+        return true;
+      }
+      const auto specs = formula_function_specs();
+      for (std::size_t i = 0; i < specs.size(); ++i)
+        if (!specs[i].is_operator && specs[i].keyword == w.text) return call(w, i);
+      if (const auto in = std::find_if(system_.inputs.begin(), system_.inputs.end(), [&](const auto& v) { return v.name == w.text; });
+          w.text != "x" && in != system_.inputs.end()) {
+        emit({FormulaStep::Kind::input, 0.0, static_cast<std::size_t>(in - system_.inputs.begin())}, 1);
+        return true;
+      }
+      if (const auto out = std::find_if(system_.outputs.begin(), system_.outputs.end(), [&](const auto& v) { return v.name == w.text; });
+          w.text != "x" && out != system_.outputs.end()) {
+        emit({FormulaStep::Kind::output, 0.0, static_cast<std::size_t>(out - system_.outputs.begin())}, 1);
+        return true;
+      }
+      if (w.text == "x") {
+        emit({FormulaStep::Kind::argument, 0.0, 0}, 1);
+        return true;
+      }
+      if (w.text.find_first_not_of("0123456789.eE") == std::string_view::npos)
+        return fail(w.byte, fmt::format("'{}' is not a number fuzzylite reads in a formula (it takes no exponents)", w.text));
+      return fail(w.byte, fmt::format("unknown name '{}' in the formula: a formula may use x, the variables and fuzzylite's "
+                                      "arithmetic functions, nothing else", w.text));
+    }
+
+    bool call(const Word& name, std::size_t index) {
+      const FormulaFunctionSpec& f = formula_function_specs()[index];
+      const Word* open = peek();
+      if (!open || open->text != "(") return fail(name.byte, fmt::format("expected '(' after the function '{}'", f.keyword));
+      ++at_;
+      for (std::size_t a = 0; a < f.arity; ++a) {
+        if (a > 0) {
+          const Word* comma = peek();
+          if (!comma || comma->text != ",") return fail(comma ? comma->byte : end_byte_, fmt::format("'{}' takes {} arguments", f.keyword, f.arity));
+          ++at_;
+        }
+        if (!expression(0)) return false;
+      }
+      if (!close(*open)) return false;
+      emit({FormulaStep::Kind::function, 0.0, index}, f.arity == 2 ? -1 : 0);
+      return true;
+    }
+
+    bool close(const Word& open) {
+      const Word* w = peek();
+      if (!w || w->text != ")") return fail(w ? w->byte : open.byte, w ? fmt::format("expected ')', not '{}'", w->text) : std::string("this '(' is not closed"));
+      ++at_;
+      return true;
+    }
+
+    Reader& reader_;
+    const System& system_;
+    std::vector<Word> words_;
+    Formula& formula_;
+    std::size_t at_ = 0;
+    std::size_t end_byte_ = 0;
+    int depth_ = 0;
+    int max_depth_ = 0;
+  };
+
+  void read_formula(const PendingFormula& f) {
+    Term& t = f.output ? system_.outputs[f.variable].terms[f.term] : system_.inputs[f.variable].terms[f.term];
+    FormulaParser parser(*this, system_, split_words(f.text.text, f.text.byte, "()!~^*/%+-,"), t.formula);
+    if (!parser.parse(f.text.byte + f.text.text.size())) t.formula.steps.clear();
+  }
+
+  // ---- second pass: rules ----------------------------------------------------
+
+  class RuleParser {
+   public:
+    RuleParser(Reader& reader, const System& system, const RuleBlock& block, std::vector<Word> words, SystemRule& rule)
+        : reader_(reader), system_(system), block_(block), words_(std::move(words)), rule_(rule) {}
+
+    bool parse(std::size_t end_byte) {
+      end_byte_ = end_byte;
+      if (!keyword("if", "a rule starts with 'if'")) return false;
+      if (!disjunction()) return false;
+      if (!keyword("then", "expected 'and', 'or' or 'then' after the condition")) return false;
+      do {
+        if (!conclusion()) return false;
+      } while (accept("and"));
+      if (accept("with")) {
+        const Word* w = peek();
+        const auto v = w ? number(w->text) : std::nullopt;
+        if (!v || !std::isfinite(*v)) return fail(w ? w->byte : end_byte_, "expected the rule's weight, a number, after 'with'");
+        rule_.weight = *v;
+        ++at_;
+      }
+      if (const Word* w = peek()) return fail(w->byte, fmt::format("expected 'and' or 'with' after the conclusion, not '{}'", w->text));
+      return true;
+    }
+
+   private:
+    bool fail(std::size_t byte, std::string message) {
+      reader_.error(byte, std::move(message));
+      return false;
+    }
+    const Word* peek() const { return at_ < words_.size() ? &words_[at_] : nullptr; }
+    bool accept(std::string_view text) {
+      if (const Word* w = peek(); w && w->text == text) {
+        ++at_;
+        return true;
+      }
+      return false;
+    }
+    bool keyword(std::string_view text, std::string_view message) {
+      if (accept(text)) return true;
+      return fail(peek() ? peek()->byte : end_byte_, std::string(message));
+    }
+
+    std::size_t node(Condition c) {
+      rule_.nodes.push_back(std::move(c));
+      return rule_.nodes.size() - 1;
+    }
+
+    /// `or` binds less tightly than `and`; both group to the left, as in fuzzylite.
+    bool disjunction() {
+      if (!conjunction()) return false;
+      while (peek() && peek()->text == "or") {
+        const Word op = *peek();
+        ++at_;
+        const std::size_t left = rule_.nodes.size() - 1;
+        if (!conjunction()) return false;
+        if (block_.disjunction == no_operator) return fail(op.byte, "this rule block has no disjunction for 'or' (disjunction: none)");
+        node({Condition::Kind::disjunction, {}, left, rule_.nodes.size() - 1});
+      }
+      return true;
+    }
+
+    bool conjunction() {
+      if (!operand()) return false;
+      while (peek() && peek()->text == "and") {
+        const Word op = *peek();
+        ++at_;
+        const std::size_t left = rule_.nodes.size() - 1;
+        if (!operand()) return false;
+        if (block_.conjunction == no_operator) return fail(op.byte, "this rule block has no conjunction for 'and' (conjunction: none)");
+        node({Condition::Kind::conjunction, {}, left, rule_.nodes.size() - 1});
+      }
+      return true;
+    }
+
+    bool operand() {
+      const Word* w = peek();
+      if (!w) return fail(end_byte_, "expected a condition, 'VARIABLE is TERM'");
+      if (w->text == "(") {
+        const Word open = *w;
+        ++at_;
+        if (!disjunction()) return false;
+        if (!accept(")")) return fail(peek() ? peek()->byte : open.byte, peek() ? "expected ')' or 'and', 'or'" : "this '(' is not closed");
+        return true;
+      }
+      Proposition p;
+      const Word name = *w;
+      ++at_;
+      if (const auto i = input_named(name.text)) {
+        p.variable = *i;
+      } else if (const auto o = output_named(name.text)) {
+        p.on_output = true;  // a chained system: the activation this output has so far
+        p.variable = *o;
+      } else {
+        return fail(name.byte, fmt::format("unknown variable '{}'", name.text));
+      }
+      if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
+      const std::vector<Term>& terms = p.on_output ? system_.outputs[p.variable].terms : system_.inputs[p.variable].terms;
+      if (!hedges_and_term(terms, p.hedges, p.term, true)) return false;
+      node({Condition::Kind::proposition, std::move(p), 0, 0});
+      return true;
+    }
+
+    /// Hedges first (a word that names a hedge is one, as in fuzzylite), then the term or `any`.
+    bool hedges_and_term(const std::vector<Term>& terms, std::vector<std::size_t>& hedges, std::size_t& term, bool allow_any) {
+      while (const Word* w = peek()) {
+        const auto h = find_spec(hedge_specs(), w->text);
+        if (!h) break;
+        ++at_;
+        hedges.push_back(*h);
+        if (hedge_specs()[*h].replaces_term) {
+          if (!allow_any) return fail(w->byte, "'any' has no place in a conclusion");
+          term = no_term;
+          return true;
+        }
+      }
+      const Word* w = peek();
+      if (!w) return fail(end_byte_, "expected a term");
+      const auto t = std::find_if(terms.begin(), terms.end(), [&](const Term& x) { return x.name == w->text; });
+      if (t == terms.end()) return fail(w->byte, fmt::format("unknown term '{}'", w->text));
+      term = static_cast<std::size_t>(t - terms.begin());
+      ++at_;
+      return true;
+    }
+
+    bool conclusion() {
+      const Word* w = peek();
+      if (!w) return fail(end_byte_, "expected a conclusion, 'OUTPUT is TERM'");
+      const Word name = *w;
+      ++at_;
+      const auto o = output_named(name.text);
+      if (!o) return fail(name.byte, input_named(name.text) ? fmt::format("'{}' is an input: a rule concludes outputs", name.text)
+                                                            : fmt::format("unknown output variable '{}'", name.text));
+      if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
+      Conclusion c;
+      c.output = *o;
+      if (!hedges_and_term(system_.outputs[*o].terms, c.hedges, c.term, false)) return false;
+      concluded_at_.push_back(name.byte);
+      rule_.conclusions.push_back(std::move(c));
+      return true;
+    }
+
+    std::optional<std::size_t> input_named(std::string_view name) const {
+      for (std::size_t i = 0; i < system_.inputs.size(); ++i)
+        if (system_.inputs[i].name == name) return i;
+      return std::nullopt;
+    }
+    std::optional<std::size_t> output_named(std::string_view name) const {
+      for (std::size_t i = 0; i < system_.outputs.size(); ++i)
+        if (system_.outputs[i].name == name) return i;
+      return std::nullopt;
+    }
+
+    Reader& reader_;
+    const System& system_;
+    const RuleBlock& block_;
+    std::vector<Word> words_;
+    SystemRule& rule_;
+    std::size_t at_ = 0;
+    std::size_t end_byte_ = 0;
+
+   public:
+    std::vector<std::size_t> concluded_at_;  ///< where each conclusion names its output
+  };
+
+  void read_rule(const PendingRule& pending) {
+    RuleBlock& block = system_.blocks[pending.block];
+    SystemRule rule;
+    rule.text = std::string(pending.text.text);
+    rule.origin = fmt::format("{}:{}", source_.name, position_at(source_.text, pending.text.byte).line);
+    RuleParser parser(*this, system_, block, split_words(pending.text.text, pending.text.byte, "()"), rule);
+    if (!parser.parse(pending.text.byte + pending.text.text.size())) return;
+    for (std::size_t c = 0; c < rule.conclusions.size(); ++c)
+      conclusions_.push_back({pending.block, rule.conclusions[c].output, rule.conclusions[c].term, parser.concluded_at_[c]});
+    block.rules.push_back(std::move(rule));
+  }
+
+  // ---- checks fuzzylite leaves to run time -----------------------------------
+
+  void check_outputs() {
+    for (const auto& [block, output, term, byte] : conclusions_) {
+      const SystemOutput& out = system_.outputs[output];
+      const Defuzzifier& d = out.defuzzifier;
+      if (d.family == Defuzzifier::Family::none) {
+        error(byte, fmt::format("output '{}' has no defuzzifier, so a rule that concludes it cannot be evaluated", out.name));
+      } else if (d.family == Defuzzifier::Family::integral) {
+        if (out.aggregation == no_operator)
+          error(byte, fmt::format("output '{}' is defuzzified by {} and needs an aggregation (it has none)", out.name,
+                                  integral_defuzzifier_specs()[d.spec].keyword));
+        if (system_.blocks[block].implication == no_operator)
+          error(byte, fmt::format("output '{}' is defuzzified by {}, so this rule block needs an implication (it has none)", out.name,
+                                  integral_defuzzifier_specs()[d.spec].keyword));
+      } else if (d.type != WeightedType::takagi_sugeno) {
+        const TermSpec& s = term_specs()[out.terms[term].spec];
+        if (!s.monotonic && !s.takagi_sugeno)
+          error(byte, fmt::format("output '{}' is defuzzified by {} {}, which inverts its terms, but '{}' is a {}, which is not "
+                                  "monotonic (fuzzylite would take its membership at the activation degree)",
+                                  out.name, weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)],
+                                  out.terms[term].name, s.keyword));
+      }
+    }
+    for (const auto& [output, variable, term, word] : linear_terms_) {
+      const Term& t = output ? system_.outputs[variable].terms[term] : system_.inputs[variable].terms[term];
+      if (t.parameters.size() > system_.inputs.size() + 1)
+        error(word.byte, fmt::format("a Linear term takes one coefficient per input ({}) and a constant, not {} numbers",
+                                     system_.inputs.size(), t.parameters.size()));
+    }
+  }
+
+  static constexpr int max_resolution = 1000000;
+
+  const Source& source_;
+  Diagnostics& diagnostics_;
+  System system_;
+  Section section_ = Section::none;
+  std::set<std::string> variable_names_;
+  std::vector<PendingRule> rules_;
+  std::vector<PendingFormula> formulas_;
+  struct Concluded {
+    std::size_t block, output, term, byte;
+  };
+  std::vector<Concluded> conclusions_;
+  struct LinearTerm {
+    bool output;
+    std::size_t variable, term;
+    Word word;
+  };
+  std::vector<LinearTerm> linear_terms_;
+};
+
+}  // namespace
+
+std::optional<System> read_fll(const Source& source, Diagnostics& diagnostics) { return Reader(source, diagnostics).read(); }
+
+}  // namespace fuzzy::dsl

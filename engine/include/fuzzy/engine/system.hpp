@@ -1,0 +1,252 @@
+#pragma once
+// A fuzzy system of any inference family fuzzylite 6 has: Mamdani (integral
+// defuzzifiers over aggregated output sets), first-order Takagi–Sugeno
+// (Constant, Linear and Function outputs), Tsukamoto (monotonic output terms
+// inverted), hedges, and/or, weights, several rule blocks each with its own
+// operators and activation method, outputs tested by later rules (chained
+// systems), lock-range and lock-previous.
+//
+// It means what fuzzylite 6 computes, quirks included: every comparison goes
+// through `tolerance` (fuzzylite's macheps). Each term class, hedge, norm,
+// activation method and defuzzifier is one entry in one list below; the
+// interpreter (fuzzy/engine/inference.hpp) reads nothing else.
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/engine/formula.hpp"
+#include "fuzzy/engine/tolerance.hpp"
+
+namespace fuzzy {
+
+inline constexpr std::size_t no_operator = std::numeric_limits<std::size_t>::max();
+
+struct Term;
+
+/// What a term's value may depend on beyond its argument: Linear reads the
+/// inputs, Function reads inputs and outputs (their current values).
+struct TermContext {
+  Tolerance tolerance;
+  std::span<const double> inputs;
+  std::span<const double> outputs;
+};
+
+/// How a term class takes its parameters.
+enum class TermArity : unsigned char {
+  fixed,         ///< exactly `count` numbers, then an optional height
+  pairs,         ///< x y pairs (at least one), an odd last number is the height
+  coefficients,  ///< any count: one per input, then an optional constant
+  formula,       ///< the rest of the line is a Formula
+};
+
+struct TermSpec {
+  std::string_view keyword;     ///< fuzzylite's class name, as FLL writes it
+  std::string_view parameters;  ///< their names in order, for messages and docs
+  TermArity arity;
+  std::size_t count;            ///< TermArity::fixed only
+  bool height;                  ///< takes an optional height after its parameters
+  bool infinite;                ///< handles ±inf among its parameters (fuzzylite tests for them)
+  double (*membership)(const Term& term, double x, const TermContext& context);
+  /// z for activation degree w under a Tsukamoto defuzzifier, given the
+  /// output's range; nullptr: fuzzylite's default, the membership at x = w.
+  double (*tsukamoto)(const Term& term, double w, double low, double high, const TermContext& context);
+  bool monotonic;               ///< what fuzzylite's Term::isMonotonic says
+  bool takagi_sugeno;           ///< a consequent value rather than a fuzzy set (Constant, Linear, Function)
+  std::string_view meaning;     ///< one line for the docs
+};
+
+[[nodiscard]] std::span<const TermSpec> term_specs() noexcept;
+
+struct Term {
+  std::string name;
+  std::size_t spec = 0;            ///< index into term_specs()
+  std::vector<double> parameters;  ///< in fuzzylite's order, without the height
+  double height = 1.0;
+  Formula formula;                 ///< TermArity::formula only
+
+  [[nodiscard]] double membership(double x, const TermContext& context) const {
+    return term_specs()[spec].membership(*this, x, context);
+  }
+  [[nodiscard]] double tsukamoto(double w, double low, double high, const TermContext& context) const {
+    const auto inverse = term_specs()[spec].tsukamoto;
+    return inverse ? inverse(*this, w, low, high, context) : membership(w, context);
+  }
+};
+
+/// A hedge h(μ). `any` stands in place of the term (the proposition is 1
+/// before the hedges written in front of it).
+struct HedgeSpec {
+  std::string_view keyword;
+  double (*apply)(double mu, const Tolerance& tolerance);
+  bool replaces_term;
+};
+[[nodiscard]] std::span<const HedgeSpec> hedge_specs() noexcept;
+
+/// A T-norm (conjunction, implication) or an S-norm (disjunction, aggregation).
+struct NormSpec {
+  std::string_view keyword;  ///< fuzzylite's class name
+  double (*apply)(double a, double b, const Tolerance& tolerance);
+};
+[[nodiscard]] std::span<const NormSpec> tnorm_specs() noexcept;
+[[nodiscard]] std::span<const NormSpec> snorm_specs() noexcept;
+
+/// How a rule block chooses which rules fire, and in what order.
+struct ActivationParameters {
+  double count = 1;              ///< First, Last: how many; Highest, Lowest: how many (required)
+  double threshold = 0.0;        ///< First, Last: the least degree; Threshold: the value compared with
+  std::size_t comparison = 4;    ///< Threshold: index into threshold_comparisons() (">=" by default)
+};
+struct Firing {
+  std::size_t rule;
+  double degree;
+};
+/// What an activation method works on: a rule block being run.
+class RuleFiring {
+ public:
+  /// The rule's degree (after its weight) now, with what earlier triggers added
+  /// to the outputs (a chained rule sees the rules triggered before it).
+  virtual double degree(std::size_t rule) = 0;
+  /// Concludes the rule with `degree` when that exceeds 0 by the tolerance.
+  virtual void trigger(std::size_t rule, double degree) = 0;
+  virtual ~RuleFiring() = default;
+};
+struct ActivationSpec {
+  std::string_view keyword;
+  /// The parameters FLL writes after the name: "" none, "n threshold", "n", "comparison value".
+  std::string_view parameters;
+  /// Computes the degrees of the block's `rules` and triggers the chosen ones in
+  /// its order: General, First, Last and Threshold rule by rule (each degree taken
+  /// after the triggers before it); Highest, Lowest and Proportional all degrees first.
+  void (*activate)(std::size_t rules, const ActivationParameters& parameters, const Tolerance& tolerance, RuleFiring& block);
+};
+[[nodiscard]] std::span<const ActivationSpec> activation_specs() noexcept;
+/// Threshold's comparisons: < <= == != >= >, each through the tolerance.
+struct ThresholdComparison {
+  std::string_view keyword;
+  bool (*passes)(double degree, double value, const Tolerance& tolerance);
+};
+[[nodiscard]] std::span<const ThresholdComparison> threshold_comparisons() noexcept;
+
+struct Activated {
+  const Term* term = nullptr;
+  double degree = 0.0;
+  std::size_t implication = no_operator;  ///< the block's, index into tnorm_specs()
+};
+
+/// An output's fuzzy set: the fold of the aggregation over the activated
+/// terms, each its term's membership implied by its degree.
+struct AggregatedSet {
+  std::span<const Activated> terms;
+  std::size_t aggregation = no_operator;
+  const TermContext* context = nullptr;
+  [[nodiscard]] double membership(double x) const;
+};
+
+/// Defuzzifiers over the aggregated set sampled at `resolution` points.
+struct IntegralDefuzzifierSpec {
+  std::string_view keyword;
+  double (*defuzzify)(const AggregatedSet& set, double low, double high, int resolution, const Tolerance& tolerance);
+};
+[[nodiscard]] std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept;
+
+/// Defuzzifiers over the activated terms themselves, each one fired conclusion.
+enum class WeightedType : unsigned char { automatic, takagi_sugeno, tsukamoto };
+inline constexpr std::string_view weighted_type_names[] = {"Automatic", "TakagiSugeno", "Tsukamoto"};
+struct WeightedDefuzzifierSpec {
+  std::string_view keyword;
+  bool averages;  ///< Σ w z / Σ w rather than Σ w z
+};
+[[nodiscard]] std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept;
+
+struct Defuzzifier {
+  enum class Family : unsigned char { none, integral, weighted };
+  Family family = Family::none;
+  std::size_t spec = 0;  ///< into the family's list
+  int resolution = 100;
+  WeightedType type = WeightedType::automatic;
+};
+
+struct SystemInput {
+  std::string name;
+  std::string description;
+  bool enabled = true;
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool lock_range = false;
+  std::vector<Term> terms;
+};
+
+struct SystemOutput {
+  std::string name;
+  std::string description;
+  bool enabled = true;
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool lock_range = false;
+  std::size_t aggregation = no_operator;  ///< into snorm_specs()
+  Defuzzifier defuzzifier;
+  double default_value = std::numeric_limits<double>::quiet_NaN();
+  bool lock_previous = false;
+  std::vector<Term> terms;
+};
+
+/// `variable is [hedges] term` in a condition; `term` is no_term for `any`.
+inline constexpr std::size_t no_term = std::numeric_limits<std::size_t>::max();
+struct Proposition {
+  bool on_output = false;       ///< tests an output's activation (a chained system)
+  std::size_t variable = 0;
+  std::size_t term = no_term;
+  std::vector<std::size_t> hedges;  ///< as written, into hedge_specs(); applied last to first
+};
+
+/// A condition as a tree: leaves are propositions, inner nodes and/or.
+struct Condition {
+  enum class Kind : unsigned char { proposition, conjunction, disjunction };
+  Kind kind = Kind::proposition;
+  Proposition proposition;  ///< Kind::proposition
+  std::size_t left = 0;     ///< the operands, indices into SystemRule::nodes
+  std::size_t right = 0;
+};
+
+struct Conclusion {
+  std::size_t output = 0;
+  std::size_t term = 0;
+  std::vector<std::size_t> hedges;  ///< into hedge_specs(); they change the degree for this and later conclusions
+};
+
+struct SystemRule {
+  std::vector<Condition> nodes;  ///< operands before operators; the last is the root
+  std::vector<Conclusion> conclusions;
+  double weight = 1.0;
+  std::string text;    ///< as written
+  std::string origin;  ///< where it came from, e.g. "Laundry.fll:42"
+};
+
+struct RuleBlock {
+  std::string name;
+  std::string description;
+  bool enabled = true;
+  std::size_t conjunction = no_operator;  ///< into tnorm_specs()
+  std::size_t disjunction = no_operator;  ///< into snorm_specs()
+  std::size_t implication = no_operator;  ///< into tnorm_specs()
+  std::size_t activation = 0;             ///< into activation_specs() (General)
+  ActivationParameters activation_parameters;
+  std::vector<SystemRule> rules;
+};
+
+struct System {
+  std::string name;
+  std::string description;
+  std::string source;  ///< the file it was read from, as given
+  Tolerance tolerance;
+  std::vector<SystemInput> inputs;
+  std::vector<SystemOutput> outputs;
+  std::vector<RuleBlock> blocks;
+};
+
+}  // namespace fuzzy

@@ -1,0 +1,173 @@
+#include "fuzzy/engine/inference.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fuzzy {
+namespace {
+
+class Run {
+ public:
+  Run(const System& system, SystemTrace& trace, const TermContext& context)
+      : system_(system), trace_(trace), context_(context) {}
+
+  /// An output term's activation so far: what a chained rule tests.
+  double activation_of(std::size_t output, std::size_t term) const {
+    const SystemOutput& out = system_.outputs[output];
+    double result = 0.0;
+    for (const Activated& a : trace_.activated[output]) {
+      if (a.term != &out.terms[term]) continue;
+      result = out.aggregation == no_operator ? result + a.degree
+                                              : snorm_specs()[out.aggregation].apply(result, a.degree, context_.tolerance);
+    }
+    return result;
+  }
+
+  double proposition(const Proposition& p) const {
+    const bool enabled = p.on_output ? system_.outputs[p.variable].enabled : system_.inputs[p.variable].enabled;
+    if (!enabled) return 0.0;  // before any hedge, `not` included
+    const auto hedges = hedge_specs();
+    double mu = 0.0;
+    if (p.term == no_term) {
+      mu = 1.0;  // `any`, the last hedge written; the ones before it still apply
+    } else if (p.on_output) {
+      mu = activation_of(p.variable, p.term);
+    } else {
+      mu = system_.inputs[p.variable].terms[p.term].membership(context_.inputs[p.variable], context_);
+    }
+    for (std::size_t h = p.hedges.size(); h-- > 0;)
+      if (!hedges[p.hedges[h]].replaces_term) mu = hedges[p.hedges[h]].apply(mu, context_.tolerance);
+    return mu;
+  }
+
+  double condition(const RuleBlock& block, const SystemRule& rule, std::size_t node) const {
+    const Condition& c = rule.nodes[node];
+    switch (c.kind) {
+      case Condition::Kind::proposition: return proposition(c.proposition);
+      case Condition::Kind::conjunction:
+        return tnorm_specs()[block.conjunction].apply(condition(block, rule, c.left), condition(block, rule, c.right),
+                                                     context_.tolerance);
+      case Condition::Kind::disjunction:
+        return snorm_specs()[block.disjunction].apply(condition(block, rule, c.left), condition(block, rule, c.right),
+                                                     context_.tolerance);
+    }
+    return 0.0;
+  }
+
+  void run_block(std::size_t b) {
+    class Block final : public RuleFiring {
+     public:
+      Block(Run& run, std::size_t b) : run_(run), block_(run.system_.blocks[b]), degrees_(run.trace_.degrees[b]), fired_(run.trace_.fired[b]) {
+        degrees_.assign(block_.rules.size(), 0.0);
+      }
+      double degree(std::size_t r) override {
+        const SystemRule& rule = block_.rules[r];
+        return degrees_[r] = rule.weight * run_.condition(block_, rule, rule.nodes.size() - 1);
+      }
+      void trigger(std::size_t r, double degree) override {
+        degrees_[r] = degree;
+        if (!run_.context_.tolerance.gt(degree, 0.0)) return;
+        fired_.push_back({r, degree});
+        for (const Conclusion& c : block_.rules[r].conclusions) {
+          const SystemOutput& out = run_.system_.outputs[c.output];
+          if (!out.enabled) continue;
+          for (std::size_t h = c.hedges.size(); h-- > 0;) degree = hedge_specs()[c.hedges[h]].apply(degree, run_.context_.tolerance);
+          run_.trace_.activated[c.output].push_back({&out.terms[c.term], degree, block_.implication});
+        }
+      }
+
+     private:
+      Run& run_;
+      const RuleBlock& block_;
+      std::vector<double>& degrees_;
+      std::vector<Firing>& fired_;
+    } block(*this, b);
+    const RuleBlock& rules = system_.blocks[b];
+    activation_specs()[rules.activation].activate(rules.rules.size(), rules.activation_parameters, context_.tolerance, block);
+  }
+
+  double defuzzify(std::size_t o) const {
+    const SystemOutput& out = system_.outputs[o];
+    const auto& activated = trace_.activated[o];
+    const Defuzzifier& d = out.defuzzifier;
+    if (d.family == Defuzzifier::Family::integral) {
+      const AggregatedSet set{activated, out.aggregation, &context_};
+      return integral_defuzzifier_specs()[d.spec].defuzzify(set, out.low, out.high, d.resolution, context_.tolerance);
+    }
+    // Automatic means Tsukamoto: fuzzylite infers the type from the first
+    // activated term's wrapper, never a Constant, Linear or Function; for those
+    // Tsukamoto's z is their membership at w, exactly TakagiSugeno's.
+    const bool takagi_sugeno = d.type == WeightedType::takagi_sugeno;
+    double sum = 0.0, weights = 0.0;
+    for (const Activated& a : activated) {
+      const double w = a.degree;
+      const double z = takagi_sugeno ? a.term->membership(w, context_) : a.term->tsukamoto(w, out.low, out.high, context_);
+      sum += w * z;
+      weights += w;
+    }
+    return weighted_defuzzifier_specs()[d.spec].averages ? sum / weights : sum;
+  }
+
+ private:
+  const System& system_;
+  SystemTrace& trace_;
+  const TermContext& context_;
+};
+
+double clamp_to(double value, double low, double high) {
+  if (value > high) return high;
+  if (value < low) return low;
+  return value;  // NaN too
+}
+
+}  // namespace
+
+SystemState initial_state(const System& system) {
+  return {std::vector<double>(system.outputs.size(), std::nan("")), std::vector<double>(system.outputs.size(), std::nan(""))};
+}
+
+void evaluate(const System& system, std::span<const double> inputs, SystemState& state, SystemTrace& trace) {
+  if (inputs.size() != system.inputs.size())
+    throw std::invalid_argument("system '" + system.name + "' takes " + std::to_string(system.inputs.size()) + " inputs, got " +
+                                std::to_string(inputs.size()));
+  if (state.values.size() != system.outputs.size() || state.previous.size() != system.outputs.size())
+    throw std::invalid_argument("the state given is not one of system '" + system.name + "'");
+
+  trace.inputs.resize(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const SystemInput& in = system.inputs[i];
+    trace.inputs[i] = in.lock_range ? clamp_to(inputs[i], in.low, in.high) : inputs[i];
+  }
+  trace.activated.resize(system.outputs.size());
+  for (auto& a : trace.activated) a.clear();
+  trace.degrees.resize(system.blocks.size());
+  trace.fired.resize(system.blocks.size());
+  for (auto& f : trace.fired) f.clear();
+
+  const TermContext context{system.tolerance, trace.inputs, state.values};
+  Run run(system, trace, context);
+  for (std::size_t b = 0; b < system.blocks.size(); ++b)
+    if (system.blocks[b].enabled) run.run_block(b);
+
+  for (std::size_t o = 0; o < system.outputs.size(); ++o) {
+    const SystemOutput& out = system.outputs[o];
+    if (!out.enabled) continue;  // its value stays as it was
+    if (std::isfinite(state.values[o])) state.previous[o] = state.values[o];
+    double value = 0.0;
+    if (!trace.activated[o].empty())
+      value = run.defuzzify(o);  // NaN from a fired rule stays NaN: no default
+    else
+      value = out.lock_previous && !std::isnan(state.previous[o]) ? state.previous[o] : out.default_value;
+    state.values[o] = out.lock_range ? clamp_to(value, out.low, out.high) : value;
+  }
+  trace.outputs.assign(state.values.begin(), state.values.end());
+}
+
+std::vector<double> evaluate(const System& system, std::span<const double> inputs, SystemState& state) {
+  SystemTrace trace;
+  evaluate(system, inputs, state, trace);
+  return std::move(trace.outputs);
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,505 @@
+// The lists behind fuzzy/engine/system.hpp. Each formula is fuzzylite 6's
+// (fuzzylite/src/term, hedge, norm, activation, defuzzifier at tag v6.0),
+// written in the same operation order so that the results agree to the bit.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <queue>
+
+#include "fuzzy/engine/system.hpp"
+
+namespace fuzzy {
+namespace {
+
+using Context = const TermContext&;
+using Tol = const Tolerance&;
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double triangle(const Term& t, double x, Context c) {
+  const auto& p = t.parameters;
+  const double a = p[0], b = p[1], v = p[2], h = t.height;
+  if (std::isnan(x)) return nan;
+  if (c.tolerance.lt(x, a) || c.tolerance.gt(x, v)) return h * 0.0;
+  if (c.tolerance.eq(x, b)) return h * 1.0;
+  if (c.tolerance.lt(x, b)) return a == -inf ? h * 1.0 : h * (x - a) / (b - a);
+  return v == inf ? h * 1.0 : h * (v - x) / (v - b);
+}
+
+double trapezoid(const Term& t, double x, Context c) {
+  const auto& p = t.parameters;
+  const double a = p[0], b = p[1], v = p[2], d = p[3], h = t.height;
+  if (std::isnan(x)) return nan;
+  if (c.tolerance.lt(x, a) || c.tolerance.gt(x, d)) return h * 0.0;
+  if (c.tolerance.lt(x, b)) return a == -inf ? h * 1.0 : h * min_skip_nan(1.0, (x - a) / (b - a));
+  if (c.tolerance.le(x, v)) return h * 1.0;
+  if (c.tolerance.lt(x, d)) return d == inf ? h * 1.0 : h * (d - x) / (d - v);
+  return d == inf ? h * 1.0 : h * 0.0;
+}
+
+double rectangle(const Term& t, double x, Context c) {
+  if (std::isnan(x)) return nan;
+  return c.tolerance.ge(x, t.parameters[0]) && c.tolerance.le(x, t.parameters[1]) ? t.height * 1.0 : t.height * 0.0;
+}
+
+double ramp(const Term& t, double x, Context c) {
+  const double s = t.parameters[0], e = t.parameters[1], h = t.height;
+  const Tolerance& q = c.tolerance;
+  if (std::isnan(x)) return nan;
+  if (q.eq(s, e)) return h * 0.0;
+  if (q.lt(s, e)) {
+    if (q.le(x, s)) return h * 0.0;
+    if (q.ge(x, e)) return h * 1.0;
+    return h * (x - s) / (e - s);
+  }
+  if (q.ge(x, s)) return h * 0.0;
+  if (q.le(x, e)) return h * 1.0;
+  return h * (s - x) / (s - e);
+}
+
+/// fuzzylite's Op::scale: (to_high - to_low) / (from_high - from_low) * (x - from_low) + to_low.
+double scale(double x, double from_low, double from_high, double to_low, double to_high) {
+  return (to_high - to_low) / (from_high - from_low) * (x - from_low) + to_low;
+}
+
+double discrete(const Term& t, double x, Context c) {
+  // parameters: x1 y1 x2 y2 ..., in the order written (fuzzylite does not sort them)
+  const auto& p = t.parameters;
+  const std::size_t n = p.size() / 2;
+  const auto px = [&](std::size_t i) { return p[2 * i]; };
+  const auto py = [&](std::size_t i) { return p[2 * i + 1]; };
+  if (std::isnan(x)) return nan;
+  if (c.tolerance.le(x, px(0))) return t.height * py(0);
+  if (c.tolerance.ge(x, px(n - 1))) return t.height * py(n - 1);
+  // std::lower_bound / std::upper_bound on x alone, as fuzzylite searches its pairs
+  std::size_t lower = 0, count = n;
+  while (count > 0) {
+    const std::size_t step = count / 2;
+    if (px(lower + step) < x) { lower += step + 1; count -= step + 1; } else { count = step; }
+  }
+  if (c.tolerance.eq(x, px(lower))) return t.height * py(lower);
+  std::size_t upper = 0;
+  count = n;
+  while (count > 0) {
+    const std::size_t step = count / 2;
+    if (!(x < px(upper + step))) { upper += step + 1; count -= step + 1; } else { count = step; }
+  }
+  --lower;
+  return t.height * scale(x, px(lower), px(upper), py(lower), py(upper));
+}
+
+double bell(const Term& t, double x, Context) {
+  const double center = t.parameters[0], width = t.parameters[1], slope = t.parameters[2];
+  if (std::isnan(x)) return nan;
+  return t.height * (1.0 / (1.0 + std::pow(std::abs((x - center) / width), 2.0 * slope)));
+}
+
+double binary(const Term& t, double x, Context c) {
+  const double start = t.parameters[0], direction = t.parameters[1];
+  if (std::isnan(x)) return nan;
+  if (direction > start && c.tolerance.ge(x, start)) return t.height * 1.0;
+  if (direction < start && c.tolerance.le(x, start)) return t.height * 1.0;
+  return t.height * 0.0;
+}
+
+double concave(const Term& t, double x, Context c) {
+  const double i = t.parameters[0], e = t.parameters[1], h = t.height;
+  if (std::isnan(x)) return nan;
+  if (c.tolerance.le(i, e)) {
+    if (c.tolerance.lt(x, e)) return h * (e - i) / (2.0 * e - i - x);
+  } else {
+    if (c.tolerance.gt(x, e)) return h * (i - e) / (i - 2.0 * e + x);
+  }
+  return h * 1.0;
+}
+
+/// fuzzylite's own inversion: the membership is taken at x = w, not inverted.
+double concave_tsukamoto(const Term& t, double w, double, double, Context c) {
+  const double i = t.parameters[0], e = t.parameters[1];
+  return (i - e) / concave(t, w, c) + 2 * e - i;
+}
+
+double cosine(const Term& t, double x, Context c) {
+  const double center = t.parameters[0], width = t.parameters[1];
+  if (std::isnan(x)) return nan;
+  if (c.tolerance.lt(x, center - 0.5 * width) || c.tolerance.gt(x, center + 0.5 * width)) return t.height * 0.0;
+  const double pi = 4.0 * std::atan(1.0);
+  return t.height * (0.5 * (1.0 + std::cos(2.0 / width * pi * (x - center))));
+}
+
+double gaussian(const Term& t, double x, Context) {
+  const double mean = t.parameters[0], sd = t.parameters[1];
+  if (std::isnan(x)) return nan;
+  return t.height * std::exp((-(x - mean) * (x - mean)) / (2.0 * sd * sd));
+}
+
+double gaussian_product(const Term& t, double x, Context c) {
+  const auto& p = t.parameters;
+  const double mean_a = p[0], sd_a = p[1], mean_b = p[2], sd_b = p[3];
+  if (std::isnan(x)) return nan;
+  double a = 1.0, b = 1.0;
+  if (c.tolerance.lt(x, mean_a)) a = std::exp((-(x - mean_a) * (x - mean_a)) / (2.0 * sd_a * sd_a));
+  if (c.tolerance.gt(x, mean_b)) b = std::exp((-(x - mean_b) * (x - mean_b)) / (2.0 * sd_b * sd_b));
+  return t.height * a * b;
+}
+
+double s_curve(double x, double start, double end, const Tolerance& q) {
+  if (q.le(x, start)) return 0.0;
+  if (q.le(x, 0.5 * (start + end))) return 2.0 * std::pow((x - start) / (end - start), 2);
+  if (q.lt(x, end)) return 1.0 - 2.0 * std::pow((x - end) / (end - start), 2);
+  return 1.0;
+}
+
+double z_curve(double x, double start, double end, const Tolerance& q) {
+  if (q.le(x, start)) return 1.0;
+  if (q.le(x, 0.5 * (start + end))) return 1.0 - 2.0 * std::pow((x - start) / (end - start), 2);
+  if (q.lt(x, end)) return 2.0 * std::pow((x - end) / (end - start), 2);
+  return 0.0;
+}
+
+double pi_shape(const Term& t, double x, Context c) {
+  const auto& p = t.parameters;
+  if (std::isnan(x)) return nan;
+  return t.height * s_curve(x, p[0], p[1], c.tolerance) * z_curve(x, p[2], p[3], c.tolerance);
+}
+
+double s_shape(const Term& t, double x, Context c) {
+  if (std::isnan(x)) return nan;
+  return t.height * s_curve(x, t.parameters[0], t.parameters[1], c.tolerance);
+}
+
+double z_shape(const Term& t, double x, Context c) {
+  if (std::isnan(x)) return nan;
+  return t.height * z_curve(x, t.parameters[0], t.parameters[1], c.tolerance);
+}
+
+/// fuzzylite's: two candidates (note the + in the second), the one whose
+/// membership is nearer w; not the textbook inverse.
+double s_shape_tsukamoto(const Term& t, double w, double, double, Context c) {
+  const double start = t.parameters[0], end = t.parameters[1];
+  const double difference = end - start;
+  const double a = start + std::sqrt(0.5 * w * difference * difference);
+  const double b = end + std::sqrt(-0.5 * (w - 1.0) * difference * difference);
+  return std::abs(w - s_shape(t, a, c)) < std::abs(w - s_shape(t, b, c)) ? a : b;
+}
+
+double z_shape_tsukamoto(const Term& t, double w, double, double, Context c) {
+  const double start = t.parameters[0], end = t.parameters[1];
+  const double difference = end - start;
+  const double a = start + std::sqrt(-0.5 * (w - 1.0) * difference * difference);
+  const double b = end + std::sqrt(0.5 * w * difference * difference);
+  return std::abs(w - z_shape(t, a, c)) < std::abs(w - z_shape(t, b, c)) ? a : b;
+}
+
+double sigmoid(const Term& t, double x, Context) {
+  const double inflection = t.parameters[0], slope = t.parameters[1];
+  if (std::isnan(x)) return nan;
+  return t.height * 1.0 / (1.0 + std::exp(-slope * (x - inflection)));
+}
+
+double sigmoid_tsukamoto(const Term& t, double w, double low, double high, Context c) {
+  const double inflection = t.parameters[0], slope = t.parameters[1];
+  if (c.tolerance.eq(w, 1.0)) return c.tolerance.ge(slope, 0.0) ? high : low;
+  if (c.tolerance.eq(w, 0.0)) return c.tolerance.ge(slope, 0.0) ? low : high;
+  return inflection + (std::log(1.0 / w - 1.0) / -slope);
+}
+
+double sigmoid_difference(const Term& t, double x, Context) {
+  const auto& p = t.parameters;
+  if (std::isnan(x)) return nan;
+  const double a = 1.0 / (1.0 + std::exp(-p[1] * (x - p[0])));
+  const double b = 1.0 / (1.0 + std::exp(-p[2] * (x - p[3])));
+  return t.height * std::abs(a - b);
+}
+
+double sigmoid_product(const Term& t, double x, Context) {
+  const auto& p = t.parameters;
+  if (std::isnan(x)) return nan;
+  const double a = 1.0 + std::exp(-p[1] * (x - p[0]));
+  const double b = 1.0 + std::exp(-p[2] * (x - p[3]));
+  return t.height * 1.0 / (a * b);
+}
+
+double spike(const Term& t, double x, Context) {
+  const double center = t.parameters[0], width = t.parameters[1];
+  if (std::isnan(x)) return nan;
+  return t.height * std::exp(-std::abs(10.0 / width * (x - center)));
+}
+
+double ramp_tsukamoto(const Term& t, double w, double, double, Context) {
+  return scale(w, 0, 1, t.parameters[0], t.parameters[1]);  // the height plays no part
+}
+
+double constant(const Term& t, double, Context) { return t.parameters[0]; }
+
+/// Σ c_i · input_i over the inputs, plus the last coefficient when there is one more than inputs.
+double linear(const Term& t, double, Context c) {
+  const auto& k = t.parameters;
+  double result = 0.0;
+  for (std::size_t i = 0; i < c.inputs.size(); ++i)
+    if (i < k.size()) result += k[i] * c.inputs[i];
+  if (k.size() > c.inputs.size()) result += k.back();
+  return result;
+}
+
+double function(const Term& t, double x, Context c) { return evaluate(t.formula, x, c.inputs, c.outputs, c.tolerance); }
+
+constexpr std::array terms{
+    TermSpec{"Bell", "center width slope", TermArity::fixed, 3, true, false, bell, nullptr, false, false, "1 / (1 + |(x - center) / width|^(2 slope))"},
+    TermSpec{"Binary", "start direction", TermArity::fixed, 2, true, true, binary, nullptr, false, false, "1 from start on towards direction (±inf), else 0"},
+    TermSpec{"Concave", "inflection end", TermArity::fixed, 2, true, false, concave, concave_tsukamoto, true, false, "(end - inflection) / (2 end - inflection - x) before end, 1 from end on"},
+    TermSpec{"Constant", "value", TermArity::fixed, 1, false, false, constant, nullptr, false, true, "value, whatever the argument (Takagi–Sugeno)"},
+    TermSpec{"Cosine", "center width", TermArity::fixed, 2, true, false, cosine, nullptr, false, false, "0.5 (1 + cos(2π (x - center) / width)) within width / 2 of center"},
+    TermSpec{"Discrete", "x1 y1 ... xn yn", TermArity::pairs, 0, true, false, discrete, nullptr, false, false, "linear between the points, their end values beyond"},
+    TermSpec{"Function", "formula", TermArity::formula, 0, false, false, function, nullptr, false, true, "an arithmetic formula over x and the variables"},
+    TermSpec{"Gaussian", "mean deviation", TermArity::fixed, 2, true, false, gaussian, nullptr, false, false, "exp(-(x - mean)² / (2 deviation²))"},
+    TermSpec{"GaussianProduct", "meanA deviationA meanB deviationB", TermArity::fixed, 4, true, false, gaussian_product, nullptr, false, false, "left half of Gaussian A, 1, right half of Gaussian B"},
+    TermSpec{"Linear", "c1 ... cn [constant]", TermArity::coefficients, 0, false, false, linear, nullptr, false, true, "Σ c_i · input_i (+ constant) (first-order Takagi–Sugeno)"},
+    TermSpec{"PiShape", "bottomLeft topLeft topRight bottomRight", TermArity::fixed, 4, true, false, pi_shape, nullptr, false, false, "SShape(bottomLeft, topLeft) · ZShape(topRight, bottomRight)"},
+    TermSpec{"Ramp", "start end", TermArity::fixed, 2, true, false, ramp, ramp_tsukamoto, true, false, "0 at start, 1 at end, linear between, constant beyond"},
+    TermSpec{"Rectangle", "start end", TermArity::fixed, 2, true, false, rectangle, nullptr, false, false, "1 on [start, end], else 0"},
+    TermSpec{"SShape", "start end", TermArity::fixed, 2, true, false, s_shape, s_shape_tsukamoto, true, false, "0 to 1 along two parabolas from start to end"},
+    TermSpec{"Sigmoid", "inflection slope", TermArity::fixed, 2, true, false, sigmoid, sigmoid_tsukamoto, true, false, "1 / (1 + exp(-slope (x - inflection)))"},
+    TermSpec{"SigmoidDifference", "left rising falling right", TermArity::fixed, 4, true, false, sigmoid_difference, nullptr, false, false, "|sigmoid(left, rising) - sigmoid(right, falling)|"},
+    TermSpec{"SigmoidProduct", "left rising falling right", TermArity::fixed, 4, true, false, sigmoid_product, nullptr, false, false, "sigmoid(left, rising) · sigmoid(right, falling)"},
+    TermSpec{"Spike", "center width", TermArity::fixed, 2, true, false, spike, nullptr, false, false, "exp(-|10 (x - center) / width|)"},
+    TermSpec{"Trapezoid", "a b c d", TermArity::fixed, 4, true, true, trapezoid, nullptr, false, false, "0 outside (a, d), 1 on [b, c], linear on the edges"},
+    TermSpec{"Triangle", "a b c", TermArity::fixed, 3, true, true, triangle, nullptr, false, false, "0 outside (a, c), 1 at b, linear in between"},
+    TermSpec{"ZShape", "start end", TermArity::fixed, 2, true, false, z_shape, z_shape_tsukamoto, true, false, "1 to 0 along two parabolas from start to end"},
+};
+
+constexpr std::array hedges{
+    HedgeSpec{"any", [](double, Tol) { return 1.0; }, true},
+    HedgeSpec{"extremely", [](double x, Tol q) { return q.le(x, 0.5) ? 2.0 * x * x : (1.0 - 2.0 * (1.0 - x) * (1.0 - x)); }, false},
+    HedgeSpec{"not", [](double x, Tol) { return 1.0 - x; }, false},
+    HedgeSpec{"seldom", [](double x, Tol q) { return q.le(x, 0.5) ? std::sqrt(0.5 * x) : (1.0 - std::sqrt(0.5 * (1.0 - x))); }, false},
+    HedgeSpec{"somewhat", [](double x, Tol) { return std::sqrt(x); }, false},
+    HedgeSpec{"very", [](double x, Tol) { return x * x; }, false},
+};
+
+constexpr std::array tnorms{
+    NormSpec{"AlgebraicProduct", [](double a, double b, Tol) { return a * b; }},
+    NormSpec{"BoundedDifference", [](double a, double b, Tol) { return max_skip_nan(0.0, a + b - 1.0); }},
+    NormSpec{"DrasticProduct", [](double a, double b, Tol q) { return q.eq(max_skip_nan(a, b), 1.0) ? min_skip_nan(a, b) : 0.0; }},
+    NormSpec{"EinsteinProduct", [](double a, double b, Tol) { return (a * b) / (2.0 - (a + b - a * b)); }},
+    NormSpec{"HamacherProduct", [](double a, double b, Tol q) { return q.eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b); }},
+    NormSpec{"Minimum", [](double a, double b, Tol) { return min_skip_nan(a, b); }},
+    NormSpec{"NilpotentMinimum", [](double a, double b, Tol q) { return q.gt(a + b, 1.0) ? min_skip_nan(a, b) : 0.0; }},
+};
+
+constexpr std::array snorms{
+    NormSpec{"AlgebraicSum", [](double a, double b, Tol) { return a + b - (a * b); }},
+    NormSpec{"BoundedSum", [](double a, double b, Tol) { return min_skip_nan(1.0, a + b); }},
+    NormSpec{"DrasticSum", [](double a, double b, Tol q) { return q.eq(min_skip_nan(a, b), 0.0) ? max_skip_nan(a, b) : 1.0; }},
+    NormSpec{"EinsteinSum", [](double a, double b, Tol) { return (a + b) / (1.0 + a * b); }},
+    NormSpec{"HamacherSum", [](double a, double b, Tol q) { return q.eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b); }},
+    NormSpec{"Maximum", [](double a, double b, Tol) { return max_skip_nan(a, b); }},
+    NormSpec{"NilpotentMaximum", [](double a, double b, Tol q) { return q.lt(a + b, 1.0) ? max_skip_nan(a, b) : 1.0; }},
+    NormSpec{"NormalizedSum", [](double a, double b, Tol) { return (a + b) / max_skip_nan(1.0, a + b); }},
+    NormSpec{"UnboundedSum", [](double a, double b, Tol) { return a + b; }},
+};
+
+constexpr std::array comparisons{
+    ThresholdComparison{"<", [](double d, double v, Tol q) { return q.lt(d, v); }},
+    ThresholdComparison{"<=", [](double d, double v, Tol q) { return q.le(d, v); }},
+    ThresholdComparison{"==", [](double d, double v, Tol q) { return q.eq(d, v); }},
+    ThresholdComparison{"!=", [](double d, double v, Tol q) { return !q.eq(d, v); }},
+    ThresholdComparison{">=", [](double d, double v, Tol q) { return q.ge(d, v); }},
+    ThresholdComparison{">", [](double d, double v, Tol q) { return q.gt(d, v); }},
+};
+
+void activate_general(std::size_t rules, const ActivationParameters&, Tol, RuleFiring& block) {
+  for (std::size_t r = 0; r < rules; ++r) block.trigger(r, block.degree(r));
+}
+
+// First and Last count the rules they trigger against an int, as fuzzylite does.
+void activate_first(std::size_t rules, const ActivationParameters& p, Tol q, RuleFiring& block) {
+  int activated = 0;
+  for (std::size_t r = 0; r < rules; ++r) {
+    const double d = block.degree(r);
+    if (activated < static_cast<int>(p.count) && q.gt(d, 0.0) && q.ge(d, p.threshold)) {
+      block.trigger(r, d);
+      ++activated;
+    }
+  }
+}
+
+void activate_last(std::size_t rules, const ActivationParameters& p, Tol q, RuleFiring& block) {
+  int activated = 0;
+  for (std::size_t r = rules; r-- > 0;) {
+    const double d = block.degree(r);
+    if (activated < static_cast<int>(p.count) && q.gt(d, 0.0) && q.ge(d, p.threshold)) {
+      block.trigger(r, d);
+      ++activated;
+    }
+  }
+}
+
+/// Highest and Lowest push the rules that fire onto a std::priority_queue and
+/// pop `count` of them: the same container and comparison as fuzzylite, so ties
+/// come out in the same order.
+template <class Before>
+void activate_ranked(std::size_t rules, const ActivationParameters& p, Tol q, RuleFiring& block) {
+  std::priority_queue<Firing, std::vector<Firing>, Before> queue;
+  for (std::size_t r = 0; r < rules; ++r)
+    if (const double d = block.degree(r); q.gt(d, 0.0)) queue.push({r, d});
+  int activated = 0;
+  while (!queue.empty() && activated++ < static_cast<int>(p.count)) {
+    block.trigger(queue.top().rule, queue.top().degree);
+    queue.pop();
+  }
+}
+struct Descending {
+  bool operator()(const Firing& a, const Firing& b) const { return a.degree < b.degree; }
+};
+struct Ascending {
+  bool operator()(const Firing& a, const Firing& b) const { return a.degree > b.degree; }
+};
+
+void activate_proportional(std::size_t rules, const ActivationParameters&, Tol, RuleFiring& block) {
+  std::vector<double> degrees(rules);
+  double sum = 0.0;
+  for (std::size_t r = 0; r < rules; ++r) sum += degrees[r] = block.degree(r);
+  for (std::size_t r = 0; r < rules; ++r) block.trigger(r, degrees[r] / sum);
+}
+
+void activate_threshold(std::size_t rules, const ActivationParameters& p, Tol q, RuleFiring& block) {
+  for (std::size_t r = 0; r < rules; ++r)
+    if (const double d = block.degree(r); comparisons[p.comparison].passes(d, p.threshold, q)) block.trigger(r, d);
+}
+
+constexpr std::array activations{
+    ActivationSpec{"General", "", activate_general},
+    ActivationSpec{"First", "n threshold", activate_first},
+    ActivationSpec{"Last", "n threshold", activate_last},
+    ActivationSpec{"Highest", "n", activate_ranked<Descending>},
+    ActivationSpec{"Lowest", "n", activate_ranked<Ascending>},
+    ActivationSpec{"Proportional", "", activate_proportional},
+    ActivationSpec{"Threshold", "comparison value", activate_threshold},
+};
+
+
+double centroid(const AggregatedSet& set, double low, double high, int resolution, Tol) {
+  if (!std::isfinite(low + high)) return nan;
+  const double dx = (high - low) / resolution;
+  double area = 0, moment = 0;
+  for (int i = 0; i < resolution; ++i) {
+    const double x = low + (i + 0.5) * dx;
+    const double y = set.membership(x);
+    moment += y * x;
+    area += y;
+  }
+  return moment / area;
+}
+
+double bisector(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+  if (!std::isfinite(low + high)) return nan;
+  const double dx = (high - low) / resolution;
+  int counter = resolution, left = 0, right = 0;
+  double left_area = 0, right_area = 0, x_left = low, x_right = high;
+  while (counter-- > 0) {
+    if (q.le(left_area, right_area)) {
+      x_left = low + (left + 0.5) * dx;
+      left_area += set.membership(x_left);
+      ++left;
+    } else {
+      x_right = high - (right + 0.5) * dx;
+      right_area += set.membership(x_right);
+      ++right;
+    }
+  }
+  return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+}
+
+double smallest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+  if (!std::isfinite(low + high)) return nan;
+  const double dx = (high - low) / resolution;
+  double y_max = -1.0, x_smallest = low;
+  for (int i = 0; i < resolution; ++i) {
+    const double x = low + (i + 0.5) * dx;
+    const double y = set.membership(x);
+    if (q.gt(y, y_max)) {
+      x_smallest = x;
+      y_max = y;
+    }
+  }
+  return x_smallest;
+}
+
+/// fuzzylite raises its maximum to every sample not below it by the tolerance,
+/// so on a slope shallower than the tolerance per sample the result drifts right.
+double largest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+  if (!std::isfinite(low + high)) return nan;
+  const double dx = (high - low) / resolution;
+  double y_max = -1.0, x_largest = high;
+  for (int i = 0; i < resolution; ++i) {
+    const double x = low + (i + 0.5) * dx;
+    const double y = set.membership(x);
+    if (q.ge(y, y_max)) {
+      y_max = y;
+      x_largest = x;
+    }
+  }
+  return x_largest;
+}
+
+/// The middle of the first plateau at the maximum.
+double mean_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+  if (!std::isfinite(low + high)) return nan;
+  const double dx = (high - low) / resolution;
+  double y_max = -1.0, x_smallest = low, x_largest = high;
+  bool same_plateau = false;
+  for (int i = 0; i < resolution; ++i) {
+    const double x = low + (i + 0.5) * dx;
+    const double y = set.membership(x);
+    if (q.gt(y, y_max)) {
+      y_max = y;
+      x_smallest = x;
+      x_largest = x;
+      same_plateau = true;
+    } else if (same_plateau && q.eq(y, y_max)) {
+      x_largest = x;
+    } else if (q.lt(y, y_max)) {
+      same_plateau = false;
+    }
+  }
+  return 0.5 * (x_largest + x_smallest);
+}
+
+constexpr std::array integral_defuzzifiers{
+    IntegralDefuzzifierSpec{"Bisector", bisector},
+    IntegralDefuzzifierSpec{"Centroid", centroid},
+    IntegralDefuzzifierSpec{"LargestOfMaximum", largest_of_maximum},
+    IntegralDefuzzifierSpec{"MeanOfMaximum", mean_of_maximum},
+    IntegralDefuzzifierSpec{"SmallestOfMaximum", smallest_of_maximum},
+};
+
+constexpr std::array weighted_defuzzifiers{
+    WeightedDefuzzifierSpec{"WeightedAverage", true},
+    WeightedDefuzzifierSpec{"WeightedSum", false},
+};
+
+}  // namespace
+
+std::span<const TermSpec> term_specs() noexcept { return terms; }
+std::span<const HedgeSpec> hedge_specs() noexcept { return hedges; }
+std::span<const NormSpec> tnorm_specs() noexcept { return tnorms; }
+std::span<const NormSpec> snorm_specs() noexcept { return snorms; }
+std::span<const ActivationSpec> activation_specs() noexcept { return activations; }
+std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
+std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
+std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
+
+double AggregatedSet::membership(double x) const {
+  if (std::isnan(x)) return nan;
+  // The reader refuses an output that integrates without aggregation or implication.
+  double mu = 0.0;
+  for (const Activated& a : terms) {
+    const double implied = tnorms[a.implication].apply(a.term->membership(x, *context), a.degree, context->tolerance);
+    mu = snorms[aggregation].apply(mu, implied, context->tolerance);
+  }
+  return mu;
+}
+
+}  // namespace fuzzy
