@@ -31,6 +31,7 @@ add_subdirectory(codegen)
 add_subdirectory(install)
 add_subdirectory(plot)
 add_subdirectory(arm)
+add_subdirectory(conformance)
 
 # The plant, the LQR and the closed loops; the fuzzy loops use the generated headers.
 add_executable(plant_tests plant/model_test.cpp plant/closed_loop_test.cpp plant/nonlinear_test.cpp plant/nonlinear_loop_test.cpp plant/holding_test.cpp
