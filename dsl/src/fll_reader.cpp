@@ -311,7 +311,7 @@ class Reader {
     t.name = valid_name(w[0].text);
     if (t.name.empty()) return error(w[0].byte, "expected the term's name");
     for (const Term& other : terms)
-      if (other.name == t.name) return error(w[0].byte, fmt::format("a term named '{}' is already declared here", t.name));
+      if (other.name == t.name) return error(w[0].byte, fmt::format("a term named '{}' is already declared in this variable", t.name));
     const auto spec = find_spec(term_specs(), w[1].text);
     if (!spec) return error(w[1].byte, fmt::format("unknown term class '{}': expected {}", w[1].text, keywords_of(term_specs())));
     t.spec = *spec;
@@ -585,7 +585,7 @@ class Reader {
         const Word open = *w;
         ++at_;
         if (!disjunction()) return false;
-        if (!accept(")")) return fail(peek() ? peek()->byte : open.byte, peek() ? "expected ')' or 'and', 'or'" : "this '(' is not closed");
+        if (!accept(")")) return fail(peek() ? peek()->byte : open.byte, peek() ? "expected 'and', 'or' or ')'" : "this '(' is not closed");
         return true;
       }
       Proposition p;

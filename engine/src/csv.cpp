@@ -3,6 +3,7 @@
 #include "fuzzy/engine/shortest.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 
@@ -104,6 +105,6 @@ std::vector<std::vector<double>> numbers(const Table& table, std::span<const std
   return out;
 }
 
-std::string format_number(double value) { return shortest(value); }
+std::string format_number(double value) { return std::isnan(value) ? "nan" : shortest(value); }  // not -nan: its sign means nothing here
 
 }  // namespace fuzzy::csv

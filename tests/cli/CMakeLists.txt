@@ -43,8 +43,23 @@ fuzzc_cli_test(eval_broken_rules EXIT 1
   STDERR "unknown_term.fuzzy:6:9: error: input 'a' has no term 'Z'; its terms are N and P\n    6 \\| if a is Z then y is lo\n      \\|         \\^"
   COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/bad/unknown_term.fuzzy --csv ${data}/reordered.csv)
 
+# fuzzylite files, read by extension. The expected numbers are fuzzylite's own
+# (`fuzzylite -i FILE.fll -of fld -d IN.fld -decimals 17` on the same rows).
+set(fuzzylite_examples /usr/share/doc/fuzzylite/examples)
+fuzzc_cli_test(eval_fll EXIT 0
+  STDOUT "^Ambient,Power\n0.25,0.7499999999999997\n0.6,0.39516129032258\n$"
+  COMMAND $<TARGET_FILE:fuzzc> eval ${fuzzylite_examples}/mamdani/SimpleDimmer.fll --csv ${data}/ambient.csv)
+# Rows run in order on one state: at 0 and 10 no rule concludes outputFx, which
+# keeps its last value (lock-previous); at 0, sin(x)/x is NaN although its rule fired.
+fuzzc_cli_test(eval_fll_rows_in_order EXIT 0
+  STDOUT "^inputX,outputFx,trueFx,diffFx\n1,0.84,0.8414709848078965,0.001470984807896536\n0,0.84,nan,nan\n10,0.84,-0.05440211108893698,0.894402111088937\n$"
+  COMMAND $<TARGET_FILE:fuzzc> eval ${fuzzylite_examples}/takagi-sugeno/approximation.fll --csv ${data}/approximation_rows.csv)
+fuzzc_cli_test(eval_fll_broken EXIT 1
+  STDERR "tsukamoto_not_monotonic.fll:18:24: error: output 'y' is defuzzified by WeightedAverage Tsukamoto, which inverts its terms, but 'T' is a Triangle, which is not monotonic \\(fuzzylite would take its membership at the activation degree\\)\n   18 \\|   rule: if a is H then y is T\n      \\|                        \\^"
+  COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/fll_bad/tsukamoto_not_monotonic.fll --csv ${data}/ambient.csv)
+
 fuzzc_cli_test(help EXIT 0 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc> --help)
-fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)
+fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)
 fuzzc_cli_test(no_command EXIT 2 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc>)
 fuzzc_cli_test(unknown_command EXIT 2 STDERR "unknown command 'frobnicate'" COMMAND $<TARGET_FILE:fuzzc> frobnicate)
 fuzzc_cli_test(eval_without_csv EXIT 2 STDERR "give the inputs with --csv" COMMAND $<TARGET_FILE:fuzzc> eval ${segway})

@@ -1,12 +1,14 @@
 // The parser's catalogue: every file under cases/good must load, every file
 // under cases/bad must not, and each file lists, in '# expect: ' comments, the
 // errors and warnings it must produce (line:column: severity: message), in order.
+// cases/fll_bad holds the same for FLL files read by fuzzc's FLL reader.
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
 
 namespace {
@@ -14,10 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 using fuzzy::dsl::Severity;
 
-std::vector<std::string> cases(const std::string& folder) {
+std::vector<std::string> cases(const std::string& folder, const std::string& extension = ".fuzzy") {
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(fs::path(FUZZC_CASES_DIR) / folder))
-    if (entry.path().extension() == ".fuzzy") files.push_back(entry.path().string());
+    if (entry.path().extension() == extension) files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -73,6 +75,22 @@ TEST_CASE("broken files are refused, each with its message, line and column", "[
     DYNAMIC_SECTION(fs::path(path).filename().string()) {
       REQUIRE_FALSE(expected_in(fuzzy::dsl::read_source(path).text).empty());
       check_case(path, false);
+    }
+  }
+}
+
+TEST_CASE("broken FLL files are refused, each with its message, line and column", "[dsl][cases][fll]") {
+  const auto files = cases("fll_bad", ".fll");
+  REQUIRE(files.size() >= 30);
+  for (const auto& path : files) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      const auto source = fuzzy::dsl::read_source(path);
+      REQUIRE_FALSE(expected_in(source.text).empty());
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::read_fll(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      CHECK_FALSE(system.has_value());
+      CHECK(reported(diagnostics) == expected_in(source.text));
     }
   }
 }

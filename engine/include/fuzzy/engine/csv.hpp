@@ -36,7 +36,7 @@ struct Table {
 /// Throws Error for a missing column or a cell that is not a number.
 [[nodiscard]] std::vector<std::vector<double>> numbers(const Table& table, std::span<const std::string> names);
 
-/// `value` as the shortest text that reads back to the same double.
+/// `value` as the shortest text that reads back to the same double; any NaN as "nan".
 [[nodiscard]] std::string format_number(double value);
 
 }  // namespace fuzzy::csv
