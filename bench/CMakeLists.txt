@@ -25,3 +25,13 @@ endif()
 # The header's step alone, for bench/count_instructions.sh (callgrind).
 add_executable(step_loop step_loop.cpp)
 fuzzc_generate(TARGET step_loop RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
+
+# fuzzylite's 18 shipped examples: fuzzylite against fuzzc's FLL interpreter.
+add_executable(examples_bench examples_bench.cpp)
+target_include_directories(examples_bench PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+target_link_libraries(examples_bench PRIVATE benchmark::benchmark fuzzc::dsl fuzzc::engine ${FUZZYLITE_LIBRARY})
+target_compile_definitions(examples_bench PRIVATE FUZZYLITE_EXAMPLES_DIR="/usr/share/doc/fuzzylite/examples")
+fuzzc_describe_build(TARGET examples_bench)
+if(FUZZC_BUILD_TESTS)
+  add_test(NAME bench.examples_smoke COMMAND examples_bench --benchmark_min_time=0 --benchmark_repetitions=1)
+endif()

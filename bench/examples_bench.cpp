@@ -1,0 +1,130 @@
+// fuzzylite's 18 shipped examples, side by side in one run: fuzzylite 6's
+// Engine::process against fuzzc's reference interpreter for FLL systems, on
+// the inputs of each example's .fld (its 1024-row grid), fed in order.
+//
+//   build/bench/examples_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+//       --benchmark_out=examples.json --benchmark_out_format=json
+//   python3 bench/examples_report.py examples.json
+
+#include <benchmark/benchmark.h>
+#include <fl/Headers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/engine/inference.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Example {
+  std::string name;
+  std::string text;
+  fuzzy::System system;
+  std::vector<std::vector<double>> points;  ///< the .fld's input grid, as fuzzylite computed it
+};
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::move(text).str();
+}
+
+/// The grid fuzzylite's FldExporter writes: r = 1023 steps for one input,
+/// floor(1024^(1/n)) - 1 for n, the last input fastest.
+std::vector<std::vector<double>> grid(const fuzzy::System& system) {
+  const std::size_t n = system.inputs.size();
+  const int steps = n == 1 ? 1023 : static_cast<int>(std::pow(1024.0, 1.0 / static_cast<double>(n))) - 1;
+  std::vector<int> k(n, 0);
+  std::vector<std::vector<double>> out;
+  for (;;) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& in = system.inputs[i];
+      x[i] = in.low + k[i] * (in.high - in.low) / steps;
+    }
+    out.push_back(std::move(x));
+    std::size_t i = n;
+    while (i > 0 && k[i - 1] == steps) k[--i] = 0;
+    if (i == 0) break;
+    ++k[i - 1];
+  }
+  return out;
+}
+
+std::vector<Example> examples() {
+  const fs::path root = FUZZYLITE_EXAMPLES_DIR;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const fs::path& p = entry.path();
+    if (p.extension() == ".fll" && p.string().find("/original/") == std::string::npos && fs::exists(fs::path(p).replace_extension(".fld")))
+      files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  if (files.size() != 18) throw std::runtime_error("expected fuzzylite's 18 examples with a .fld in " + root.string());
+  std::vector<Example> out;
+  for (const auto& p : files) {
+    const std::string text = read(p);
+    fuzzy::dsl::Diagnostics diagnostics;
+    auto system = fuzzy::dsl::read_fll({p.string(), text}, diagnostics);
+    if (!system) throw std::runtime_error("cannot read " + p.string());
+    std::string name = fs::relative(p, root).replace_extension().string();
+    std::replace(name.begin(), name.end(), '/', '.');
+    auto points = grid(*system);
+    out.push_back({name, text, std::move(*system), std::move(points)});
+  }
+  return out;
+}
+
+void fuzzylite_process(benchmark::State& state, const Example* example) {
+  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(example->text));
+  std::vector<fl::InputVariable*> inputs = engine->inputVariables();
+  double sink = 0;
+  std::size_t row = 0;
+  for (auto _ : state) {
+    const auto& x = example->points[row];
+    for (std::size_t i = 0; i < x.size(); ++i) inputs[i]->setValue(x[i]);
+    engine->process();
+    sink += engine->getOutputVariable(0)->getValue();
+    row = row + 1 == example->points.size() ? 0 : row + 1;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+
+void fuzzc_interpreter(benchmark::State& state, const Example* example) {
+  fuzzy::SystemState memory = fuzzy::initial_state(example->system);
+  fuzzy::SystemTrace trace;
+  double sink = 0;
+  std::size_t row = 0;
+  for (auto _ : state) {
+    fuzzy::evaluate(example->system, example->points[row], memory, trace);
+    sink += trace.outputs[0];
+    row = row + 1 == example->points.size() ? 0 : row + 1;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  static const std::vector<Example> all = examples();
+  for (const Example& e : all) {
+    benchmark::RegisterBenchmark(("example/" + e.name + "/fuzzylite").c_str(), fuzzylite_process, &e);
+    benchmark::RegisterBenchmark(("example/" + e.name + "/interpreter").c_str(), fuzzc_interpreter, &e);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
