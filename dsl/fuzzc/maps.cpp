@@ -10,7 +10,9 @@ namespace {
 std::string heading(const fuzzy::dsl::ast::MapDecl& map, const std::string& title) {
   std::string outputs, when;
   for (const auto& o : map.outputs) outputs += (outputs.empty() ? "" : ", ") + o.text;
-  for (const auto& c : map.when) when += fmt::format("{}{} is {}", when.empty() ? " when " : " and ", c.variable.text, c.term.text);
+  for (const auto& node : map.when)  // a loaded thesis file: clauses joined by `and` only
+    if (node.kind == fuzzy::dsl::ast::ConditionNode::Kind::clause)
+      when += fmt::format("{}{} is {}", when.empty() ? " when " : " and ", node.clause.variable.text, node.clause.term.text);
   return fmt::format("{}{}{} (line {})", title.empty() ? "" : title + ": ", outputs, when, map.position.line);
 }
 

@@ -4,6 +4,7 @@
 // starts a declaration, term or clause, so no action runs for input that is
 // later backtracked over.
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -15,10 +16,22 @@ namespace fuzzy::dsl {
 struct Builder {
   ast::File file;
   std::optional<std::string>* unit = nullptr;  ///< where a `[unit]` goes
-  std::vector<ast::Clause>* clauses = nullptr;  ///< where a condition goes
+  ast::Condition* condition = nullptr;         ///< where a condition goes
+  std::vector<Position> operators;             ///< `and` / `or` keywords whose right operand is being read
+  ast::InputTerm* term = nullptr;              ///< the term whose shape is being read
+  ast::OutputTerm* output_term = nullptr;      ///< the output term being read
+  ast::OperatorDecl* op = nullptr;             ///< the operator or output setting being read
+  std::size_t block = 0;                       ///< the block being read (index + 1), 0 at the top level
+  std::size_t block_declaration = 0;           ///< its place among the declarations
 
   template <class Decl>
   Decl& current() { return std::get<Decl>(file.declarations.back()); }
+
+  /// The term a shape belongs to: an input's, or the set an output term is.
+  ast::InputTerm& shaped_term() {
+    if (term == nullptr) term = &output_term->set.emplace();
+    return *term;
+  }
 };
 
 template <typename Input>
@@ -97,16 +110,29 @@ template <> struct action<grammar::range_high> {
 };
 template <> struct action<grammar::input_term_name> {
   template <typename Input> static void apply(const Input& in, Builder& b) {
-    b.current<ast::InputDecl>().terms.emplace_back().name = name_of(in);
+    b.term = &b.current<ast::InputDecl>().terms.emplace_back();
+    b.term->name = name_of(in);
   }
 };
+template <> struct action<grammar::input_flag> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::InputDecl>().flags.push_back(name_of(in)); }
+};
+
+// a term's shape, on an input or an output
 template <> struct action<grammar::shape_name> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::InputDecl>().terms.back().shape = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.shaped_term().shape = name_of(in); }
+};
+template <> struct action<grammar::function_start> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.shaped_term().shape = name_of(in); }
+};
+template <> struct action<grammar::formula_text> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.shaped_term().formula = ast::Formula{in.string(), position_of(in)}; }
 };
 template <> struct action<grammar::breakpoint> {
-  template <typename Input> static void apply(const Input& in, Builder& b) {
-    b.current<ast::InputDecl>().terms.back().breakpoints.push_back(number_of(in));
-  }
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.shaped_term().breakpoints.push_back(number_of(in)); }
+};
+template <> struct action<grammar::height_value> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.shaped_term().height = number_of(in); }
 };
 
 // outputs
@@ -119,11 +145,31 @@ template <> struct action<grammar::output_name> {
 };
 template <> struct action<grammar::output_term_name> {
   template <typename Input> static void apply(const Input& in, Builder& b) {
-    b.current<ast::OutputDecl>().terms.emplace_back().name = name_of(in);
+    b.output_term = &b.current<ast::OutputDecl>().terms.emplace_back();
+    b.output_term->name = name_of(in);
+    b.term = nullptr;
   }
 };
 template <> struct action<grammar::singleton> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OutputDecl>().terms.back().value = number_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.output_term->value = number_of(in); }
+};
+template <> struct action<grammar::output_range_low> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OutputDecl>().range_low = number_of(in); }
+};
+template <> struct action<grammar::output_range_high> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OutputDecl>().range_high = number_of(in); }
+};
+template <> struct action<grammar::output_flag> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OutputDecl>().flags.push_back(name_of(in)); }
+};
+template <> struct action<grammar::setting_keyword> {
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    b.op = &b.current<ast::OutputDecl>().settings.emplace_back();
+    b.op->keyword = name_of(in);
+  }
+};
+template <> struct action<grammar::setting_value> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.op->value = name_of(in); }
 };
 template <> struct action<grammar::default_value> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OutputDecl>().default_value = number_of(in); }
@@ -133,27 +179,54 @@ template <> struct action<grammar::default_value> {
 template <> struct action<grammar::operator_keyword> {
   template <typename Input> static void apply(const Input& in, Builder& b) {
     b.file.declarations.emplace_back(std::in_place_type<ast::OperatorDecl>);
-    b.current<ast::OperatorDecl>().keyword = name_of(in);
+    b.op = &b.current<ast::OperatorDecl>();
+    b.op->keyword = name_of(in);
+    b.op->block = b.block;
   }
 };
 template <> struct action<grammar::operator_value> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::OperatorDecl>().value = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.op->value = name_of(in); }
+};
+template <> struct action<grammar::operator_argument> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.op->arguments.push_back(name_of(in)); }
 };
 
-// conditions go wherever the enclosing rule or map pointed `clauses`
+// conditions go wherever the enclosing rule or map pointed `condition`, in postfix order
 template <> struct action<grammar::condition_variable> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.clauses->emplace_back().variable = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.condition->emplace_back().clause.variable = name_of(in); }
 };
+/// A term after a term: the earlier words were hedges.
+template <typename Input>
+void add_term(ast::Clause& clause, const Input& in) {
+  if (!clause.term.text.empty()) clause.hedges.push_back(std::move(clause.term));
+  clause.term = name_of(in);
+}
 template <> struct action<grammar::condition_term> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.clauses->back().term = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { add_term(b.condition->back().clause, in); }
 };
+template <> struct action<grammar::conjunction_keyword> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.operators.push_back(position_of(in)); }
+};
+template <> struct action<grammar::disjunction_keyword> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.operators.push_back(position_of(in)); }
+};
+template <ast::ConditionNode::Kind kind>
+struct operator_node {
+  template <typename Input> static void apply(const Input&, Builder& b) {
+    b.condition->push_back({kind, {}, b.operators.back()});
+    b.operators.pop_back();
+  }
+};
+template <> struct action<grammar::conjunction_operand> : operator_node<ast::ConditionNode::Kind::conjunction> {};
+template <> struct action<grammar::disjunction_operand> : operator_node<ast::ConditionNode::Kind::disjunction> {};
 
 // plain rules
 template <> struct action<grammar::rule_start> {
   template <typename Input> static void apply(const Input& in, Builder& b) {
     b.file.declarations.emplace_back(std::in_place_type<ast::RuleDecl>);
     b.current<ast::RuleDecl>().position = position_of(in);
-    b.clauses = &b.current<ast::RuleDecl>().conditions;
+    b.current<ast::RuleDecl>().block = b.block;
+    b.condition = &b.current<ast::RuleDecl>().conditions;
   }
 };
 template <> struct action<grammar::conclusion_variable> {
@@ -162,7 +235,39 @@ template <> struct action<grammar::conclusion_variable> {
   }
 };
 template <> struct action<grammar::conclusion_term> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::RuleDecl>().conclusions.back().term = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) { add_term(b.current<ast::RuleDecl>().conclusions.back(), in); }
+};
+template <> struct action<grammar::rule_weight> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::RuleDecl>().weight = number_of(in); }
+};
+
+// blocks
+template <> struct action<grammar::block_name> {
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    b.file.declarations.emplace_back(std::in_place_type<ast::BlockDecl>);
+    b.current<ast::BlockDecl>().name = name_of(in);
+    b.block_declaration = b.file.declarations.size() - 1;
+    b.block = static_cast<std::size_t>(std::count_if(b.file.declarations.begin(), b.file.declarations.end(), [](const ast::Declaration& d) {
+      return std::holds_alternative<ast::BlockDecl>(d);
+    }));
+  }
+};
+template <> struct action<grammar::block_flag> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::BlockDecl>().flags.push_back(name_of(in)); }
+};
+template <> struct action<grammar::block_open> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::BlockDecl>().open = position_of(in); }
+};
+template <> struct action<grammar::block_close> {
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    std::get<ast::BlockDecl>(b.file.declarations[b.block_declaration]).close = position_of(in);
+    b.block = 0;
+  }
+};
+
+// system
+template <> struct action<grammar::semantics_name> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.file.semantics = name_of(in); }
 };
 
 // rule maps
@@ -170,7 +275,8 @@ template <> struct action<grammar::map_start> {
   template <typename Input> static void apply(const Input& in, Builder& b) {
     b.file.declarations.emplace_back(std::in_place_type<ast::MapDecl>);
     b.current<ast::MapDecl>().position = position_of(in);
-    b.clauses = &b.current<ast::MapDecl>().when;
+    b.current<ast::MapDecl>().block = b.block;
+    b.condition = &b.current<ast::MapDecl>().when;
   }
 };
 template <> struct action<grammar::map_output> {

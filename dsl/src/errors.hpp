@@ -24,7 +24,7 @@ template <> inline constexpr auto error_message<grammar::range_dots> = "expected
 template <> inline constexpr auto error_message<grammar::range_high> = "expected the high end of the range, a number";
 template <> inline constexpr auto error_message<grammar::input_open> = "expected '[unit]', 'range LOW .. HIGH' or '{' after the input's name";
 template <> inline constexpr auto error_message<grammar::input_term_equals> = "expected '=' after the term's name";
-template <> inline constexpr auto error_message<grammar::shape_call> = "expected a membership shape, e.g. 'triangle(-1, 0, 1)'";
+template <> inline constexpr auto error_message<grammar::term_shape> = "expected a membership shape, e.g. 'triangle(-1, 0, 1)'";
 template <> inline constexpr auto error_message<grammar::shape_open> = "expected '(' and the breakpoints after the shape's name";
 template <> inline constexpr auto error_message<grammar::breakpoint> = "expected a breakpoint, a number";
 template <> inline constexpr auto error_message<grammar::shape_close> = "expected ',' or ')' after a breakpoint";
@@ -34,14 +34,28 @@ template <> inline constexpr auto error_message<grammar::input_close> = "expecte
 template <> inline constexpr auto error_message<grammar::output_name> = "expected the output's name after 'output'";
 template <> inline constexpr auto error_message<grammar::output_open> = "expected '[unit]' or '{' after the output's name";
 template <> inline constexpr auto error_message<grammar::output_term_equals> = "expected '=' after the term's name";
-template <> inline constexpr auto error_message<grammar::singleton> = "expected the term's value, a number";
+template <> inline constexpr auto error_message<grammar::output_term_value> = "expected the term's value, a number";
 template <> inline constexpr auto error_message<grammar::default_equals> = "expected '=' after 'default'";
 template <> inline constexpr auto error_message<grammar::default_value> = "expected the default value, a number";
 template <> inline constexpr auto error_message<grammar::output_close> = "expected a term ('NAME = value'), 'default = value' or '}' to close the output";
 
 template <> inline constexpr auto error_message<grammar::operator_value> = "expected the operator's name";
+template <> inline constexpr auto error_message<grammar::setting_value> = "expected the operator's name";
+template <> inline constexpr auto error_message<grammar::semantics_name> = "expected the semantics after 'semantics': fuzzylite";
+template <> inline constexpr auto error_message<grammar::formula_open> = "expected '(' and the formula after 'function'";
+template <> inline constexpr auto error_message<grammar::formula_close> = "expected ')' to close the formula (it stays on one line)";
+template <> inline constexpr auto error_message<grammar::height_value> = "expected the term's height, a number";
+template <> inline constexpr auto error_message<grammar::output_range_low> = "expected the low end of the range, a number";
+template <> inline constexpr auto error_message<grammar::output_range_high> = "expected the high end of the range, a number";
+template <> inline constexpr auto error_message<grammar::rule_weight> = "expected the rule's weight, a number, after 'with'";
+template <> inline constexpr auto error_message<grammar::block_name> = "expected the block's name after 'block'";
+template <> inline constexpr auto error_message<grammar::block_open> = "expected 'disabled' or '{' after the block's name";
+template <> inline constexpr auto error_message<grammar::block_close> = "expected an operator, a rule, a map or '}' to close the block";
 
-template <> inline constexpr auto error_message<grammar::condition> = "expected a condition, 'VARIABLE is TERM'";
+template <> inline constexpr auto error_message<grammar::disjunction> = "expected a condition, 'VARIABLE is TERM'";
+template <> inline constexpr auto error_message<grammar::conjunction_operand> = "expected a condition, 'VARIABLE is TERM'";
+template <> inline constexpr auto error_message<grammar::disjunction_operand> = "expected a condition, 'VARIABLE is TERM'";
+template <> inline constexpr auto error_message<grammar::condition_close> = "expected 'and', 'or' or ')' after a condition";
 template <> inline constexpr auto error_message<grammar::condition_is> = "expected 'is' after the variable";
 template <> inline constexpr auto error_message<grammar::condition_term> = "expected a term after 'is'";
 template <> inline constexpr auto error_message<grammar::rule_then> = "expected 'and' or 'then' after a condition";

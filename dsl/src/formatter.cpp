@@ -44,25 +44,90 @@ class Extent {
   std::size_t last_line_;
 };
 
-/// A term of an input or output block: `name = rest`.
+/// A line of an input or output block: a term `name = rest`, or an output's
+/// own operator (`aligned` false: its keyword sets no column for the `=`).
 struct Term {
   std::string name;
   std::string rest;
   Position at;
   std::size_t last_line;
+  bool aligned = true;
 };
 
 std::string unit_suffix(const std::optional<std::string>& unit) { return unit ? fmt::format(" [{}]", *unit) : ""; }
 
+std::string words(const std::vector<ast::Name>& list) {
+  std::string out;
+  for (const auto& w : list) out += " " + w.text;
+  return out;
+}
+
+std::string clause(const ast::Clause& c) { return fmt::format("{} is{} {}", c.variable.text, words(c.hedges), c.term.text); }
+
 std::string clauses(const std::vector<ast::Clause>& list) {
   std::string out;
-  for (const auto& c : list) out += fmt::format("{}{} is {}", out.empty() ? "" : " and ", c.variable.text, c.term.text);
+  for (const auto& c : list) out += (out.empty() ? "" : " and ") + clause(c);
   return out;
+}
+
+/// A postfix condition in infix, with the parentheses its tree needs: `and`
+/// binds more tightly than `or`, and both group to the left.
+std::string condition(const ast::Condition& nodes) {
+  using K = ast::ConditionNode::Kind;
+  struct Piece {
+    std::string text;
+    K kind;
+  };
+  std::vector<Piece> stack;
+  for (const auto& node : nodes) {
+    if (node.kind == K::clause) {
+      stack.push_back({clause(node.clause), K::clause});
+      continue;
+    }
+    Piece right = std::move(stack.back());
+    stack.pop_back();
+    Piece left = std::move(stack.back());
+    stack.pop_back();
+    const bool is_and = node.kind == K::conjunction;
+    if (is_and && left.kind == K::disjunction) left.text = "(" + left.text + ")";
+    if (right.kind == K::disjunction || (is_and && right.kind == K::conjunction)) right.text = "(" + right.text + ")";
+    stack.push_back({left.text + (is_and ? " and " : " or ") + right.text, node.kind});
+  }
+  return stack.empty() ? std::string() : stack.back().text;
 }
 
 void cover_clauses(Extent& extent, const std::vector<ast::Clause>& list) {
   for (const auto& c : list) extent.cover(c.term.position);
 }
+
+void cover_condition(Extent& extent, const ast::Condition& nodes) {
+  for (const auto& n : nodes)
+    if (n.kind == ast::ConditionNode::Kind::clause) extent.cover(n.clause.term.position);
+}
+
+/// `shape(a, b) [height h]` or `function(formula)`, and the last line it covers.
+std::pair<std::string, std::size_t> term_shape(const ast::InputTerm& t) {
+  if (t.formula) {
+    std::string formula = t.formula->text;
+    formula.erase(formula.find_last_not_of(" \t") + 1);
+    formula.erase(0, formula.find_first_not_of(" \t"));
+    return {"function(" + formula + ")", t.formula->position.line};
+  }
+  std::string call = t.shape.text + "(";
+  std::size_t last_line = t.shape.position.line;
+  for (const auto& b : t.breakpoints) {
+    call += fmt::format("{}{}", &b == t.breakpoints.data() ? "" : ", ", b.text);
+    last_line = b.position.line;
+  }
+  call += ")";
+  if (t.height) {
+    call += " height " + t.height->text;
+    last_line = t.height->position.line;
+  }
+  return {call, last_line};
+}
+
+std::string operator_text(const ast::OperatorDecl& d) { return d.keyword.text + " " + d.value.text + words(d.arguments); }
 
 class Layout {
  public:
@@ -71,57 +136,102 @@ class Layout {
   std::vector<Line> lines() {
     Extent system(file_.system.position);
     out_.push_back(system.line(Kind::code, 0, "system " + file_.system.text));
-    for (const auto& d : file_.declarations) std::visit([this](const auto& decl) { add(decl); }, d);
+    if (file_.semantics) out_.push_back(Extent(file_.semantics->position).line(Kind::code, 0, "semantics " + file_.semantics->text));
+    for (const auto& d : file_.declarations) {
+      if (block_ != nullptr && block_of(d) == 0) close_block();
+      std::visit([this](const auto& decl) { add(decl); }, d);
+    }
+    if (block_ != nullptr) close_block();
     return std::move(out_);
   }
 
  private:
+  static std::size_t block_of(const ast::Declaration& d) {
+    if (const auto* op = std::get_if<ast::OperatorDecl>(&d)) return op->block;
+    if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) return rule->block;
+    if (const auto* map = std::get_if<ast::MapDecl>(&d)) return map->block;
+    return 0;
+  }
+
+  /// The indent of a declaration: one more inside a block.
+  [[nodiscard]] std::size_t depth() const { return block_ != nullptr ? 1 : 0; }
+
+  void close_block() {
+    out_.push_back(Extent(block_->close).line(Kind::closes, 0, "}"));
+    block_ = nullptr;
+  }
+
+  void add(const ast::BlockDecl& d) {
+    if (block_ != nullptr) close_block();
+    out_.push_back(Extent(d.name.position).cover(d.open).line(Kind::opens, 0, "block " + d.name.text + words(d.flags) + " {"));
+    block_ = &d;
+  }
+
   void add(const ast::InputDecl& d) {
     std::string header = "input " + d.name.text + unit_suffix(d.unit);
     if (d.range_low && d.range_high) header += fmt::format(" range {} .. {}", d.range_low->text, d.range_high->text);
+    header += words(d.flags);
     std::vector<Term> terms;
     for (const auto& t : d.terms) {
-      std::string call = t.shape.text + "(";
-      std::size_t last_line = t.shape.position.line;
-      for (const auto& b : t.breakpoints) {
-        call += fmt::format("{}{}", &b == t.breakpoints.data() ? "" : ", ", b.text);
-        last_line = b.position.line;
-      }
-      terms.push_back({t.name.text, "= " + call + ")", t.name.position, last_line});
+      const auto [shape, last_line] = term_shape(t);
+      terms.push_back({t.name.text, "= " + shape, t.name.position, last_line});
     }
     block(header, d.name.position, d.open, d.close, terms);
   }
 
   void add(const ast::OutputDecl& d) {
     std::vector<Term> terms;
-    for (const auto& t : d.terms) terms.push_back({t.name.text, "= " + t.value.text, t.name.position, t.value.position.line});
-    if (d.default_value) {
-      // The default can stand anywhere among the terms; it keeps its place.
-      const auto& v = *d.default_value;
-      const auto after = std::find_if(terms.begin(), terms.end(), [&](const Term& t) { return t.at.byte > v.position.byte; });
-      terms.insert(after, {"default", "= " + v.text, v.position, v.position.line});
+    for (const auto& t : d.terms) {
+      if (t.set) {
+        const auto [shape, last_line] = term_shape(*t.set);
+        terms.push_back({t.name.text, "= " + shape, t.name.position, last_line});
+      } else {
+        terms.push_back({t.name.text, "= " + t.value.text, t.name.position, t.value.position.line});
+      }
     }
-    block("output " + d.name.text + unit_suffix(d.unit), d.name.position, d.open, d.close, terms);
+    // The default and the output's own operators can stand anywhere among the terms; each keeps its place.
+    const auto insert = [&](Term line) {
+      const auto after = std::find_if(terms.begin(), terms.end(), [&](const Term& t) { return t.at.byte > line.at.byte; });
+      terms.insert(after, std::move(line));
+    };
+    if (d.default_value) insert({"default", "= " + d.default_value->text, d.default_value->position, d.default_value->position.line});
+    for (const auto& op : d.settings) {
+      std::size_t last_line = op.value.position.line;
+      if (!op.arguments.empty()) last_line = op.arguments.back().position.line;
+      insert({op.keyword.text, op.value.text + words(op.arguments), op.keyword.position, last_line, false});
+    }
+    std::string header = "output " + d.name.text + unit_suffix(d.unit);
+    if (d.range_low && d.range_high) header += fmt::format(" range {} .. {}", d.range_low->text, d.range_high->text);
+    block(header + words(d.flags), d.name.position, d.open, d.close, terms);
   }
 
   void add(const ast::OperatorDecl& d) {
-    out_.push_back(Extent(d.keyword.position).cover(d.value.position).line(Kind::code, 0, d.keyword.text + " " + d.value.text));
+    Extent extent(d.keyword.position);
+    extent.cover(d.value.position);
+    for (const auto& a : d.arguments) extent.cover(a.position);
+    out_.push_back(extent.line(Kind::code, depth(), operator_text(d)));
   }
 
   void add(const ast::RuleDecl& d) {
     Extent extent(d.position);
-    cover_clauses(extent, d.conditions);
+    cover_condition(extent, d.conditions);
     cover_clauses(extent, d.conclusions);
-    out_.push_back(extent.line(Kind::code, 0, fmt::format("if {} then {}", clauses(d.conditions), clauses(d.conclusions))));
+    std::string text = fmt::format("if {} then {}", condition(d.conditions), clauses(d.conclusions));
+    if (d.weight) {
+      extent.cover(d.weight->position);
+      text += " with " + d.weight->text;
+    }
+    out_.push_back(extent.line(Kind::code, depth(), std::move(text)));
   }
 
   void add(const ast::MapDecl& d) {
+    const std::size_t base = depth();
     Extent header(d.position);
     std::string text = "map";
     for (const auto& o : d.outputs) text += fmt::format("{} {}", &o == d.outputs.data() ? "" : ",", o.text);
-    if (!d.when.empty()) text += " when " + clauses(d.when);
-    cover_clauses(header, d.when);
-    out_.push_back(header.cover(d.open).line(Kind::opens, 0, text + " {"));
+    if (!d.when.empty()) text += " when " + condition(d.when);
+    cover_condition(header, d.when);
+    out_.push_back(header.cover(d.open).line(Kind::opens, base, text + " {"));
 
     std::string corner;
     for (const auto& v : d.row_variables) corner += fmt::format("{}{}", corner.empty() ? "" : ", ", v.text);
@@ -138,13 +248,13 @@ class Layout {
     };
     Extent columns(d.row_variables.front().position);
     for (const auto& c : d.columns) columns.cover(c.position);
-    out_.push_back(columns.cover(d.column_variable.position).line(Kind::code, 1, grid_line(corner, d.columns)));
+    out_.push_back(columns.cover(d.column_variable.position).line(Kind::code, base + 1, grid_line(corner, d.columns)));
     for (const auto& r : d.rows) {
       Extent row(r.label.position);
       for (const auto& c : r.cells) row.cover(c.position);
-      out_.push_back(row.line(Kind::code, 1, grid_line(r.label.text, r.cells)));
+      out_.push_back(row.line(Kind::code, base + 1, grid_line(r.label.text, r.cells)));
     }
-    out_.push_back(Extent(d.close).line(Kind::closes, 0, "}"));
+    out_.push_back(Extent(d.close).line(Kind::closes, base, "}"));
   }
 
   /// The width of a grid's cells: its widest column label or cell, or term of
@@ -179,13 +289,14 @@ class Layout {
                               }) == terms.end();
     std::size_t name_width = 0;
     if (one_per_line)
-      for (const auto& t : terms) name_width = std::max(name_width, t.name.size());
+      for (const auto& t : terms)
+        if (t.aligned) name_width = std::max(name_width, t.name.size());
     for (auto t = terms.begin(); t != terms.end();) {
       Extent extent(t->at);
       std::string text;
       const std::size_t line = t->at.line;
       for (; t != terms.end() && t->at.line == line; ++t) {
-        text += fmt::format("{}{:<{}} {}", text.empty() ? "" : "  ", t->name, name_width, t->rest);
+        text += fmt::format("{}{:<{}} {}", text.empty() ? "" : "  ", t->name, t->aligned ? name_width : 0, t->rest);
         extent.cover_line(t->last_line);
       }
       out_.push_back(extent.line(Kind::code, 1, std::move(text)));
@@ -195,6 +306,7 @@ class Layout {
 
   const ast::File& file_;
   std::vector<Line> out_;
+  const ast::BlockDecl* block_ = nullptr;  ///< the block whose members are being laid out
 };
 
 /// Whether only blanks (or the byte-order mark) come before `at` on its line.

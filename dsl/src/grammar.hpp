@@ -31,7 +31,20 @@ struct kw_if : TAO_PEGTL_KEYWORD("if") {};
 struct kw_then : TAO_PEGTL_KEYWORD("then") {};
 struct kw_and : TAO_PEGTL_KEYWORD("and") {};
 struct kw_is : TAO_PEGTL_KEYWORD("is") {};
-struct keyword : sor<kw_system, kw_input, kw_output, kw_range, kw_default, kw_conjunction, kw_aggregation, kw_defuzzifier, kw_map, kw_when, kw_if, kw_then, kw_and, kw_is> {};
+// What `semantics fuzzylite` adds.
+struct kw_semantics : TAO_PEGTL_KEYWORD("semantics") {};
+struct kw_block : TAO_PEGTL_KEYWORD("block") {};
+struct kw_disjunction : TAO_PEGTL_KEYWORD("disjunction") {};
+struct kw_implication : TAO_PEGTL_KEYWORD("implication") {};
+struct kw_activation : TAO_PEGTL_KEYWORD("activation") {};
+struct kw_or : TAO_PEGTL_KEYWORD("or") {};
+struct kw_with : TAO_PEGTL_KEYWORD("with") {};
+struct kw_height : TAO_PEGTL_KEYWORD("height") {};
+struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+struct kw_inf : TAO_PEGTL_KEYWORD("inf") {};
+struct kw_nan : TAO_PEGTL_KEYWORD("nan") {};
+struct keyword : sor<kw_system, kw_input, kw_output, kw_range, kw_default, kw_conjunction, kw_aggregation, kw_defuzzifier, kw_map, kw_when, kw_if, kw_then, kw_and, kw_is,
+                     kw_semantics, kw_block, kw_disjunction, kw_implication, kw_activation, kw_or, kw_with, kw_height, kw_function, kw_inf, kw_nan> {};
 struct name : seq<not_at<keyword>, identifier> {};
 
 // Numbers: 12, -0.011, .5, 1e-3. A letter straight after one is an error, not a unit.
@@ -41,7 +54,8 @@ struct fraction : seq<one<'.'>, digits> {};
 struct mantissa : sor<seq<digits, opt<fraction>>, fraction> {};
 struct exponent_digits : seq<opt<sign>, digits> {};
 struct exponent : seq<one<'e', 'E'>, must<exponent_digits>> {};
-struct number : seq<opt<sign>, mantissa, opt<exponent>, not_at<identifier_other>> {};
+struct finite_number : seq<opt<sign>, mantissa, opt<exponent>, not_at<identifier_other>> {};
+struct number : sor<finite_number, seq<opt<sign>, kw_inf>, kw_nan> {};  // lowering says where inf and nan may stand
 
 // Punctuation, one type per place it is expected so each gets its own message.
 struct equals : one<'='> {};
@@ -51,9 +65,15 @@ struct unit_text : seq<star<one<' ', '\t'>>, not_one<']', ' ', '\t', '\r', '\n'>
 struct unit_close : one<']'> {};
 struct unit : seq<one<'['>, must<unit_text>, must<unit_close>> {};
 
-// system NAME
+// system NAME [semantics fuzzylite]
 struct system_name : name {};
 struct system_decl : seq<kw_system, skip, must<system_name>, skip> {};
+struct semantics_name : name {};
+struct semantics_decl : seq<kw_semantics, skip, must<semantics_name>, skip> {};
+
+// Words after a variable's range or a block's name: lock_range, lock_previous, disabled.
+// A name followed by '=' is a term, not a flag: the brace was forgotten.
+struct flag : seq<name, not_at<star<blank>, one<'='>>> {};
 
 // input NAME [unit] range LOW .. HIGH { TERM = shape(a, b, ...) ... }
 struct input_name : name {};
@@ -68,46 +88,86 @@ struct shape_close : one<')'> {};
 struct shape_close_empty : one<')'> {};
 struct breakpoint_list : seq<breakpoint, skip, star<comma, skip, must<breakpoint>, skip>, must<shape_close>> {};
 struct shape_call : seq<shape_name, skip, must<shape_open>, skip, sor<breakpoint_list, must<shape_close_empty>>> {};
+// function(FORMULA): the formula as text, parentheses balanced, on one line.
+struct function_start : kw_function {};
+struct formula_open : one<'('> {};
+struct formula_nested : seq<one<'('>, star<sor<formula_nested, not_one<'(', ')', '\r', '\n'>>>, one<')'>> {};
+struct formula_text : star<sor<formula_nested, not_one<'(', ')', '\r', '\n'>>> {};
+struct formula_close : one<')'> {};
+struct function_call : seq<function_start, skip, must<formula_open>, formula_text, must<formula_close>> {};
+struct height_value : number {};
+struct height_clause : seq<kw_height, skip, must<height_value>, skip> {};
+struct term_shape : seq<sor<function_call, shape_call>, skip, opt<height_clause>> {};
 struct input_term_name : name {};
 struct input_term_equals : equals {};
-struct input_term : seq<input_term_name, skip, must<input_term_equals>, skip, must<shape_call>, skip> {};
+struct input_term : seq<input_term_name, skip, must<input_term_equals>, skip, must<term_shape>, skip> {};
 struct input_open : one<'{'> {};
 struct input_close : one<'}'> {};
-struct input_decl : seq<kw_input, skip, must<input_name>, skip, opt<unit, skip>, opt<input_range>, must<input_open>, skip, star<input_term>, must<input_close>, skip> {};
+struct input_flag : flag {};
+struct input_decl : seq<kw_input, skip, must<input_name>, skip, opt<unit, skip>, opt<input_range>, star<input_flag, skip>, must<input_open>, skip, star<input_term>, must<input_close>, skip> {};
 
-// output NAME [unit] { TERM = value ... default = value }
+// An operator's arguments: numbers, comparisons and words (not a term's name before '=').
+struct comparison : sor<string<'<', '='>, string<'>', '='>, string<'=', '='>, string<'!', '='>, one<'<', '>'>> {};
+struct operator_argument : sor<number, comparison, seq<name, not_at<skip, equals>>> {};
+
+// output NAME [unit] [range LOW .. HIGH] [flags] { TERM = value ... default = value }
 struct output_name : name {};
 struct singleton : number {};
 struct output_term_name : name {};
 struct output_term_equals : equals {};
-struct output_term : seq<output_term_name, skip, must<output_term_equals>, skip, must<singleton>, skip> {};
+struct output_term_value : sor<singleton, term_shape> {};
+struct output_term : seq<output_term_name, skip, must<output_term_equals>, skip, must<output_term_value>, skip> {};
 struct default_value : number {};
 struct default_equals : equals {};
 struct output_default : seq<kw_default, skip, must<default_equals>, skip, must<default_value>, skip> {};
+struct setting_keyword : sor<kw_aggregation, kw_defuzzifier> {};
+struct setting_value : name {};
+struct output_setting : seq<setting_keyword, skip, must<setting_value>, skip, star<operator_argument, skip>> {};
 struct output_open : one<'{'> {};
 struct output_close : one<'}'> {};
-struct output_decl : seq<kw_output, skip, must<output_name>, skip, opt<unit, skip>, must<output_open>, skip, star<sor<output_default, output_term>>, must<output_close>, skip> {};
+struct output_range_low : number {};
+struct output_range_high : number {};
+struct output_range : seq<kw_range, skip, must<output_range_low>, skip, must<range_dots>, skip, must<output_range_high>, skip> {};
+struct output_flag : flag {};
+struct output_decl : seq<kw_output, skip, must<output_name>, skip, opt<unit, skip>, opt<output_range>, star<output_flag, skip>, must<output_open>, skip, star<sor<output_default, output_setting, output_term>>, must<output_close>, skip> {};
 
-// conjunction min | aggregation max | defuzzifier weighted_average
-struct operator_keyword : sor<kw_conjunction, kw_aggregation, kw_defuzzifier> {};
+// conjunction min | aggregation max | defuzzifier weighted_average, and under
+// semantics fuzzylite disjunction, implication, activation, each with arguments
+struct operator_keyword : sor<kw_conjunction, kw_aggregation, kw_defuzzifier, kw_disjunction, kw_implication, kw_activation> {};
 struct operator_value : name {};
-struct operator_decl : seq<operator_keyword, skip, must<operator_value>, skip> {};
+struct operator_decl : seq<operator_keyword, skip, must<operator_value>, skip, star<operator_argument, skip>> {};
 
-// VARIABLE is TERM, joined by `and`
+// VARIABLE is [HEDGE ...] TERM, joined by `and` and (semantics fuzzylite) `or`
+// and parentheses; `and` binds more tightly, both group to the left.
 struct condition_variable : name {};
 struct condition_is : kw_is {};
-struct condition_term : name {};
-struct condition : seq<condition_variable, skip, must<condition_is>, skip, must<condition_term>, skip> {};
-struct conditions : seq<must<condition>, star<kw_and, skip, must<condition>>> {};
+// A word followed by `is` starts the next clause: it is not this clause's term.
+struct term_word : seq<name, not_at<star<blank>, kw_is>> {};
+struct condition_term : term_word {};
+struct condition : seq<condition_variable, skip, must<condition_is>, skip, must<condition_term>, skip, star<condition_term, skip>> {};
+struct disjunction;
+struct condition_open : one<'('> {};
+struct condition_close : one<')'> {};
+struct condition_group : seq<condition_open, skip, must<disjunction>, must<condition_close>, skip> {};
+struct condition_operand : sor<condition_group, condition> {};
+struct conjunction_operand : condition_operand {};
+struct conjunction_keyword : kw_and {};
+struct conjunction_chain : seq<condition_operand, star<conjunction_keyword, skip, must<conjunction_operand>>> {};
+struct disjunction_operand : conjunction_chain {};
+struct disjunction_keyword : kw_or {};
+struct disjunction : seq<conjunction_chain, star<disjunction_keyword, skip, must<disjunction_operand>>> {};
+struct conditions : must<disjunction> {};
 
-// if CONDITIONS then OUTPUT is TERM [and OUTPUT is TERM ...]
+// if CONDITIONS then OUTPUT is [HEDGE ...] TERM [and OUTPUT is TERM ...] [with WEIGHT]
 struct conclusion_variable : name {};
 struct conclusion_is : kw_is {};
-struct conclusion_term : name {};
-struct conclusion : seq<conclusion_variable, skip, must<conclusion_is>, skip, must<conclusion_term>, skip> {};
+struct conclusion_term : term_word {};
+struct conclusion : seq<conclusion_variable, skip, must<conclusion_is>, skip, must<conclusion_term>, skip, star<conclusion_term, skip>> {};
 struct rule_start : kw_if {};
 struct rule_then : kw_then {};
-struct rule_decl : seq<rule_start, skip, conditions, must<rule_then>, skip, must<conclusion>, star<kw_and, skip, must<conclusion>>> {};
+struct rule_weight : number {};
+struct rule_with : seq<kw_with, skip, must<rule_weight>, skip> {};
+struct rule_decl : seq<rule_start, skip, conditions, must<rule_then>, skip, must<conclusion>, star<kw_and, skip, must<conclusion>>, opt<rule_with>> {};
 
 // map OUTPUT[, OUTPUT] [when CONDITIONS] {
 //   ROW_VAR[, ROW_VAR] \ COLUMN_VAR : COLUMN_TERM ...
@@ -134,11 +194,19 @@ struct grid_row : seq<row_label, skip, must<row_colon>, skip, star<cell, skip>> 
 struct map_close : one<'}'> {};
 struct map_decl : seq<map_start, skip, must<map_outputs>, opt<when_clause>, must<map_open>, skip, must<grid_header>, star<grid_row>, must<map_close>, skip> {};
 
-struct declaration : sor<input_decl, output_decl, operator_decl, map_decl, rule_decl> {};
+// block NAME [disabled] { operators, rules and maps } (semantics fuzzylite)
+struct block_name : name {};
+struct block_flag : flag {};
+struct block_open : one<'{'> {};
+struct block_close : one<'}'> {};
+struct block_member : sor<operator_decl, map_decl, rule_decl> {};
+struct block_decl : seq<kw_block, skip, must<block_name>, skip, star<block_flag, skip>, must<block_open>, skip, star<block_member>, must<block_close>, skip> {};
+
+struct declaration : sor<input_decl, output_decl, operator_decl, map_decl, rule_decl, block_decl> {};
 struct end_of_file : eof {};
-struct file : seq<opt<byte_order_mark>, skip, must<system_decl>, star<declaration>, must<end_of_file>> {};
+struct file : seq<opt<byte_order_mark>, skip, must<system_decl>, opt<semantics_decl>, star<declaration>, must<end_of_file>> {};
 // Where parsing resumes after a syntax error: at a line that starts a declaration.
-struct declaration_start : sor<kw_input, kw_output, kw_map, kw_if, kw_conjunction, kw_aggregation, kw_defuzzifier> {};
+struct declaration_start : sor<kw_input, kw_output, kw_map, kw_if, kw_conjunction, kw_aggregation, kw_defuzzifier, kw_disjunction, kw_implication, kw_activation, kw_block> {};
 struct rest_of_file : seq<star<declaration>, must<end_of_file>> {};
 
 }  // namespace fuzzy::dsl::grammar

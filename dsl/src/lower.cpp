@@ -66,6 +66,13 @@ class Lowering {
   std::optional<Model> run(const ast::File& file) {
     model_.system = file.system.text;
     model_.source = source_.name;
+    if (file.semantics) {
+      diag_.error(file.semantics->position, "this file means what fuzzylite computes (semantics fuzzylite); this command reads only "
+                                            "files in fuzzc's own semantics so far (eval, explain, check and fmt read both)");
+      return std::nullopt;
+    }
+    refuse_fuzzylite_constructs(file);
+    if (diag_.has_errors()) return std::nullopt;
     for (const auto& d : file.declarations) {
       if (const auto* input = std::get_if<ast::InputDecl>(&d)) declare(*input);
       if (const auto* output = std::get_if<ast::OutputDecl>(&d)) declare(*output);
@@ -95,6 +102,58 @@ class Lowering {
     Position at;
   };
   using Conditions = std::vector<std::size_t>;
+
+  // ---- what only `semantics fuzzylite` has ---------------------------------
+
+  void needs_fuzzylite(Position at, std::string_view what) {
+    diag_.error(at, fmt::format("{} needs 'semantics fuzzylite' after the system's name (fuzzc's own semantics has none)", what));
+  }
+
+  void refuse_in(const ast::InputTerm& t) {
+    if (t.height) needs_fuzzylite(t.height->position, "a term's height");
+    if (t.formula) needs_fuzzylite(t.shape.position, "a function term");
+  }
+
+  void refuse_in(const ast::Condition& condition) {
+    for (const auto& node : condition) {
+      if (node.kind == ast::ConditionNode::Kind::disjunction) needs_fuzzylite(node.position, "'or'");
+      if (node.kind == ast::ConditionNode::Kind::clause && !node.clause.hedges.empty())
+        needs_fuzzylite(node.clause.hedges.front().position, "a hedge");
+    }
+  }
+
+  void refuse_in(const ast::OperatorDecl& op) {
+    if (op.keyword.text == "disjunction" || op.keyword.text == "implication" || op.keyword.text == "activation")
+      needs_fuzzylite(op.keyword.position, fmt::format("'{}'", op.keyword.text));
+    else if (!op.arguments.empty())
+      needs_fuzzylite(op.arguments.front().position, "an operator's parameters");
+  }
+
+  void refuse_fuzzylite_constructs(const ast::File& file) {
+    for (const auto& d : file.declarations) {
+      if (const auto* input = std::get_if<ast::InputDecl>(&d)) {
+        for (const auto& f : input->flags) needs_fuzzylite(f.position, fmt::format("'{}'", f.text));
+        for (const auto& t : input->terms) refuse_in(t);
+      } else if (const auto* output = std::get_if<ast::OutputDecl>(&d)) {
+        if (output->range_low) needs_fuzzylite(output->range_low->position, "an output's range");
+        for (const auto& f : output->flags) needs_fuzzylite(f.position, fmt::format("'{}'", f.text));
+        for (const auto& op : output->settings) needs_fuzzylite(op.keyword.position, fmt::format("an output's own {}", op.keyword.text));
+        for (const auto& t : output->terms)
+          if (t.set) needs_fuzzylite(t.set->shape.position, "an output term that is not a number");
+      } else if (const auto* op = std::get_if<ast::OperatorDecl>(&d)) {
+        refuse_in(*op);
+      } else if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) {
+        refuse_in(rule->conditions);
+        for (const auto& c : rule->conclusions)
+          if (!c.hedges.empty()) needs_fuzzylite(c.hedges.front().position, "a hedge");
+        if (rule->weight) needs_fuzzylite(rule->weight->position, "a rule's weight");
+      } else if (const auto* map = std::get_if<ast::MapDecl>(&d)) {
+        refuse_in(map->when);
+      } else if (const auto* block = std::get_if<ast::BlockDecl>(&d)) {
+        needs_fuzzylite(block->name.position, "a rule block");
+      }
+    }
+  }
 
   // ---- declarations -------------------------------------------------------
 
@@ -285,9 +344,14 @@ class Lowering {
     return true;
   }
 
-  bool clauses(const std::vector<ast::Clause>& written, Conditions& conditions, std::vector<Position>& tested_at) {
+  /// A condition in the thesis's semantics is a conjunction of clauses (the
+  /// dialect check has refused `or` and hedges); grouping does not matter,
+  /// since a rule folds its inputs in declaration order.
+  bool clauses(const ast::Condition& written, Conditions& conditions, std::vector<Position>& tested_at) {
     bool ok = true;
-    for (const auto& c : written) {
+    for (const auto& node : written) {
+      if (node.kind != ast::ConditionNode::Kind::clause) continue;
+      const ast::Clause& c = node.clause;
       const auto input = resolve(c.variable, false, "conditions test inputs");
       const auto term = input ? input_term(*input, c.term) : std::nullopt;
       ok = term && condition(conditions, tested_at, *input, *term, c.variable) && ok;

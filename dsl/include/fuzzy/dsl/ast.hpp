@@ -22,10 +22,19 @@ struct Number {
   Position position;
 };
 
+/// `function(formula)`: the formula's text, read by the FLL formula parser.
+struct Formula {
+  std::string text;
+  Position position;
+};
+
+/// `shape(arguments) [height H]`, or (outputs only) a number or `function(...)`.
 struct InputTerm {
   Name name;
   Name shape;
-  std::vector<Number> breakpoints;
+  std::vector<Number> breakpoints;  ///< the shape's arguments
+  std::optional<Number> height;
+  std::optional<Formula> formula;   ///< for `function(...)`; `shape` is then "function"
 };
 
 struct InputDecl {
@@ -33,40 +42,69 @@ struct InputDecl {
   std::optional<std::string> unit;
   std::optional<Number> range_low;
   std::optional<Number> range_high;
+  std::vector<Name> flags;  ///< lock_range, disabled
   std::vector<InputTerm> terms;
   Position open, close;  ///< the braces
 };
 
+/// `conjunction min`, `aggregation max`, `defuzzifier weighted_average`, and
+/// under `semantics fuzzylite` also disjunction, implication, activation, with
+/// their arguments (`defuzzifier centroid 200`, `activation threshold >= 0.5`).
+struct OperatorDecl {
+  Name keyword;
+  Name value;
+  std::vector<Name> arguments;  ///< numbers and words as written
+  std::size_t block = 0;        ///< 0 at the top level, else the BlockDecl's index + 1
+};
+
 struct OutputTerm {
   Name name;
-  Number value;
+  Number value;                  ///< a singleton, when `set` is empty
+  std::optional<InputTerm> set;  ///< `shape(...)`, `linear(...)` or `function(...)` (semantics fuzzylite)
 };
 
 struct OutputDecl {
   Name name;
   std::optional<std::string> unit;
+  std::optional<Number> range_low;
+  std::optional<Number> range_high;
+  std::vector<Name> flags;  ///< lock_range, lock_previous, disabled
   std::vector<OutputTerm> terms;
   std::optional<Number> default_value;
+  std::vector<OperatorDecl> settings;  ///< its own aggregation and defuzzifier
   Position open, close;  ///< the braces
 };
 
-/// `conjunction min`, `aggregation max`, `defuzzifier weighted_average`.
-struct OperatorDecl {
-  Name keyword;
-  Name value;
-};
-
-/// `variable is term`, in a condition or a conclusion.
+/// `variable is [hedges] term`, in a condition or a conclusion.
 struct Clause {
   Name variable;
+  std::vector<Name> hedges;  ///< as written, before the term
   Name term;
 };
 
-/// `if a is X and b is Y then out is Z`.
+/// A condition in postfix order: clauses, and `and` / `or` over the two before.
+struct ConditionNode {
+  enum class Kind : unsigned char { clause, conjunction, disjunction };
+  Kind kind = Kind::clause;
+  Clause clause;
+  Position position;  ///< the operator's keyword
+};
+using Condition = std::vector<ConditionNode>;
+
+/// `if a is X and b is Y then out is Z [with W]`.
 struct RuleDecl {
   Position position;
-  std::vector<Clause> conditions;
+  Condition conditions;
   std::vector<Clause> conclusions;
+  std::optional<Number> weight;
+  std::size_t block = 0;
+};
+
+/// `block NAME [disabled] { operators, rules and maps }` (semantics fuzzylite).
+struct BlockDecl {
+  Name name;
+  std::vector<Name> flags;
+  Position open, close;
 };
 
 struct GridRow {
@@ -79,15 +117,16 @@ struct GridRow {
 struct MapDecl {
   Position position;
   std::vector<Name> outputs;
-  std::vector<Clause> when;
+  Condition when;
   std::vector<Name> row_variables;
   Name column_variable;
   std::vector<Name> columns;
   std::vector<GridRow> rows;
   Position open, close;  ///< the braces
+  std::size_t block = 0;
 };
 
-using Declaration = std::variant<InputDecl, OutputDecl, OperatorDecl, RuleDecl, MapDecl>;
+using Declaration = std::variant<InputDecl, OutputDecl, OperatorDecl, RuleDecl, MapDecl, BlockDecl>;
 
 /// A '#' comment: nothing to the meaning, kept so `fuzzc fmt` can put it back.
 struct Comment {
@@ -97,6 +136,7 @@ struct Comment {
 
 struct File {
   Name system;
+  std::optional<Name> semantics;  ///< `semantics fuzzylite`: the file means what fuzzylite 6 computes
   std::vector<Declaration> declarations;  ///< in source order
   std::vector<Comment> comments;          ///< in source order
 };
