@@ -7,6 +7,9 @@ add_library(fuzzc_dsl
   src/formatter.cpp
   src/parameters.cpp
   src/fll_reader.cpp
+  src/system_syntax.cpp
+  src/lower_system.cpp
+  src/import.cpp
 )
 add_library(fuzzc::dsl ALIAS fuzzc_dsl)
 target_include_directories(fuzzc_dsl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,4 +1,4 @@
-add_executable(fuzzc main.cpp cli.cpp check.cpp eval.cpp explain.cpp table.cpp export.cpp fmt.cpp compile.cpp maps.cpp plot.cpp report.cpp tune.cpp)
+add_executable(fuzzc main.cpp cli.cpp check.cpp eval.cpp explain.cpp table.cpp export.cpp fmt.cpp import.cpp compile.cpp maps.cpp plot.cpp report.cpp tune.cpp)
 add_executable(fuzzc::fuzzc ALIAS fuzzc)
 # tune drives the vehicle: the plant as a library, NLopt for the search.
 find_package(NLopt 2.7 REQUIRED CONFIG)

@@ -11,7 +11,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
 
 namespace fuzzc {
@@ -90,13 +89,17 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
   return std::move(*model);
 }
 
-bool is_fll(std::string_view path) { return path.ends_with(".fll"); }
+bool means_fuzzylite(const std::string& path) {
+  if (path.ends_with(".fll")) return true;
+  const auto source = read_or_report(path);
+  return source && fuzzy::dsl::declares_fuzzylite(*source);
+}
 
-fuzzy::System load_fll(const std::string& path) {
+fuzzy::System load_system(const std::string& path) {
   const auto source = read_or_report(path);
   if (!source) throw InputError(path);
   fuzzy::dsl::Diagnostics diagnostics;
-  auto system = fuzzy::dsl::read_fll(*source, diagnostics);
+  auto system = fuzzy::dsl::load_system(*source, diagnostics);
   report(*source, diagnostics);
   if (!system) throw InputError(path);
   return std::move(*system);

@@ -46,11 +46,13 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
 /// appends each warning there as it was printed (without colour).
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
-/// Whether `path` names a fuzzylite FLL file (by its extension).
-bool is_fll(std::string_view path);
+/// Whether `path` is read as a fuzzylite System: an .fll file, or a .fuzzy
+/// file that declares `semantics fuzzylite` (fuzzc's own semantics gives a Model).
+bool means_fuzzylite(const std::string& path);
 
-/// Reads an FLL file, printing every diagnostic; throws InputError when there was an error.
-fuzzy::System load_fll(const std::string& path);
+/// Reads a fuzzylite System (see means_fuzzylite), printing every diagnostic;
+/// throws InputError when there was an error.
+fuzzy::System load_system(const std::string& path);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a
 /// rename, so readers see the old file or the new one, never a part; on an
@@ -102,13 +104,14 @@ class CommandLine {
 [[nodiscard]] std::size_t resolution_option(const CommandLine& line, std::string_view command, std::size_t fallback);
 
 // Each subcommand: its entry point and its --help text (main prints it).
-extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, ir_help, plot_help, report_help,
-    table_help, tune_help;
+extern const std::string_view check_help, compile_help, eval_help, explain_help, export_help, fmt_help, import_help, ir_help, plot_help,
+    report_help, table_help, tune_help;
 int run_check(Args args);
 int run_eval(Args args);
 int run_export(Args args);
 int run_explain(Args args);
 int run_fmt(Args args);
+int run_import(Args args);
 int run_table(Args args);
 int run_compile(Args args);
 int run_ir(Args args);

@@ -20,10 +20,10 @@ const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy|FILE.fll --cs
 Evaluates the rules of FILE.fuzzy with the reference interpreter at every row
 of IN.csv ('-' reads standard input) and writes a CSV to standard output.
 
-A fuzzylite file (.fll) means what fuzzylite 6 computes: its rows are
-evaluated in order on one state, as fuzzylite's engine would see them, so an
-output with lock-previous keeps its last value through rows where no rule
-fires.
+A fuzzylite file (.fll), or a .fuzzy file that declares 'semantics
+fuzzylite', means what fuzzylite 6 computes: its rows are evaluated in order
+on one state, as fuzzylite's engine would see them, so an output with
+lock-previous keeps its last value through rows where no rule fires.
 
 IN.csv's header names the input variables, in any order; other columns are
 ignored. The output has the inputs (in the file's declaration order) followed
@@ -73,8 +73,8 @@ void write_table(const std::vector<std::string>& inputs, const std::vector<std::
   std::fwrite(out.data(), 1, out.size(), stdout);
 }
 
-int eval_fll(const std::string& path, const std::string& table_path) {
-  const fuzzy::System system = load_fll(path);
+int eval_system(const std::string& path, const std::string& table_path) {
+  const fuzzy::System system = load_system(path);
   std::vector<std::string> inputs, outputs;
   for (const auto& in : system.inputs) inputs.push_back(in.name);
   for (const auto& out : system.outputs) outputs.push_back(out.name);
@@ -96,7 +96,7 @@ int run_eval(Args args) {
   const std::string rules = line.file();
   const std::string table_path = line.value("--csv");
   if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
-  if (is_fll(rules)) return eval_fll(rules, table_path);
+  if (means_fuzzylite(rules)) return eval_system(rules, table_path);
 
   const fuzzy::Model model = load_model(rules);
   std::vector<std::string> inputs, outputs;

@@ -10,9 +10,11 @@
 
 namespace fuzzc {
 
-const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy --to fll|fis -o OUT
+const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy|FILE.fll --to fll|fis -o OUT
 
 Writes the rules in another tool's format, meaning what they mean in fuzzc.
+A .fll file or a .fuzzy file under 'semantics fuzzylite' goes to FLL key for
+key, every number as the shortest text that reads back to the same double.
   --to fll  fuzzylite 6's FLL: each output term becomes one rule whose
             antecedent joins that term's rules with 'or' (Maximum), so
             fuzzylite's Takagi-Sugeno average over rules equals fuzzc's average
@@ -33,11 +35,13 @@ Writes the rules in another tool's format, meaning what they mean in fuzzc.
 
 namespace {
 
+/// A format and its writers: from fuzzc's own semantics, and from a fuzzylite System (nullptr: not yet).
 struct Format {
   std::string_view name;
   std::string (*write)(const fuzzy::Model&);
+  std::string (*write_system)(const fuzzy::System&);
 };
-constexpr std::array formats{Format{"fll", fuzzy::export_fll}, Format{"fis", fuzzy::export_fis}};
+constexpr std::array formats{Format{"fll", fuzzy::export_fll, fuzzy::export_fll}, Format{"fis", fuzzy::export_fis, nullptr}};
 
 }  // namespace
 
@@ -51,9 +55,15 @@ int run_export(Args args) {
     throw UsageError(name.empty() ? "export: give the format with --to fll or --to fis"
                                   : fmt::format("export: unknown format '{}'; fll and fis are supported", name));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
-  const fuzzy::Model model = load_model(rules);
   try {
-    write_output(out_path, format->write(model));
+    if (means_fuzzylite(rules)) {
+      const fuzzy::System system = load_system(rules);
+      if (format->write_system == nullptr)
+        throw fuzzy::ExportError("a system in fuzzylite's semantics goes only to FLL so far (--to fll)");
+      write_output(out_path, format->write_system(system));
+    } else {
+      write_output(out_path, format->write(load_model(rules)));
+    }
   } catch (const fuzzy::ExportError& e) {
     fmt::print(stderr, "{}: error: cannot export to {}: {}\n", rules, name, e.what());
     return exit_bad_input;

@@ -13,14 +13,10 @@
 
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/engine/spec_list.hpp"
+#include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
 namespace {
-
-struct Word {
-  std::string_view text;
-  std::size_t byte = 0;  ///< where it starts in the file
-};
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
@@ -57,19 +53,6 @@ std::string valid_name(std::string_view text) {
   for (const char c : text)
     if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.') out += c;
   return out;
-}
-
-/// A number as fuzzylite's Op::toScalar reads one: a whole decimal number, nan, inf or -inf.
-std::optional<double> number(std::string_view text) {
-  if (text == "nan" || text == "-nan") return std::nan("");
-  if (text == "inf") return INFINITY;
-  if (text == "-inf") return -INFINITY;
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return std::nullopt;
-  const std::string copy(text);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (end != copy.c_str() + copy.size()) return std::nullopt;
-  return value;
 }
 
 /// A rule line kept for the second pass.
@@ -112,6 +95,7 @@ class Reader {
   enum class Section { none, input, output, block };
 
   void error(std::size_t byte, std::string message) { diagnostics_.error(position_at(source_.text, byte), std::move(message)); }
+  std::string origin(std::size_t byte) const { return fmt::format("{}:{}", source_.name, position_at(source_.text, byte).line); }
   void warning(std::size_t byte, std::string message) { diagnostics_.warning(position_at(source_.text, byte), std::move(message)); }
 
   void read_line(Word line) {
@@ -131,14 +115,17 @@ class Reader {
       section_ = Section::input;
       system_.inputs.push_back({});
       system_.inputs.back().name = variable_name(value, "input variable");
+      system_.inputs.back().origin = origin(key.byte);
     } else if (key.text == "OutputVariable") {
       section_ = Section::output;
       system_.outputs.push_back({});
       system_.outputs.back().name = variable_name(value, "output variable");
+      system_.outputs.back().origin = origin(key.byte);
     } else if (key.text == "RuleBlock") {
       section_ = Section::block;
       system_.blocks.push_back({});
       system_.blocks.back().name = std::string(value.text);
+      system_.blocks.back().origin = origin(key.byte);
     } else if (section_ == Section::input) {
       input_key(system_.inputs.back(), key, value);
     } else if (section_ == Section::output) {
@@ -177,7 +164,7 @@ class Reader {
     else if (key.text == "lock-range") boolean(value, out.lock_range);
     else if (key.text == "lock-previous" || key.text == "lock-valid") boolean(value, out.lock_previous);
     else if (key.text == "default") {
-      if (const auto v = number(value.text)) out.default_value = *v;
+      if (const auto v = fll_number(value.text)) out.default_value = *v;
       else error(value.byte, fmt::format("expected the default value, a number or nan, not '{}'", value.text));
     } else if (key.text == "aggregation" || key.text == "accumulation") {
       out.aggregation = norm(snorm_specs(), value, "S-norm");
@@ -214,7 +201,7 @@ class Reader {
       error(value.byte, "expected the range as two numbers, 'LOW HIGH'");
       return;
     }
-    const auto lo = number(w[0].text), hi = number(w[1].text);
+    const auto lo = fll_number(w[0].text), hi = fll_number(w[1].text);
     if (!lo || std::isnan(*lo)) return error(w[0].byte, fmt::format("expected the low end of the range, a number, not '{}'", w[0].text));
     if (!hi || std::isnan(*hi)) return error(w[1].byte, fmt::format("expected the high end of the range, a number, not '{}'", w[1].text));
     low = *lo;
@@ -238,41 +225,7 @@ class Reader {
       block.implication = *t;
       return;
     }
-    const auto a = find_spec(activation_specs(), w[0].text);
-    if (!a) return error(w[0].byte, fmt::format("unknown activation method '{}': expected {}", w[0].text, keywords_of(activation_specs())));
-    block.activation = *a;
-    const ActivationSpec& spec = activation_specs()[*a];
-    const std::size_t given = w.size() - 1;
-    auto& p = block.activation_parameters;
-    const auto count = [&](const Word& word) {
-      const auto n = number(word.text);
-      if (!n || !std::isfinite(*n) || *n < 0 || *n != std::floor(*n) || *n > 1e9)
-        error(word.byte, fmt::format("expected how many rules, a whole number, not '{}'", word.text));
-      else
-        p.count = *n;
-    };
-    const auto real = [&](const Word& word, double& out) {
-      const auto v = number(word.text);
-      if (!v || std::isnan(*v)) error(word.byte, fmt::format("expected a number, not '{}'", word.text));
-      else out = *v;
-    };
-    if (spec.parameters.empty()) {
-      if (given > 0) error(w[1].byte, fmt::format("{} takes no parameters", spec.keyword));
-    } else if (spec.parameters == "n") {
-      if (given != 1) return error(w[0].byte, fmt::format("{} takes how many rules to fire: '{} N'", spec.keyword, spec.keyword));
-      count(w[1]);
-    } else if (spec.parameters == "n threshold") {
-      if (given == 0) return;
-      if (given != 2) return error(w[1].byte, fmt::format("{} takes both parameters or none: '{} N THRESHOLD'", spec.keyword, spec.keyword));
-      count(w[1]);
-      real(w[2], p.threshold);
-    } else {  // comparison value
-      if (given == 0) return;
-      if (given != 2) return error(w[1].byte, fmt::format("{} takes both parameters or none: '{} COMPARISON VALUE'", spec.keyword, spec.keyword));
-      if (const auto c = find_spec(threshold_comparisons(), w[1].text)) p.comparison = *c;
-      else error(w[1].byte, fmt::format("unknown comparison '{}': expected <, <=, ==, !=, >= or >", w[1].text));
-      real(w[2], p.threshold);
-    }
+    (void)read_activation(w, Spelling::fll, block, complain_);
   }
 
   void defuzzifier(Defuzzifier& d, Word value) {
@@ -281,27 +234,7 @@ class Reader {
       d = {};
       return;
     }
-    if (w.size() > 2) return error(w[2].byte, "a defuzzifier takes one parameter at most");
-    if (const auto i = find_spec(integral_defuzzifier_specs(), w[0].text)) {
-      d = {Defuzzifier::Family::integral, *i};
-      if (w.size() == 2) {
-        const auto n = number(w[1].text);
-        if (!n || *n != std::floor(*n) || *n < 1 || *n > max_resolution)
-          return error(w[1].byte, fmt::format("expected the resolution, a whole number from 1 to {}, not '{}'", max_resolution, w[1].text));
-        d.resolution = static_cast<int>(*n);
-      }
-    } else if (const auto k = find_spec(weighted_defuzzifier_specs(), w[0].text)) {
-      d = {Defuzzifier::Family::weighted, *k};
-      if (w.size() == 2) {
-        const auto* type = std::find(std::begin(weighted_type_names), std::end(weighted_type_names), w[1].text);
-        if (type == std::end(weighted_type_names))
-          return error(w[1].byte, fmt::format("unknown type '{}' of {}: expected Automatic, TakagiSugeno or Tsukamoto", w[1].text, w[0].text));
-        d.type = static_cast<WeightedType>(type - std::begin(weighted_type_names));
-      }
-    } else {
-      error(w[0].byte, fmt::format("unknown defuzzifier '{}': expected none, {}, {}", w[0].text, keywords_of(integral_defuzzifier_specs()),
-                                   keywords_of(weighted_defuzzifier_specs())));
-    }
+    (void)read_defuzzifier(w, Spelling::fll, d, complain_);
   }
 
   void term(std::vector<Term>& terms, Word value, bool output, std::size_t variable) {
@@ -327,7 +260,7 @@ class Reader {
     }
     std::vector<double> numbers;
     for (std::size_t i = 2; i < w.size(); ++i) {
-      const auto v = number(w[i].text);
+      const auto v = fll_number(w[i].text);
       if (!v) return error(w[i].byte, fmt::format("expected a number, not '{}'", w[i].text));
       if (std::isnan(*v)) return error(w[i].byte, fmt::format("a {} term's parameters must be numbers, not nan", s.keyword));
       if (std::isinf(*v) && !s.infinite) return error(w[i].byte, fmt::format("a {} term's parameters must be finite", s.keyword));
@@ -361,145 +294,9 @@ class Reader {
 
   // ---- second pass: formulas -------------------------------------------------
 
-  class FormulaParser {
-   public:
-    FormulaParser(Reader& reader, const System& system, std::vector<Word> words, Formula& formula)
-        : reader_(reader), system_(system), words_(std::move(words)), formula_(formula) {}
-
-    bool parse(std::size_t end_byte) {
-      end_byte_ = end_byte;
-      if (!expression(0)) return false;
-      if (at_ < words_.size()) return fail(words_[at_].byte, fmt::format("unexpected '{}' in the formula", words_[at_].text));
-      if (max_depth_ > static_cast<int>(formula_depth)) return fail(words_.front().byte, fmt::format("the formula is nested more than {} deep", formula_depth));
-      return true;
-    }
-
-   private:
-    bool fail(std::size_t byte, std::string message) {
-      reader_.error(byte, std::move(message));
-      return false;
-    }
-    const Word* peek() const { return at_ < words_.size() ? &words_[at_] : nullptr; }
-
-    const FormulaFunctionSpec* infix(std::size_t& index) const {
-      const Word* w = peek();
-      if (!w) return nullptr;
-      const auto specs = formula_function_specs();
-      for (std::size_t i = 0; i < specs.size(); ++i)
-        if (specs[i].is_operator && specs[i].arity == 2 && specs[i].keyword == w->text) {
-          index = i;
-          return &specs[i];
-        }
-      return nullptr;
-    }
-
-    void emit(FormulaStep step, int depth_change) {
-      formula_.steps.push_back(step);
-      depth_ += depth_change;
-      max_depth_ = std::max(max_depth_, depth_);
-    }
-
-    /// Precedence climbing over the binary operators; same trees as fuzzylite's shunting-yard.
-    bool expression(int min_precedence) {
-      if (!unary()) return false;
-      std::size_t index = 0;
-      while (const FormulaFunctionSpec* op = infix(index)) {
-        if (op->precedence < min_precedence) break;
-        ++at_;
-        if (!expression(op->right_associative ? op->precedence : op->precedence + 1)) return false;
-        emit({FormulaStep::Kind::function, 0.0, index}, -1);
-      }
-      return true;
-    }
-
-    bool unary() {
-      const Word* w = peek();
-      if (!w) return fail(end_byte_, "the formula ends where a value was expected");
-      const auto specs = formula_function_specs();
-      for (std::size_t i = 0; i < specs.size(); ++i)
-        if (specs[i].is_operator && specs[i].arity == 1 && specs[i].keyword == w->text) {
-          ++at_;
-          if (!unary()) return false;
-          emit({FormulaStep::Kind::function, 0.0, i}, 0);
-          return true;
-        }
-      return primary();
-    }
-
-    bool primary() {
-      const Word w = *peek();
-      ++at_;
-      if (w.text == "(") {
-        if (!expression(0)) return false;
-        return close(w);
-      }
-      if (w.text == "-") return fail(w.byte, "fuzzylite formulas have no unary minus: write '~' or '(0 - ...)'");
-      if (const auto v = number(w.text); v && (std::isdigit(static_cast<unsigned char>(w.text[0])) || w.text[0] == '.')) {
-        emit({FormulaStep::Kind::number, *v, 0}, 1);
-        return true;
-      }
-      const auto specs = formula_function_specs();
-      for (std::size_t i = 0; i < specs.size(); ++i)
-        if (!specs[i].is_operator && specs[i].keyword == w.text) return call(w, i);
-      if (const auto in = std::find_if(system_.inputs.begin(), system_.inputs.end(), [&](const auto& v) { return v.name == w.text; });
-          w.text != "x" && in != system_.inputs.end()) {
-        emit({FormulaStep::Kind::input, 0.0, static_cast<std::size_t>(in - system_.inputs.begin())}, 1);
-        return true;
-      }
-      if (const auto out = std::find_if(system_.outputs.begin(), system_.outputs.end(), [&](const auto& v) { return v.name == w.text; });
-          w.text != "x" && out != system_.outputs.end()) {
-        emit({FormulaStep::Kind::output, 0.0, static_cast<std::size_t>(out - system_.outputs.begin())}, 1);
-        return true;
-      }
-      if (w.text == "x") {
-        emit({FormulaStep::Kind::argument, 0.0, 0}, 1);
-        return true;
-      }
-      if (w.text.find_first_not_of("0123456789.eE") == std::string_view::npos)
-        return fail(w.byte, fmt::format("'{}' is not a number fuzzylite reads in a formula (it takes no exponents)", w.text));
-      return fail(w.byte, fmt::format("unknown name '{}' in the formula: a formula may use x, the variables and fuzzylite's "
-                                      "arithmetic functions, nothing else", w.text));
-    }
-
-    bool call(const Word& name, std::size_t index) {
-      const FormulaFunctionSpec& f = formula_function_specs()[index];
-      const Word* open = peek();
-      if (!open || open->text != "(") return fail(name.byte, fmt::format("expected '(' after the function '{}'", f.keyword));
-      ++at_;
-      for (std::size_t a = 0; a < f.arity; ++a) {
-        if (a > 0) {
-          const Word* comma = peek();
-          if (!comma || comma->text != ",") return fail(comma ? comma->byte : end_byte_, fmt::format("'{}' takes {} arguments", f.keyword, f.arity));
-          ++at_;
-        }
-        if (!expression(0)) return false;
-      }
-      if (!close(*open)) return false;
-      emit({FormulaStep::Kind::function, 0.0, index}, f.arity == 2 ? -1 : 0);
-      return true;
-    }
-
-    bool close(const Word& open) {
-      const Word* w = peek();
-      if (!w || w->text != ")") return fail(w ? w->byte : open.byte, w ? fmt::format("expected ')', not '{}'", w->text) : std::string("this '(' is not closed"));
-      ++at_;
-      return true;
-    }
-
-    Reader& reader_;
-    const System& system_;
-    std::vector<Word> words_;
-    Formula& formula_;
-    std::size_t at_ = 0;
-    std::size_t end_byte_ = 0;
-    int depth_ = 0;
-    int max_depth_ = 0;
-  };
-
   void read_formula(const PendingFormula& f) {
     Term& t = f.output ? system_.outputs[f.variable].terms[f.term] : system_.inputs[f.variable].terms[f.term];
-    FormulaParser parser(*this, system_, split_words(f.text.text, f.text.byte, "()!~^*/%+-,"), t.formula);
-    if (!parser.parse(f.text.byte + f.text.text.size())) t.formula.steps.clear();
+    (void)fuzzy::dsl::read_formula(f.text, system_, t.formula, complain_);
   }
 
   // ---- second pass: rules ----------------------------------------------------
@@ -519,7 +316,7 @@ class Reader {
       } while (accept("and"));
       if (accept("with")) {
         const Word* w = peek();
-        const auto v = w ? number(w->text) : std::nullopt;
+        const auto v = w ? fll_number(w->text) : std::nullopt;
         if (!v || !std::isfinite(*v)) return fail(w ? w->byte : end_byte_, "expected the rule's weight, a number, after 'with'");
         rule_.weight = *v;
         ++at_;
@@ -672,7 +469,7 @@ class Reader {
     RuleBlock& block = system_.blocks[pending.block];
     SystemRule rule;
     rule.text = std::string(pending.text.text);
-    rule.origin = fmt::format("{}:{}", source_.name, position_at(source_.text, pending.text.byte).line);
+    rule.origin = origin(pending.text.byte);
     RuleParser parser(*this, system_, block, split_words(pending.text.text, pending.text.byte, "()"), rule);
     if (!parser.parse(pending.text.byte + pending.text.text.size())) return;
     for (std::size_t c = 0; c < rule.conclusions.size(); ++c)
@@ -683,36 +480,11 @@ class Reader {
   // ---- checks fuzzylite leaves to run time -----------------------------------
 
   void check_outputs() {
-    for (const auto& [block, output, term, byte] : conclusions_) {
-      const SystemOutput& out = system_.outputs[output];
-      const Defuzzifier& d = out.defuzzifier;
-      if (d.family == Defuzzifier::Family::none) {
-        error(byte, fmt::format("output '{}' has no defuzzifier, so a rule that concludes it cannot be evaluated", out.name));
-      } else if (d.family == Defuzzifier::Family::integral) {
-        if (out.aggregation == no_operator)
-          error(byte, fmt::format("output '{}' is defuzzified by {} and needs an aggregation (it has none)", out.name,
-                                  integral_defuzzifier_specs()[d.spec].keyword));
-        if (system_.blocks[block].implication == no_operator)
-          error(byte, fmt::format("output '{}' is defuzzified by {}, so this rule block needs an implication (it has none)", out.name,
-                                  integral_defuzzifier_specs()[d.spec].keyword));
-      } else if (d.type != WeightedType::takagi_sugeno) {
-        const TermSpec& s = term_specs()[out.terms[term].spec];
-        if (!s.monotonic && !s.takagi_sugeno)
-          error(byte, fmt::format("output '{}' is defuzzified by {} {}, which inverts its terms, but '{}' is a {}, which is not "
-                                  "monotonic (fuzzylite would take its membership at the activation degree)",
-                                  out.name, weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)],
-                                  out.terms[term].name, s.keyword));
-      }
-    }
-    for (const auto& [output, variable, term, word] : linear_terms_) {
-      const Term& t = output ? system_.outputs[variable].terms[term] : system_.inputs[variable].terms[term];
-      if (t.parameters.size() > system_.inputs.size() + 1)
-        error(word.byte, fmt::format("a Linear term takes one coefficient per input ({}) and a constant, not {} numbers",
-                                     system_.inputs.size(), t.parameters.size()));
-    }
+    std::vector<std::pair<const Term*, std::size_t>> linear;
+    for (const auto& [output, variable, term, word] : linear_terms_)
+      linear.emplace_back(output ? &system_.outputs[variable].terms[term] : &system_.inputs[variable].terms[term], word.byte);
+    check_system(system_, conclusions_, linear, Spelling::fll, complain_);
   }
-
-  static constexpr int max_resolution = 1000000;
 
   const Source& source_;
   Diagnostics& diagnostics_;
@@ -721,10 +493,8 @@ class Reader {
   std::set<std::string> variable_names_;
   std::vector<PendingRule> rules_;
   std::vector<PendingFormula> formulas_;
-  struct Concluded {
-    std::size_t block, output, term, byte;
-  };
   std::vector<Concluded> conclusions_;
+  Complain complain_ = [this](std::size_t byte, std::string message) { error(byte, std::move(message)); };
   struct LinearTerm {
     bool output;
     std::size_t variable, term;

@@ -4,6 +4,7 @@
 
 #include "actions.hpp"
 #include "errors.hpp"
+#include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "grammar.hpp"
 
@@ -60,6 +61,25 @@ std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
   }
   if (errors > syntax_error_limit) diagnostics.note({}, fmt::format("and {} more syntax errors", errors - syntax_error_limit));
   return std::nullopt;
+}
+
+std::optional<System> load_system(const Source& source, Diagnostics& diagnostics) {
+  if (source.name.ends_with(".fll")) return read_fll(source, diagnostics);
+  auto file = parse(source, diagnostics);
+  if (!file) return std::nullopt;
+  if (!file->semantics) {
+    diagnostics.error(file->system.position, "this file is in fuzzc's own semantics; only a file that declares 'semantics fuzzylite' "
+                                             "(or an .fll file) is read as a fuzzylite system");
+    return std::nullopt;
+  }
+  return lower_system(*file, source, diagnostics);
+}
+
+bool declares_fuzzylite(const Source& source) {
+  if (source.name.ends_with(".fll")) return true;
+  Diagnostics ignored;
+  const auto file = parse(source, ignored);
+  return file && file->semantics;
 }
 
 std::optional<Model> load(const Source& source, Diagnostics& diagnostics) {

@@ -491,6 +491,31 @@ std::span<const ThresholdComparison> threshold_comparisons() noexcept { return c
 std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
 
+bool same_meaning(const System& a, const System& b) {
+  // Defaults are compared apart, NaN equal to NaN (== would say no); the rest with ==.
+  if (a.outputs.size() != b.outputs.size()) return false;
+  for (std::size_t o = 0; o < a.outputs.size(); ++o) {
+    const double x = a.outputs[o].default_value, y = b.outputs[o].default_value;
+    if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
+  }
+  const auto plain = [](System s) {
+    s.source.clear();
+    s.description.clear();
+    const auto forget = [](std::vector<Term>& terms) {
+      for (auto& t : terms) t.formula.source.clear();
+    };
+    for (auto& in : s.inputs) in.origin.clear(), in.description.clear(), forget(in.terms);
+    for (auto& out : s.outputs) out.origin.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);
+    for (auto& block : s.blocks) {
+      block.origin.clear();
+      block.description.clear();
+      for (auto& rule : block.rules) rule.origin.clear(), rule.text.clear();
+    }
+    return s;
+  };
+  return plain(a) == plain(b);
+}
+
 double AggregatedSet::membership(double x) const {
   if (std::isnan(x)) return nan;
   // The reader refuses an output that integrates without aggregation or implication.

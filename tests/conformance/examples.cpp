@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/dsl/formatter.hpp"
+#include "fuzzy/dsl/import.hpp"
+#include "fuzzy/dsl/parse.hpp"
 
 namespace conformance {
 
@@ -43,6 +46,20 @@ fuzzy::System read_system_text(const std::string& text, const std::string& name)
   INFO(fuzzy::dsl::format(source, diagnostics));
   REQUIRE(system.has_value());
   return std::move(*system);
+}
+
+fuzzy::System imported(const fuzzy::System& system) {
+  const std::string text = fuzzy::dsl::to_fuzzy(system);
+  const fuzzy::dsl::Source source{system.source + ".fuzzy", text};
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto tree = fuzzy::dsl::parse(source, diagnostics);
+  auto back = tree ? fuzzy::dsl::lower_system(*tree, source, diagnostics) : std::nullopt;
+  INFO(text);
+  INFO(fuzzy::dsl::format(source, diagnostics));
+  REQUIRE(back.has_value());
+  CHECK(fuzzy::dsl::formatted(*tree, source) == text);
+  CHECK(fuzzy::same_meaning(*back, system));
+  return std::move(*back);
 }
 
 }  // namespace conformance

@@ -19,6 +19,10 @@ fuzzy::System read_system(const std::filesystem::path& fll);
 /// FLL text read by fuzzc's reader under the name `name`; fails the test with the diagnostics if it cannot be.
 fuzzy::System read_system_text(const std::string& text, const std::string& name);
 
+/// `system` through `fuzzc import`: its .fuzzy text read back. Checks that
+/// the text is in fmt's layout and means the same system.
+fuzzy::System imported(const fuzzy::System& system);
+
 /// The file's text.
 std::string text_of(const std::filesystem::path& path);
 

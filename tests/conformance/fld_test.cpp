@@ -28,13 +28,10 @@ std::string printed(double x) {
   return fmt::format("{:.9f}", x);
 }
 
-}  // namespace
-
-TEST_CASE("fuzzylite's shipped examples reproduce their .fld at every row", "[conformance][fld]") {
-  for (const auto& fll : conformance::shipped_examples()) {
-    const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
-    SECTION(name) {
-      const fuzzy::System system = conformance::read_system(fll);
+/// Evaluates `system` on the .fld's rows in order; the rows whose outputs do not print as fuzzylite printed them.
+std::size_t mismatches_with_table(const fuzzy::System& system, const std::filesystem::path& fll) {
+  {
+    {
       std::istringstream table(conformance::text_of(std::filesystem::path(fll).replace_extension(".fld")));
       std::string line;
       std::getline(table, line);  // the header: inputs then outputs
@@ -64,7 +61,29 @@ TEST_CASE("fuzzylite's shipped examples reproduce their .fld at every row", "[co
         ++rows;
       }
       CHECK(rows == 1024);
-      CHECK(mismatches == 0);
+      return mismatches;
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fuzzylite's shipped examples reproduce their .fld at every row", "[conformance][fld]") {
+  for (const auto& fll : conformance::shipped_examples()) {
+    const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
+    SECTION(name) {
+      const fuzzy::System system = conformance::read_system(fll);
+      CHECK(mismatches_with_table(system, fll) == 0);
+    }
+  }
+}
+
+TEST_CASE("fuzzylite's shipped examples imported as .fuzzy files reproduce their .fld at every row", "[conformance][fld][import]") {
+  for (const auto& fll : conformance::shipped_examples()) {
+    const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
+    SECTION(name) {
+      const fuzzy::System imported = conformance::imported(conformance::read_system(fll));
+      CHECK(mismatches_with_table(imported, fll) == 0);
     }
   }
 }

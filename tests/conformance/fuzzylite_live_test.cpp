@@ -1,7 +1,9 @@
 // fuzzc's reading of an FLL file against fuzzylite 6 itself (the library,
 // linked here), bit for bit: the shipped examples on points their tables do
 // not hold, and engines made up here with every feature an FLL file can have.
-// Both read the same text and see the same inputs in the same order.
+// Both read the same text and see the same inputs in the same order; fuzzc
+// also reads it through `fuzzc import`, and fuzzylite also reads that .fuzzy
+// file exported back to FLL.
 
 #include <catch2/catch.hpp>
 #include <fl/Headers.h>
@@ -14,6 +16,7 @@
 
 #include "examples.hpp"
 #include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/inference.hpp"
 
 namespace {
@@ -31,25 +34,37 @@ std::size_t disagreements(const std::string& fll, const std::string& name, const
   INFO(fuzzy::dsl::format(source, diagnostics));
   REQUIRE(system.has_value());
 
-  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
-  for (std::size_t b = 0; b < engine->numberOfRuleBlocks(); ++b)
-    for (std::size_t r = 0; r < engine->getRuleBlock(b)->numberOfRules(); ++r)
-      REQUIRE(engine->getRuleBlock(b)->getRule(r)->isLoaded());
+  const auto engine_of = [](const std::string& text) {
+    std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(text));
+    for (std::size_t b = 0; b < engine->numberOfRuleBlocks(); ++b)
+      for (std::size_t r = 0; r < engine->getRuleBlock(b)->numberOfRules(); ++r)
+        REQUIRE(engine->getRuleBlock(b)->getRule(r)->isLoaded());
+    return engine;
+  };
+  // fuzzylite on the file, fuzzc on it read directly and through `fuzzc import`,
+  // and fuzzylite again on the imported file exported back to FLL.
+  const std::unique_ptr<fl::Engine> engine = engine_of(fll);
+  const fuzzy::System imported = conformance::imported(*system);
+  const std::unique_ptr<fl::Engine> exported = engine_of(fuzzy::export_fll(imported));
 
-  fuzzy::SystemState state = fuzzy::initial_state(*system);
+  fuzzy::SystemState state = fuzzy::initial_state(*system), imported_state = fuzzy::initial_state(imported);
   std::size_t count = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
     for (std::size_t i = 0; i < points[p].size(); ++i) engine->getInputVariable(i)->setValue(points[p][i]);
+    for (std::size_t i = 0; i < points[p].size(); ++i) exported->getInputVariable(i)->setValue(points[p][i]);
     engine->process();
+    exported->process();
     const auto ours = fuzzy::evaluate(*system, points[p], state);
+    const auto via_import = fuzzy::evaluate(imported, points[p], imported_state);
     for (std::size_t o = 0; o < ours.size(); ++o) {
       const double theirs = engine->getOutputVariable(o)->getValue();
+      const double round_trip = exported->getOutputVariable(o)->getValue();
       ++total;
       if (std::isfinite(ours[o])) ++finite;
-      if (same(ours[o], theirs)) continue;
+      if (same(ours[o], theirs) && same(via_import[o], theirs) && same(round_trip, theirs)) continue;
       if (count++ == 0)
-        first = fmt::format("{}: point {} ({}): {} = {:.17g}, fuzzylite {:.17g}", name, p, fmt::join(points[p], ", "),
-                            system->outputs[o].name, ours[o], theirs);
+        first = fmt::format("{}: point {} ({}): {} = {:.17g}, through import {:.17g}; fuzzylite {:.17g}, on the export {:.17g}", name, p,
+                            fmt::join(points[p], ", "), system->outputs[o].name, ours[o], via_import[o], theirs, round_trip);
     }
   }
   return count;

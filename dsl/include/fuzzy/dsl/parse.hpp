@@ -6,6 +6,7 @@
 #include "fuzzy/dsl/ast.hpp"
 #include "fuzzy/dsl/diagnostics.hpp"
 #include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/system.hpp"
 
 namespace fuzzy::dsl {
 
@@ -18,5 +19,17 @@ namespace fuzzy::dsl {
 
 /// parse + lower.
 [[nodiscard]] std::optional<Model> load(const Source& source, Diagnostics& diagnostics);
+
+/// The semantic pass of a file that declares `semantics fuzzylite`: the System it
+/// means (what fuzzylite 6 computes for the same constructs), or nothing after errors.
+[[nodiscard]] std::optional<System> lower_system(const ast::File& file, const Source& source, Diagnostics& diagnostics);
+
+/// What any readable file means as a System: an FLL file (by its `.fll`
+/// extension) as fuzzylite reads it, a .fuzzy file under `semantics fuzzylite`.
+/// A .fuzzy file in fuzzc's own semantics is an error here (a Model, not a System).
+[[nodiscard]] std::optional<System> load_system(const Source& source, Diagnostics& diagnostics);
+
+/// Whether a parsed file declares `semantics fuzzylite`.
+[[nodiscard]] bool declares_fuzzylite(const Source& source);
 
 }  // namespace fuzzy::dsl

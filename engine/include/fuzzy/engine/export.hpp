@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/system.hpp"
 
 namespace fuzzy {
 
@@ -15,6 +16,10 @@ namespace fuzzy {
 /// computes fuzzc's value, except that it treats activations below its
 /// tolerance (1e-6 by default) as 0.
 [[nodiscard]] std::string export_fll(const Model& model);
+
+/// A fuzzylite System back in FLL, every number the shortest text that reads
+/// back to the same double: fuzzylite reading it computes what `system` means.
+[[nodiscard]] std::string export_fll(const System& system);
 
 /// A model the target format cannot express with fuzzc's meaning.
 struct ExportError : std::runtime_error {

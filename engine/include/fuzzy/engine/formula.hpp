@@ -33,6 +33,7 @@ struct FormulaStep {
   Kind kind = Kind::number;
   double number = 0.0;     ///< Kind::number
   std::size_t index = 0;   ///< the input, the output, or the formula_function_specs entry
+  bool operator==(const FormulaStep&) const = default;
 };
 
 /// Checked when read: every name resolved, every operator given its operands,
@@ -40,6 +41,7 @@ struct FormulaStep {
 struct Formula {
   std::vector<FormulaStep> steps;  ///< postfix
   std::string source;              ///< as written
+  bool operator==(const Formula&) const = default;
 };
 
 /// The formula's value at `argument`, with the variables' current values.

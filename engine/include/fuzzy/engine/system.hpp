@@ -76,6 +76,7 @@ struct Term {
     const auto inverse = term_specs()[spec].tsukamoto;
     return inverse ? inverse(*this, w, low, high, context) : membership(w, context);
   }
+  bool operator==(const Term&) const = default;
 };
 
 /// A hedge h(μ). `any` stands in place of the term (the proposition is 1
@@ -100,6 +101,7 @@ struct ActivationParameters {
   double count = 1;              ///< First, Last: how many; Highest, Lowest: how many (required)
   double threshold = 0.0;        ///< First, Last: the least degree; Threshold: the value compared with
   std::size_t comparison = 4;    ///< Threshold: index into threshold_comparisons() (">=" by default)
+  bool operator==(const ActivationParameters&) const = default;
 };
 struct Firing {
   std::size_t rule;
@@ -169,21 +171,25 @@ struct Defuzzifier {
   std::size_t spec = 0;  ///< into the family's list
   int resolution = 100;
   WeightedType type = WeightedType::automatic;
+  bool operator==(const Defuzzifier&) const = default;
 };
 
 struct SystemInput {
   std::string name;
   std::string description;
+  std::string origin;  ///< where it was declared, e.g. "Laundry.fll:2"
   bool enabled = true;
   double low = -std::numeric_limits<double>::infinity();
   double high = std::numeric_limits<double>::infinity();
   bool lock_range = false;
   std::vector<Term> terms;
+  bool operator==(const SystemInput&) const = default;
 };
 
 struct SystemOutput {
   std::string name;
   std::string description;
+  std::string origin;
   bool enabled = true;
   double low = -std::numeric_limits<double>::infinity();
   double high = std::numeric_limits<double>::infinity();
@@ -193,6 +199,7 @@ struct SystemOutput {
   double default_value = std::numeric_limits<double>::quiet_NaN();
   bool lock_previous = false;
   std::vector<Term> terms;
+  bool operator==(const SystemOutput&) const = default;
 };
 
 /// `variable is [hedges] term` in a condition; `term` is no_term for `any`.
@@ -202,6 +209,7 @@ struct Proposition {
   std::size_t variable = 0;
   std::size_t term = no_term;
   std::vector<std::size_t> hedges;  ///< as written, into hedge_specs(); applied last to first
+  bool operator==(const Proposition&) const = default;
 };
 
 /// A condition as a tree: leaves are propositions, inner nodes and/or.
@@ -211,12 +219,14 @@ struct Condition {
   Proposition proposition;  ///< Kind::proposition
   std::size_t left = 0;     ///< the operands, indices into SystemRule::nodes
   std::size_t right = 0;
+  bool operator==(const Condition&) const = default;
 };
 
 struct Conclusion {
   std::size_t output = 0;
   std::size_t term = 0;
   std::vector<std::size_t> hedges;  ///< into hedge_specs(); they change the degree for this and later conclusions
+  bool operator==(const Conclusion&) const = default;
 };
 
 struct SystemRule {
@@ -225,11 +235,13 @@ struct SystemRule {
   double weight = 1.0;
   std::string text;    ///< as written
   std::string origin;  ///< where it came from, e.g. "Laundry.fll:42"
+  bool operator==(const SystemRule&) const = default;
 };
 
 struct RuleBlock {
   std::string name;
   std::string description;
+  std::string origin;
   bool enabled = true;
   std::size_t conjunction = no_operator;  ///< into tnorm_specs()
   std::size_t disjunction = no_operator;  ///< into snorm_specs()
@@ -237,6 +249,7 @@ struct RuleBlock {
   std::size_t activation = 0;             ///< into activation_specs() (General)
   ActivationParameters activation_parameters;
   std::vector<SystemRule> rules;
+  bool operator==(const RuleBlock&) const = default;
 };
 
 struct System {
@@ -247,6 +260,11 @@ struct System {
   std::vector<SystemInput> inputs;
   std::vector<SystemOutput> outputs;
   std::vector<RuleBlock> blocks;
+  bool operator==(const System&) const = default;
 };
+
+/// Whether two systems compute the same: equal but for where they came from
+/// and what they say of themselves (source, origins, descriptions, rule and formula texts).
+[[nodiscard]] bool same_meaning(const System& a, const System& b);
 
 }  // namespace fuzzy

@@ -10,6 +10,7 @@ namespace fuzzy {
 
 struct Tolerance {
   double epsilon = 1e-6;
+  bool operator==(const Tolerance&) const = default;
 
   [[nodiscard]] bool eq(double a, double b) const noexcept {
     return a == b || std::abs(a - b) < epsilon || (std::isnan(a) && std::isnan(b));

@@ -1,0 +1,193 @@
+// fuzzc import: a System written as .fuzzy text. The words are the spec
+// lists' own in snake case; numbers are the shortest text that reads back to
+// the same double, so nothing is rounded on the way.
+
+#include "fuzzy/dsl/import.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+
+#include "fuzzy/dsl/formatter.hpp"
+#include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/shortest.hpp"
+#include "system_syntax.hpp"
+
+namespace fuzzy::dsl {
+namespace {
+
+constexpr std::array reserved{"system", "input", "output", "range", "default", "conjunction", "aggregation", "defuzzifier", "map",
+                              "when", "if", "then", "and", "is", "semantics", "block", "disjunction", "implication", "activation",
+                              "or", "with", "height", "function", "inf", "nan", "any"};
+
+std::string word(std::string_view keyword) { return spelled(keyword, Spelling::fuzzy); }
+
+std::string number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  return shortest(x);
+}
+
+/// A name as .fuzzy takes it, or an ImportError saying why not.
+const std::string& name(const std::string& text, const std::string& origin) {
+  const bool identifier = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_') &&
+                          std::all_of(text.begin(), text.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  if (!identifier)
+    throw ImportError(origin, fmt::format("'{}' cannot be a name in a .fuzzy file (letters, digits and '_', not starting with a digit)", text));
+  if (std::find(reserved.begin(), reserved.end(), text) != reserved.end())
+    throw ImportError(origin, fmt::format("'{}' is a word of the .fuzzy language and cannot name a variable or term", text));
+  return text;
+}
+
+std::string flags(bool lock_range, bool lock_previous, bool enabled) {
+  std::string out;
+  if (lock_range) out += " lock_range";
+  if (lock_previous) out += " lock_previous";
+  if (!enabled) out += " disabled";
+  return out;
+}
+
+std::string range(double low, double high) {
+  if (std::isinf(low) && std::isinf(high) && low < 0 && high > 0) return "";
+  return fmt::format(" range {} .. {}", number(low), number(high));
+}
+
+std::string comment(const std::string& origin, const std::string& description) {
+  std::string out = origin.empty() ? "" : "# " + origin + "\n";
+  if (!description.empty()) out += "# " + description + "\n";
+  return out;
+}
+
+/// An output's Constant is a bare number; an input's is written as a call (inputs take only shapes).
+std::string term(const Term& t, const std::string& origin, bool output) {
+  const TermSpec& s = term_specs()[t.spec];
+  std::string text = "  " + name(t.name, origin) + " = ";
+  if (s.keyword == "Constant" && output) return text + number(t.parameters[0]) + "\n";
+  if (s.arity == TermArity::formula) return text + "function(" + t.formula.source + ")\n";
+  std::vector<std::string> numbers;
+  for (const double p : t.parameters) numbers.push_back(number(p));
+  text += fmt::format("{}({})", word(s.keyword), fmt::join(numbers, ", "));
+  if (s.height && t.height != 1.0) text += " height " + number(t.height);
+  return text + "\n";
+}
+
+std::string proposition(const System& system, const Proposition& p, const std::string& origin) {
+  const auto& variable = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
+  std::string text = name(variable, origin) + " is";
+  for (const std::size_t h : p.hedges) text += " " + std::string(hedge_specs()[h].keyword);
+  if (p.term != no_term) {
+    const auto& terms = p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms;
+    text += " " + terms[p.term].name;
+  }
+  return text;
+}
+
+/// The rule's condition in infix: `and` binds more tightly than `or`, both group to the left.
+std::string condition(const System& system, const SystemRule& rule, std::size_t node, const std::string& origin) {
+  const Condition& c = rule.nodes[node];
+  if (c.kind == Condition::Kind::proposition) return proposition(system, c.proposition, origin);
+  const bool is_and = c.kind == Condition::Kind::conjunction;
+  std::string left = condition(system, rule, c.left, origin), right = condition(system, rule, c.right, origin);
+  const auto kind_of = [&](std::size_t n) { return rule.nodes[n].kind; };
+  if (is_and && kind_of(c.left) == Condition::Kind::disjunction) left = "(" + left + ")";
+  if (kind_of(c.right) == Condition::Kind::disjunction || (is_and && kind_of(c.right) == Condition::Kind::conjunction)) right = "(" + right + ")";
+  return left + (is_and ? " and " : " or ") + right;
+}
+
+std::string rule(const System& system, const SystemRule& r) {
+  std::string text = "if " + condition(system, r, r.nodes.size() - 1, r.origin) + " then ";
+  for (std::size_t k = 0; k < r.conclusions.size(); ++k) {
+    const Conclusion& c = r.conclusions[k];
+    const SystemOutput& out = system.outputs[c.output];
+    text += (k == 0 ? "" : " and ") + out.name + " is";
+    for (const std::size_t h : c.hedges) text += " " + std::string(hedge_specs()[h].keyword);
+    text += " " + out.terms[c.term].name;
+  }
+  if (r.weight != 1.0) text += " with " + number(r.weight);
+  return text + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
+}
+
+std::string activation(const RuleBlock& b) {
+  const ActivationSpec& spec = activation_specs()[b.activation];
+  const ActivationParameters& p = b.activation_parameters;
+  const ActivationParameters defaults;
+  std::string text = word(spec.keyword);
+  if (spec.parameters == "n") text += " " + number(p.count);
+  if (spec.parameters == "n threshold" && (p.count != defaults.count || p.threshold != defaults.threshold))
+    text += fmt::format(" {} {}", number(p.count), number(p.threshold));
+  if (spec.parameters == "comparison value" && (p.comparison != defaults.comparison || p.threshold != defaults.threshold))
+    text += fmt::format(" {} {}", threshold_comparisons()[p.comparison].keyword, number(p.threshold));
+  return text;
+}
+
+std::string block(const System& system, const RuleBlock& b, const std::string& indent) {
+  std::string text;
+  if (b.conjunction != no_operator) text += indent + "conjunction " + word(tnorm_specs()[b.conjunction].keyword) + "\n";
+  if (b.disjunction != no_operator) text += indent + "disjunction " + word(snorm_specs()[b.disjunction].keyword) + "\n";
+  if (b.implication != no_operator) text += indent + "implication " + word(tnorm_specs()[b.implication].keyword) + "\n";
+  text += indent + "activation " + activation(b) + "\n";
+  for (const auto& r : b.rules) text += indent + rule(system, r);
+  return text;
+}
+
+std::string defuzzifier(const Defuzzifier& d) {
+  switch (d.family) {
+    case Defuzzifier::Family::none: return "none";
+    case Defuzzifier::Family::integral: return fmt::format("{} {}", word(integral_defuzzifier_specs()[d.spec].keyword), d.resolution);
+    case Defuzzifier::Family::weighted: break;
+  }
+  return fmt::format("{} {}", word(weighted_defuzzifier_specs()[d.spec].keyword), word(weighted_type_names[static_cast<int>(d.type)]));
+}
+
+std::string text_of(const System& system) {
+  std::string out = fmt::format("# Imported by fuzzc from {}: it means what fuzzylite 6 computes for it.\n", system.source);
+  if (!system.description.empty()) out += "# " + system.description + "\n";
+  out += fmt::format("system {}\nsemantics fuzzylite\n", name(system.name.empty() ? std::string("imported") : system.name, system.source));
+  for (const auto& in : system.inputs) {
+    out += "\n" + comment(in.origin, in.description);
+    out += fmt::format("input {}{}{} {{\n", name(in.name, in.origin), range(in.low, in.high), flags(in.lock_range, false, in.enabled));
+    for (const auto& t : in.terms) out += term(t, in.origin, false);
+    out += "}\n";
+  }
+  for (const auto& o : system.outputs) {
+    out += "\n" + comment(o.origin, o.description);
+    out += fmt::format("output {}{}{} {{\n", name(o.name, o.origin), range(o.low, o.high), flags(o.lock_range, o.lock_previous, o.enabled));
+    for (const auto& t : o.terms) out += term(t, o.origin, true);
+    if (!std::isnan(o.default_value)) out += "  default = " + number(o.default_value) + "\n";
+    if (o.aggregation != no_operator) out += "  aggregation " + word(snorm_specs()[o.aggregation].keyword) + "\n";
+    out += "  defuzzifier " + defuzzifier(o.defuzzifier) + "\n";
+    out += "}\n";
+  }
+  const bool one_plain_block = system.blocks.size() == 1 && system.blocks[0].enabled && system.blocks[0].name.empty();
+  for (std::size_t b = 0; b < system.blocks.size(); ++b) {
+    const RuleBlock& rb = system.blocks[b];
+    out += "\n" + comment(rb.origin, rb.description);
+    if (one_plain_block) {
+      out += block(system, rb, "");
+      continue;
+    }
+    const std::string block_name = rb.name.empty() ? fmt::format("block{}", b + 1) : rb.name;
+    out += fmt::format("block {}{} {{\n", name(block_name, rb.origin), rb.enabled ? "" : " disabled") + block(system, rb, "  ") + "}\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string to_fuzzy(const System& system) {
+  const std::string raw = text_of(system);
+  const std::string file = system.source.empty() ? "imported.fuzzy" : system.source + ".fuzzy";
+  const Source source{file, raw};
+  Diagnostics diagnostics;
+  const auto tree = parse(source, diagnostics);
+  const auto back = tree ? lower_system(*tree, source, diagnostics) : std::nullopt;
+  if (!back || !same_meaning(*back, system))
+    throw std::logic_error(fmt::format("fuzzc import wrote a file that does not mean what {} means:\n{}{}", system.source,
+                                       format(source, diagnostics), raw));
+  return formatted(*tree, source);
+}
+
+}  // namespace fuzzy::dsl

@@ -1,0 +1,72 @@
+#pragma once
+// What the FLL reader and the .fuzzy lowering of `semantics fuzzylite` share:
+// how each spells the names of the spec lists, reading an activation method, a
+// defuzzifier and a formula from their words, and the checks fuzzylite leaves
+// to run time. Each reports through a callback that takes a byte offset.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/engine/system.hpp"
+
+namespace fuzzy::dsl {
+
+/// A word of a line and where it starts in the file.
+struct Word {
+  std::string_view text;
+  std::size_t byte = 0;
+};
+
+/// Reports an error at a byte of the file.
+using Complain = std::function<void(std::size_t byte, std::string message)>;
+
+/// FLL writes fuzzylite's class names (`SigmoidDifference`); .fuzzy writes them in snake case (`sigmoid_difference`).
+enum class Spelling { fll, fuzzy };
+
+[[nodiscard]] std::string spelled(std::string_view keyword, Spelling spelling);
+
+template <class Specs>
+[[nodiscard]] std::optional<std::size_t> find_spelled(const Specs& specs, std::string_view word, Spelling spelling) {
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (spelled(specs[i].keyword, spelling) == word) return i;
+  return std::nullopt;
+}
+
+/// "a, b or c" in the spelling.
+template <class Specs>
+[[nodiscard]] std::string spelled_list(const Specs& specs, Spelling spelling) {
+  std::string out;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == specs.size() ? " or " : ", ") + spelled(specs[i].keyword, spelling);
+  return out;
+}
+
+/// A number as fuzzylite's Op::toScalar reads one: a whole decimal number, nan, inf or -inf.
+[[nodiscard]] std::optional<double> fll_number(std::string_view text);
+
+/// words[0] names the method (not none), the rest are its parameters. False after complaining.
+bool read_activation(const std::vector<Word>& words, Spelling spelling, RuleBlock& block, const Complain& complain);
+
+/// words[0] names the defuzzifier (not none), words[1] is its resolution or type. False after complaining.
+bool read_defuzzifier(const std::vector<Word>& words, Spelling spelling, Defuzzifier& defuzzifier, const Complain& complain);
+
+/// Reads `text` (fuzzylite's formula language) into `formula` against the
+/// system's variables. False after complaining.
+bool read_formula(Word text, const System& system, Formula& formula, const Complain& complain);
+
+/// A rule's conclusion, for the checks below.
+struct Concluded {
+  std::size_t block, output, term, byte;
+};
+
+/// What fuzzylite finds only when it runs: an output concluded without a
+/// defuzzifier, integrated without aggregation or implication, inverted
+/// (Tsukamoto) through a term that is not monotonic; a Linear term with more
+/// coefficients than inputs and a constant.
+void check_system(const System& system, const std::vector<Concluded>& concluded, const std::vector<std::pair<const Term*, std::size_t>>& linear_terms,
+                  Spelling spelling, const Complain& complain);
+
+}  // namespace fuzzy::dsl
