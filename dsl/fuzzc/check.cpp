@@ -6,16 +6,23 @@
 
 #include "cli.hpp"
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/system_checks.hpp"
 
 namespace fuzzc {
 
-const std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy...
+const std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy|FILE.fll...
 
 Reports every error and warning in each file, then a line with the counts:
 syntax errors; unknown, duplicate or misplaced names; wrong or unordered
 breakpoints; grids of the wrong size; a cell or rule given two values. Warnings:
 terms no rule uses, rules repeated, input combinations that fire no rule,
 terms that are 0 all over their range, memberships that do not add up to 1.
+For a fuzzylite system (an .fll file, or 'semantics fuzzylite'): what fuzzylite
+would only find when running (an output concluded without a defuzzifier,
+integrated without aggregation or implication, a Tsukamoto output whose term
+is not monotonic: errors), and warnings for an integrated output whose term
+reaches past the output's range, or that its resolution samples fewer than 4
+times.
 Exit status 1 when a file has an error, 0 otherwise (warnings included).
 )";
 int run_check(Args args) {
@@ -29,14 +36,26 @@ int run_check(Args args) {
       continue;
     }
     fuzzy::dsl::Diagnostics diagnostics;
-    const auto model = fuzzy::dsl::load(*source, diagnostics);
-    report(*source, diagnostics);
+    std::string summary;
     std::size_t warnings = 0;
+    if (fuzzy::dsl::declares_fuzzylite(*source)) {
+      const auto system = fuzzy::dsl::load_system(*source, diagnostics);
+      report(*source, diagnostics);
+      if (system) {
+        for (const auto& w : fuzzy::warnings(*system)) fmt::print(stderr, "{}: warning: {}\n", w.origin, w.message), ++warnings;
+        std::size_t rules = 0;
+        for (const auto& b : system->blocks) rules += b.rules.size();
+        summary = fmt::format("; {} rules in {} block{}, {} inputs, {} outputs", rules, system->blocks.size(),
+                              system->blocks.size() == 1 ? "" : "s", system->inputs.size(), system->outputs.size());
+      }
+    } else {
+      const auto model = fuzzy::dsl::load(*source, diagnostics);
+      report(*source, diagnostics);
+      if (model) summary = fmt::format("; {} rules, {} inputs, {} outputs", model->rules.size(), model->inputs.size(), model->outputs.size());
+    }
     for (const auto& d : diagnostics.items()) warnings += d.severity == fuzzy::dsl::Severity::warning;
     const std::size_t errors = diagnostics.error_count();
-    fmt::print("{}: {} error{}, {} warning{}{}\n", path, errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s",
-               model ? fmt::format("; {} rules, {} inputs, {} outputs", model->rules.size(), model->inputs.size(), model->outputs.size())
-                     : "");
+    fmt::print("{}: {} error{}, {} warning{}{}\n", path, errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s", summary);
     if (errors > 0) status = exit_bad_input;
   }
   return status;

@@ -33,8 +33,9 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, diagnostics, colour_stderr()));
 }
 
-std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
-  std::vector<double> x(model.inputs.size(), std::nan(""));
+std::vector<double> input_settings(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
+                                   std::string_view command) {
+  std::vector<double> x(names.size(), std::nan(""));
   for (const auto& setting : line.values("--set")) {
     const auto eq = setting.find('=');
     const std::string value = eq == std::string::npos ? "" : setting.substr(eq + 1);
@@ -42,23 +43,42 @@ std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine&
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || end != value.c_str() + value.size())
       throw UsageError(fmt::format("{}: --set takes INPUT=NUMBER, not '{}'", command, setting));
-    const auto index = model.input_index(setting.substr(0, eq));
-    if (!index) throw UsageError(fmt::format("{}: '{}' is not an input of {}", command, setting.substr(0, eq), model.system));
-    x[*index] = v;
+    const auto index = std::find(names.begin(), names.end(), setting.substr(0, eq));
+    if (index == names.end()) throw UsageError(fmt::format("{}: '{}' is not an input of {}", command, setting.substr(0, eq), system));
+    x[static_cast<std::size_t>(index - names.begin())] = v;
   }
   return x;
 }
 
-std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
-  std::vector<double> x = input_settings(model, line, command);
+std::vector<double> every_input(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
+                                std::string_view command) {
+  std::vector<double> x = input_settings(names, system, line, command);
   std::vector<bool> given(x.size(), false);
-  for (const auto& setting : line.values("--set"))
-    if (const auto index = model.input_index(setting.substr(0, setting.find('=')))) given[*index] = true;
+  for (const auto& setting : line.values("--set")) {
+    const auto index = std::find(names.begin(), names.end(), setting.substr(0, setting.find('=')));
+    if (index != names.end()) given[static_cast<std::size_t>(index - names.begin())] = true;
+  }
   std::string missing;
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (!given[i]) missing += fmt::format(" --set {}=...", model.inputs[i].name);
+    if (!given[i]) missing += fmt::format(" --set {}=...", names[i]);
   if (!missing.empty()) throw UsageError(fmt::format("{}: give every input; missing{}", command, missing));
   return x;
+}
+
+namespace {
+std::vector<std::string> input_names(const fuzzy::Model& model) {
+  std::vector<std::string> names;
+  for (const auto& in : model.inputs) names.push_back(in.name);
+  return names;
+}
+}  // namespace
+
+std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
+  return input_settings(input_names(model), model.system, line, command);
+}
+
+std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
+  return every_input(input_names(model), model.system, line, command);
 }
 
 double held_value(const fuzzy::InputVariable& input) {

@@ -96,6 +96,12 @@ class CommandLine {
 /// input_settings, requiring every input to be set.
 [[nodiscard]] std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command);
 
+/// The same for inputs named `names` of the system `system`.
+[[nodiscard]] std::vector<double> input_settings(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
+                                                 std::string_view command);
+[[nodiscard]] std::vector<double> every_input(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
+                                              std::string_view command);
+
 /// The value an input is held at in a surface when none is given: 0, or the
 /// middle of its range when 0 lies outside it.
 [[nodiscard]] double held_value(const fuzzy::InputVariable& input);

@@ -7,29 +7,132 @@
 #include <numeric>
 
 #include "cli.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzc {
 
-const std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy --set INPUT=VALUE ...
+const std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy|FILE.fll --set INPUT=VALUE ...
 
 Evaluates the rules once, with the reference interpreter, and shows each step:
 every input's memberships, the rules that fired with their strengths (strongest
 first), each output term's activation (to 6 digits), and the defuzzified value
 (in full). Give every input with --set (nan and inf are accepted).
+
+For a fuzzylite system (an .fll file, or 'semantics fuzzylite'), block by
+block: the rules in the order they fired, each with its degree after its
+weight and the activation method, and under it the value of each of its
+propositions with their hedges; then per output the activated terms, the
+aggregated set at 11 points across the range (an integrating defuzzifier) or
+each term's z (a weighted one), and the value. Evaluated once, from a fresh
+state (lock-previous has no last value).
 )";
 namespace {
 
-
-
 std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::format(" [{}]", unit); }
+
+std::string number(double x) { return fmt::format("{:.6g}", x); }
+
+template <class Specs>
+std::string norm_name(const Specs& specs, std::size_t index) {
+  return index == fuzzy::no_operator ? "none" : std::string(specs[index].keyword);
+}
+
+int explain_system(const std::string& path, const CommandLine& line) {
+  const fuzzy::System system = load_system(path);
+  std::vector<std::string> names;
+  for (const auto& in : system.inputs) names.push_back(in.name);
+  const std::vector<double> x = every_input(names, system.name, line, "explain");
+  fuzzy::SystemState state = fuzzy::initial_state(system);
+  fuzzy::SystemTrace trace;
+  trace.record_conditions = true;
+  fuzzy::evaluate(system, x, state, trace);
+  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
+
+  fmt::print("inputs\n");
+  for (std::size_t i = 0; i < system.inputs.size(); ++i) {
+    const auto& in = system.inputs[i];
+    std::string terms;
+    for (const auto& t : in.terms) terms += fmt::format("  {} {}", t.name, number(t.membership(trace.inputs[i], context)));
+    const std::string clamped = trace.inputs[i] != x[i] && !std::isnan(x[i]) ? fmt::format(" (locked to {})", fuzzy::shortest(trace.inputs[i])) : "";
+    fmt::print("  {} = {}{}{}:{}\n", in.name, fuzzy::shortest(x[i]), clamped, in.enabled ? "" : " (disabled)", terms);
+  }
+  for (std::size_t b = 0; b < system.blocks.size(); ++b) {
+    const auto& block = system.blocks[b];
+    const std::string title = block.name.empty() ? fmt::format("block {}", b + 1) : "block " + block.name;
+    if (!block.enabled) {
+      fmt::print("\n{}: disabled\n", title);
+      continue;
+    }
+    fmt::print("\n{} (conjunction {}, disjunction {}, implication {}, activation {}): {} of {} rules fired\n", title,
+               norm_name(fuzzy::tnorm_specs(), block.conjunction), norm_name(fuzzy::snorm_specs(), block.disjunction),
+               norm_name(fuzzy::tnorm_specs(), block.implication), fuzzy::activation_specs()[block.activation].keyword,
+               trace.fired[b].size(), block.rules.size());
+    for (const auto& f : trace.fired[b]) {
+      const auto& rule = block.rules[f.rule];
+      fmt::print("  {:<9} {}  ({}{})\n", number(f.degree), rule.text, rule.origin,
+                 rule.weight != 1.0 ? fmt::format(", weight {}", fuzzy::shortest(rule.weight)) : "");
+      std::string parts;
+      for (std::size_t n = 0; n < rule.nodes.size(); ++n)
+        if (rule.nodes[n].kind == fuzzy::Condition::Kind::proposition)
+          parts += fmt::format("{}{} = {}", parts.empty() ? "" : ", ", fuzzy::proposition_text(system, rule.nodes[n].proposition),
+                               number(trace.conditions[b][f.rule][n]));
+      fmt::print("            {}\n", parts);
+    }
+  }
+  for (std::size_t o = 0; o < system.outputs.size(); ++o) {
+    const auto& out = system.outputs[o];
+    const auto& d = out.defuzzifier;
+    const std::string defuzzifier =
+        d.family == fuzzy::Defuzzifier::Family::integral
+            ? fmt::format("{} {}", fuzzy::integral_defuzzifier_specs()[d.spec].keyword, d.resolution)
+            : d.family == fuzzy::Defuzzifier::Family::weighted
+                  ? fmt::format("{} {}", fuzzy::weighted_defuzzifier_specs()[d.spec].keyword, fuzzy::weighted_type_names[static_cast<int>(d.type)])
+                  : std::string("none");
+    fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, norm_name(fuzzy::snorm_specs(), out.aggregation), defuzzifier,
+               out.enabled ? "" : ": disabled");
+    if (!out.enabled) continue;
+    const auto& activated = trace.activated[o];
+    if (activated.empty()) {
+      fmt::print("  nothing activated: {} = {} (the default{})\n", out.name, fuzzy::shortest(trace.outputs[o]),
+                 out.lock_previous ? ", no last value yet" : "");
+      continue;
+    }
+    std::string list;
+    for (const auto& a : activated) list += fmt::format("{}{} {}", list.empty() ? "" : ", ", a.term->name, number(a.degree));
+    fmt::print("  activated, in firing order: {}\n", list);
+    if (d.family == fuzzy::Defuzzifier::Family::integral && std::isfinite(out.low + out.high)) {
+      const fuzzy::AggregatedSet set{activated, out.aggregation, &context};
+      std::string xs, mus;
+      for (int k = 0; k <= 10; ++k) {
+        const double at = out.low + k * (out.high - out.low) / 10;
+        const std::string a = number(at), m = number(set.membership(at));
+        const std::size_t width = std::max(a.size(), m.size());
+        xs += fmt::format("  {:>{}}", a, width);
+        mus += fmt::format("  {:>{}}", m, width);
+      }
+      fmt::print("  aggregated set:\n    x {}\n    μ {}\n", xs, mus);
+    } else if (d.family == fuzzy::Defuzzifier::Family::weighted) {
+      std::string zs;
+      for (const auto& a : activated) {
+        const double z = d.type == fuzzy::WeightedType::takagi_sugeno ? a.term->membership(a.degree, context)
+                                                                      : a.term->tsukamoto(a.degree, out.low, out.high, context);
+        zs += fmt::format("{}{} {}", zs.empty() ? "" : ", ", a.term->name, number(z));
+      }
+      fmt::print("  z at each activation: {}\n", zs);
+    }
+    fmt::print("  {} = {}{}\n", out.name, fuzzy::shortest(trace.outputs[o]), out.lock_range ? " (after lock-range)" : "");
+  }
+  return exit_ok;
+}
 
 }  // namespace
 
 int run_explain(Args args) {
   const CommandLine line("explain", args, {"--set"});
   const std::string rules = line.file();
+  if (means_fuzzylite(rules)) return explain_system(rules, line);
   const fuzzy::Model model = load_model(rules);
   const std::vector<double> x = every_input(model, line, "explain");
 

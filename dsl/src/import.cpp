@@ -74,15 +74,12 @@ std::string term(const Term& t, const std::string& origin, bool output) {
   return text + "\n";
 }
 
+/// A proposition whose names .fuzzy takes.
 std::string proposition(const System& system, const Proposition& p, const std::string& origin) {
-  const auto& variable = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
-  std::string text = name(variable, origin) + " is";
-  for (const std::size_t h : p.hedges) text += " " + std::string(hedge_specs()[h].keyword);
-  if (p.term != no_term) {
-    const auto& terms = p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms;
-    text += " " + terms[p.term].name;
-  }
-  return text;
+  const auto& v = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
+  (void)name(v, origin);
+  if (p.term != no_term) (void)name((p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name, origin);
+  return proposition_text(system, p);
 }
 
 /// The rule's condition in infix: `and` binds more tightly than `or`, both group to the left.
@@ -99,13 +96,7 @@ std::string condition(const System& system, const SystemRule& rule, std::size_t 
 
 std::string rule(const System& system, const SystemRule& r) {
   std::string text = "if " + condition(system, r, r.nodes.size() - 1, r.origin) + " then ";
-  for (std::size_t k = 0; k < r.conclusions.size(); ++k) {
-    const Conclusion& c = r.conclusions[k];
-    const SystemOutput& out = system.outputs[c.output];
-    text += (k == 0 ? "" : " and ") + out.name + " is";
-    for (const std::size_t h : c.hedges) text += " " + std::string(hedge_specs()[h].keyword);
-    text += " " + out.terms[c.term].name;
-  }
+  for (std::size_t k = 0; k < r.conclusions.size(); ++k) text += (k == 0 ? "" : " and ") + conclusion_text(system, r.conclusions[k]);
   if (r.weight != 1.0) text += " with " + number(r.weight);
   return text + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
 }

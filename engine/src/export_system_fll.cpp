@@ -32,18 +32,10 @@ std::string term(const Term& t) {
   return out + "\n";
 }
 
-std::string proposition(const System& system, const Proposition& p) {
-  const auto& variable = p.on_output ? system.outputs[p.variable] .name : system.inputs[p.variable].name;
-  std::string out = variable + " is";
-  for (const std::size_t h : p.hedges) out += " " + std::string(hedge_specs()[h].keyword);
-  if (p.term != no_term) out += " " + (p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name;
-  return out;
-}
-
 /// Fully parenthesised: fuzzylite reads the same tree whatever its precedences.
 std::string condition(const System& system, const SystemRule& rule, std::size_t node) {
   const Condition& c = rule.nodes[node];
-  if (c.kind == Condition::Kind::proposition) return proposition(system, c.proposition);
+  if (c.kind == Condition::Kind::proposition) return proposition_text(system, c.proposition);
   const auto operand = [&](std::size_t n) {
     const std::string text = condition(system, rule, n);
     return rule.nodes[n].kind == Condition::Kind::proposition ? text : "(" + text + ")";
@@ -94,12 +86,7 @@ std::string export_fll(const System& system) {
                        norm(tnorm_specs(), b.implication), activation(b));
     for (const auto& r : b.rules) {
       out += "  rule: if " + condition(system, r, r.nodes.size() - 1) + " then ";
-      for (std::size_t k = 0; k < r.conclusions.size(); ++k) {
-        const Conclusion& c = r.conclusions[k];
-        out += (k == 0 ? "" : " and ") + system.outputs[c.output].name + " is";
-        for (const std::size_t h : c.hedges) out += " " + std::string(hedge_specs()[h].keyword);
-        out += " " + system.outputs[c.output].terms[c.term].name;
-      }
+      for (std::size_t k = 0; k < r.conclusions.size(); ++k) out += (k == 0 ? "" : " and ") + conclusion_text(system, r.conclusions[k]);
       if (r.weight != 1.0) out += " with " + number(r.weight);
       out += "\n";
     }

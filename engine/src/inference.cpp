@@ -41,18 +41,23 @@ class Run {
     return mu;
   }
 
-  double condition(const RuleBlock& block, const SystemRule& rule, std::size_t node) const {
+  /// The node's value; `record` (when not null) keeps every node's, by index.
+  double condition(const RuleBlock& block, const SystemRule& rule, std::size_t node, std::vector<double>* record) const {
     const Condition& c = rule.nodes[node];
+    double value = 0.0;
     switch (c.kind) {
-      case Condition::Kind::proposition: return proposition(c.proposition);
+      case Condition::Kind::proposition: value = proposition(c.proposition); break;
       case Condition::Kind::conjunction:
-        return tnorm_specs()[block.conjunction].apply(condition(block, rule, c.left), condition(block, rule, c.right),
-                                                     context_.tolerance);
+        value = tnorm_specs()[block.conjunction].apply(condition(block, rule, c.left, record), condition(block, rule, c.right, record),
+                                                      context_.tolerance);
+        break;
       case Condition::Kind::disjunction:
-        return snorm_specs()[block.disjunction].apply(condition(block, rule, c.left), condition(block, rule, c.right),
-                                                     context_.tolerance);
+        value = snorm_specs()[block.disjunction].apply(condition(block, rule, c.left, record), condition(block, rule, c.right, record),
+                                                      context_.tolerance);
+        break;
     }
-    return 0.0;
+    if (record != nullptr) (*record)[node] = value;
+    return value;
   }
 
   void run_block(std::size_t b) {
@@ -60,10 +65,15 @@ class Run {
      public:
       Block(Run& run, std::size_t b) : run_(run), block_(run.system_.blocks[b]), degrees_(run.trace_.degrees[b]), fired_(run.trace_.fired[b]) {
         degrees_.assign(block_.rules.size(), 0.0);
+        if (run.trace_.record_conditions) {
+          records_ = &run.trace_.conditions[b];
+          records_->resize(block_.rules.size());
+          for (std::size_t r = 0; r < block_.rules.size(); ++r) (*records_)[r].assign(block_.rules[r].nodes.size(), 0.0);
+        }
       }
       double degree(std::size_t r) override {
         const SystemRule& rule = block_.rules[r];
-        return degrees_[r] = rule.weight * run_.condition(block_, rule, rule.nodes.size() - 1);
+        return degrees_[r] = rule.weight * run_.condition(block_, rule, rule.nodes.size() - 1, records_ ? &(*records_)[r] : nullptr);
       }
       void trigger(std::size_t r, double degree) override {
         degrees_[r] = degree;
@@ -82,6 +92,7 @@ class Run {
       const RuleBlock& block_;
       std::vector<double>& degrees_;
       std::vector<Firing>& fired_;
+      std::vector<std::vector<double>>* records_ = nullptr;
     } block(*this, b);
     const RuleBlock& rules = system_.blocks[b];
     activation_specs()[rules.activation].activate(rules.rules.size(), rules.activation_parameters, context_.tolerance, block);
@@ -144,6 +155,7 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
   trace.degrees.resize(system.blocks.size());
   trace.fired.resize(system.blocks.size());
   for (auto& f : trace.fired) f.clear();
+  if (trace.record_conditions) trace.conditions.resize(system.blocks.size());
 
   const TermContext context{system.tolerance, trace.inputs, state.values};
   Run run(system, trace, context);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <queue>
+#include <string>
 
 #include "fuzzy/engine/system.hpp"
 
@@ -490,6 +491,21 @@ std::span<const ActivationSpec> activation_specs() noexcept { return activations
 std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
 std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
+
+std::string proposition_text(const System& system, const Proposition& p) {
+  const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
+  std::string out = name + " is";
+  for (const std::size_t h : p.hedges) out += " " + std::string(hedges[h].keyword);
+  if (p.term != no_term) out += " " + (p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name;
+  return out;
+}
+
+std::string conclusion_text(const System& system, const Conclusion& c) {
+  const SystemOutput& out = system.outputs[c.output];
+  std::string text = out.name + " is";
+  for (const std::size_t h : c.hedges) text += " " + std::string(hedges[h].keyword);
+  return text + " " + out.terms[c.term].name;
+}
 
 bool same_meaning(const System& a, const System& b) {
   // Defaults are compared apart, NaN equal to NaN (== would say no); the rest with ==.

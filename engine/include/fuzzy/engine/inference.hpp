@@ -40,6 +40,10 @@ struct SystemTrace {
   std::vector<std::vector<Firing>> fired;      ///< [block] in firing order, as triggered
   std::vector<std::vector<Activated>> activated;  ///< [output] in firing order
   std::vector<double> outputs;
+  /// With `record_conditions`, each condition node's value when its rule's
+  /// degree was taken, [block][rule][node] (hedges applied): for `fuzzc explain`.
+  bool record_conditions = false;
+  std::vector<std::vector<std::vector<double>>> conditions;
 };
 
 /// Evaluates `system` at `inputs` (one per input, declaration order),

@@ -267,4 +267,10 @@ struct System {
 /// and what they say of themselves (source, origins, descriptions, rule and formula texts).
 [[nodiscard]] bool same_meaning(const System& a, const System& b);
 
+/// `variable is [hedges] term` (or `any`) as FLL and .fuzzy both write it.
+[[nodiscard]] std::string proposition_text(const System& system, const Proposition& proposition);
+
+/// `output is [hedges] term`.
+[[nodiscard]] std::string conclusion_text(const System& system, const Conclusion& conclusion);
+
 }  // namespace fuzzy
