@@ -58,6 +58,42 @@ fuzzc_cli_test(eval_fll_broken EXIT 1
   STDERR "tsukamoto_not_monotonic.fll:18:24: error: output 'y' is defuzzified by WeightedAverage Tsukamoto, which inverts its terms, but 'T' is a Triangle, which is not monotonic \\(fuzzylite would take its membership at the activation degree\\)\n   18 \\|   rule: if a is H then y is T\n      \\|                        \\^"
   COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/fll_bad/tsukamoto_not_monotonic.fll --csv ${data}/ambient.csv)
 
+# fuzzc import: goldens (reviewed), the result is fmt-canonical, and it reads back to the same outputs.
+foreach(example mamdani/Laundry takagi-sugeno/approximation)
+  get_filename_component(stem ${example} NAME)
+  fuzzc_cli_test(golden_import_${stem} EXIT 0
+    STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/${stem}.fuzzy
+    REFRESH "build/dsl/fuzzc/fuzzc import ${fuzzylite_examples}/${example}.fll -o tests/golden/${stem}.fuzzy"
+    COMMAND $<TARGET_FILE:fuzzc> import ${fuzzylite_examples}/${example}.fll)
+  fuzzc_cli_test(golden_import_${stem}_is_formatted EXIT 0 COMMAND $<TARGET_FILE:fuzzc> fmt --check tests/golden/${stem}.fuzzy)
+endforeach()
+fuzzc_cli_test(eval_imported EXIT 0
+  STDOUT "^inputX,outputFx,trueFx,diffFx\n1,0.84,0.8414709848078965,0.001470984807896536\n0,0.84,nan,nan\n10,0.84,-0.05440211108893698,0.894402111088937\n$"
+  COMMAND $<TARGET_FILE:fuzzc> eval tests/golden/approximation.fuzzy --csv ${data}/approximation_rows.csv)
+fuzzc_cli_test(import_not_fll EXIT 2 STDERR "import: 'rules/segway.fuzzy' is not an .fll file" COMMAND $<TARGET_FILE:fuzzc> import rules/segway.fuzzy)
+fuzzc_cli_test(import_name_not_fuzzy EXIT 1
+  STDERR "dotted_name.fll:2: error: 'in.put' cannot be a name in a .fuzzy file \\(letters, digits and '_', not starting with a digit\\)"
+  COMMAND $<TARGET_FILE:fuzzc> import ${data}/dotted_name.fll)
+fuzzc_cli_test(import_help EXIT 0 STDOUT "usage: fuzzc import FILE.fll \\[-o OUT.fuzzy\\]" COMMAND $<TARGET_FILE:fuzzc> import --help)
+# A fuzzylite system exported back to FLL, key for key.
+fuzzc_cli_test(export_system_fll EXIT 0
+  STDOUT "OutputVariable: outputFx\n  enabled: true\n  range: -1 1\n  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage TakagiSugeno\n  default: nan\n  lock-previous: true\n  term: f1 Constant 0.84\n"
+  COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fll -o -)
+fuzzc_cli_test(export_system_fis_refused EXIT 1
+  STDERR "approximation.fuzzy: error: cannot export to fis: a system in fuzzylite's semantics goes only to FLL so far \\(--to fll\\)"
+  COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fis -o -)
+# check and explain on fuzzylite systems
+fuzzc_cli_test(check_fll EXIT 0
+  STDERR "Laundry.fll:14: warning: term 'more_than_usual' of output 'Detergent' is 1 just beyond the range's end at 80"
+  STDOUT "Laundry.fll: 0 errors, 3 warnings; 6 rules in 1 block, 2 inputs, 2 outputs\n$"
+  COMMAND $<TARGET_FILE:fuzzc> check ${fuzzylite_examples}/mamdani/Laundry.fll)
+fuzzc_cli_test(explain_fll EXIT 0
+  STDOUT "Dirt is not high = 0.5\n.*Detergent \\(aggregation Maximum, defuzzifier MeanOfMaximum 500\\)\n  activated, in firing order: less_than_usual 0.5, usual 0.5\n  aggregated set:\n    x   0  8   16        24   32   40   48   56   64   72  80\n    μ   0  0  0.2  0.466667  0.5  0.5  0.5  0.5  0.5  0.4   0\n  Detergent = 47.519999999999996\n"
+  COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
+fuzzc_cli_test(semantics_elsewhere EXIT 1
+  STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\); this command reads only files in fuzzc's own semantics so far"
+  COMMAND $<TARGET_FILE:fuzzc> compile tests/golden/approximation.fuzzy -o -)
+
 fuzzc_cli_test(help EXIT 0 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc> --help)
 fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)
 fuzzc_cli_test(no_command EXIT 2 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc>)
@@ -186,7 +222,7 @@ fuzzc_cli_test(export_fis_shared_values EXIT 1
 # The whole error catalogue through compile and both exports.
 add_test(NAME cli.catalogue_keeps_outputs
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DCASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
+                 -DFLL_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fll_bad -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
 
 # segway-sim sweep: the (q, M1) map; of the four runs only q = 1 at 7 N·m holds (its limit is 7.28; q = 0.9 holds less)
 fuzzc_cli_test(sim_sweep EXIT 0 WORKDIR ${sim_dir}
