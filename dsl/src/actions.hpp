@@ -218,6 +218,9 @@ struct operator_node {
   }
 };
 template <> struct action<grammar::conjunction_operand> : operator_node<ast::ConditionNode::Kind::conjunction> {};
+template <> struct action<grammar::condition_group> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.condition->push_back({ast::ConditionNode::Kind::group, {}, position_of(in)}); }
+};
 template <> struct action<grammar::disjunction_operand> : operator_node<ast::ConditionNode::Kind::disjunction> {};
 
 // plain rules

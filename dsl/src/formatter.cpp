@@ -84,6 +84,10 @@ std::string condition(const ast::Condition& nodes) {
       stack.push_back({clause(node.clause), K::clause});
       continue;
     }
+    if (node.kind == K::group) {  // the file's own parentheses stay
+      stack.back() = {"(" + stack.back().text + ")", K::clause};
+      continue;
+    }
     Piece right = std::move(stack.back());
     stack.pop_back();
     Piece left = std::move(stack.back());

@@ -152,11 +152,12 @@ std::string text_of(const System& system) {
     out += "  defuzzifier " + defuzzifier(o.defuzzifier) + "\n";
     out += "}\n";
   }
-  const bool one_plain_block = system.blocks.size() == 1 && system.blocks[0].enabled && system.blocks[0].name.empty();
+  // A first block without a name (and enabled) is the top level's, as .fuzzy reads it back.
+  const bool top_level = !system.blocks.empty() && system.blocks[0].enabled && system.blocks[0].name.empty();
   for (std::size_t b = 0; b < system.blocks.size(); ++b) {
     const RuleBlock& rb = system.blocks[b];
     out += "\n" + comment(rb.origin, rb.description);
-    if (one_plain_block) {
+    if (b == 0 && top_level) {
       out += block(system, rb, "");
       continue;
     }

@@ -211,11 +211,9 @@ class SystemLowering {
 
   void read_terms() {
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
-      if (inputs_[i]->terms.empty()) error(inputs_[i]->name.position, fmt::format("input '{}' has no terms", inputs_[i]->name.text));
       for (const auto& t : inputs_[i]->terms) add_term(false, i, t.name, &t, nullptr);
     }
     for (std::size_t o = 0; o < outputs_.size(); ++o) {
-      if (outputs_[o]->terms.empty()) error(outputs_[o]->name.position, fmt::format("output '{}' has no terms", outputs_[o]->name.text));
       for (const auto& t : outputs_[o]->terms) add_term(true, o, t.name, t.set ? &*t.set : nullptr, &t.value);
     }
     // Every variable is known now, and no term moves any more.
@@ -340,6 +338,7 @@ class SystemLowering {
   bool condition(const ast::Condition& written, const RuleBlock& block, std::vector<Condition>& nodes) {
     std::vector<std::size_t> stack;
     for (const auto& n : written) {
+      if (n.kind == ast::ConditionNode::Kind::group) continue;  // parentheses: the tree already says it
       if (n.kind == ast::ConditionNode::Kind::clause) {
         Condition c;
         if (!proposition(n.clause, c.proposition)) return false;

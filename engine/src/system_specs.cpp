@@ -515,6 +515,7 @@ bool same_meaning(const System& a, const System& b) {
     if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
   }
   const auto plain = [](System s) {
+    s.name.clear();
     s.source.clear();
     s.description.clear();
     const auto forget = [](std::vector<Term>& terms) {
@@ -523,6 +524,7 @@ bool same_meaning(const System& a, const System& b) {
     for (auto& in : s.inputs) in.origin.clear(), in.description.clear(), forget(in.terms);
     for (auto& out : s.outputs) out.origin.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);
     for (auto& block : s.blocks) {
+      block.name.clear();
       block.origin.clear();
       block.description.clear();
       for (auto& rule : block.rules) rule.origin.clear(), rule.text.clear();

@@ -8,5 +8,6 @@ set(FUZZYLITE_EXAMPLES_DIR /usr/share/doc/fuzzylite/examples CACHE PATH "fuzzyli
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp examples.cpp)
 target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen ${FUZZYLITE_LIBRARY} fmt::fmt)
-target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}")
+target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
+                                                   FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good")
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")

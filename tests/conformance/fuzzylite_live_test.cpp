@@ -16,6 +16,7 @@
 
 #include "examples.hpp"
 #include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/inference.hpp"
 
@@ -366,4 +367,29 @@ TEST_CASE("fuzzylite itself agrees with fuzzc on made-up engines with every FLL 
   CHECK(outputs_differing == 0);
   INFO(finite << " of " << total << " outputs are numbers");
   CHECK(finite > total / 2);
+}
+
+TEST_CASE("fuzzylite itself agrees with fuzzc on .fuzzy files under semantics fuzzylite, through their FLL export", "[conformance][fuzzylite]") {
+  namespace fs = std::filesystem;
+  std::mt19937 rng(11);
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(FUZZC_FUZZYLITE_CASES_DIR)) {
+    if (entry.path().extension() != ".fuzzy") continue;
+    ++files;
+    SECTION(entry.path().filename().string()) {
+      const fuzzy::dsl::Source source{entry.path().string(), conformance::text_of(entry.path())};
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::load_system(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      REQUIRE(system.has_value());
+      const auto points = probe_points(*system, 500, rng);
+      std::string first;
+      std::size_t finite = 0, total = 0;
+      const std::size_t n = disagreements(fuzzy::export_fll(*system), source.name, points, first, finite, total);
+      INFO(first);
+      CHECK(n == 0);
+      CHECK(finite > total / 2);
+    }
+  }
+  CHECK(files >= 1);
 }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "fuzzy/dsl/fll.hpp"
+#include "fuzzy/dsl/import.hpp"
 #include "fuzzy/dsl/parse.hpp"
 
 namespace {
@@ -91,6 +92,25 @@ TEST_CASE("broken FLL files are refused, each with its message, line and column"
       INFO(fuzzy::dsl::format(source, diagnostics));
       CHECK_FALSE(system.has_value());
       CHECK(reported(diagnostics) == expected_in(source.text));
+    }
+  }
+}
+
+TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {
+  // Kept from fuzzing (tests/fuzz/fuzz_fll.cpp) and other edge cases.
+  for (const auto& path : cases("fll_good", ".fll")) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      const auto source = fuzzy::dsl::read_source(path);
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::read_fll(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      REQUIRE(system.has_value());
+      const fuzzy::dsl::Source imported{"imported.fuzzy", fuzzy::dsl::to_fuzzy(*system)};
+      fuzzy::dsl::Diagnostics again;
+      const auto back = fuzzy::dsl::load_system(imported, again);
+      INFO(imported.text);
+      REQUIRE(back.has_value());
+      CHECK(fuzzy::same_meaning(*back, *system));
     }
   }
 }

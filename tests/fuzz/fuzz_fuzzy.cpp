@@ -17,6 +17,7 @@
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/evaluator.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 
 namespace {
@@ -37,6 +38,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzzy::dsl::Diagnostics diagnostics;
   const auto file = fuzzy::dsl::parse(source, diagnostics);
   if (file) check_formatting(*file, source);
+  if (file && file->semantics) {  // a fuzzylite system: it must lower or refuse, and evaluate without fault
+    const auto system = fuzzy::dsl::lower_system(*file, source, diagnostics);
+    (void)fuzzy::dsl::format(source, diagnostics);
+    if (!system || system->inputs.size() > 16) return 0;
+    std::size_t work = 0;
+    for (const auto& o : system->outputs) work += static_cast<std::size_t>(o.defuzzifier.resolution) * (o.terms.size() + 1);
+    if (work > 1'000'000) return 0;
+    fuzzy::SystemState state = fuzzy::initial_state(*system);
+    for (const double v : {0.0, 1.0, -1e300, double(INFINITY), double(NAN)}) (void)fuzzy::evaluate(*system, std::vector<double>(system->inputs.size(), v), state);
+    return 0;
+  }
   const auto model = file ? fuzzy::dsl::lower(*file, source, diagnostics) : std::nullopt;
   (void)fuzzy::dsl::format(source, diagnostics);  // printing a diagnostic must not crash either
   if (!model || model->inputs.size() > 64 || model->rules.size() > 4096) return 0;

@@ -82,9 +82,10 @@ struct Clause {
   Name term;
 };
 
-/// A condition in postfix order: clauses, and `and` / `or` over the two before.
+/// A condition in postfix order: clauses, `and` / `or` over the two before,
+/// and `group` after what the file put in parentheses (for fmt; no meaning).
 struct ConditionNode {
-  enum class Kind : unsigned char { clause, conjunction, disjunction };
+  enum class Kind : unsigned char { clause, conjunction, disjunction, group };
   Kind kind = Kind::clause;
   Clause clause;
   Position position;  ///< the operator's keyword

@@ -264,7 +264,8 @@ struct System {
 };
 
 /// Whether two systems compute the same: equal but for where they came from
-/// and what they say of themselves (source, origins, descriptions, rule and formula texts).
+/// and what they say of themselves (the system's and the blocks' names, source,
+/// origins, descriptions, rule and formula texts).
 [[nodiscard]] bool same_meaning(const System& a, const System& b);
 
 /// `variable is [hedges] term` (or `any`) as FLL and .fuzzy both write it.
