@@ -8,6 +8,7 @@ target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 add_executable(fuzzc_tests
   engine/shapes_test.cpp
   engine/interpreter_test.cpp
+  engine/inference_test.cpp
   engine/csv_test.cpp
   dsl/cases_test.cpp
   dsl/diagnostics_test.cpp
