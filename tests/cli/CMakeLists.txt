@@ -219,10 +219,11 @@ fuzzc_cli_test(export_fis_shared_values EXIT 1
   STDERR "shared_values.fuzzy: error: cannot export to fis: output 'y': terms 'a' and 'b' are both 1"
   COMMAND $<TARGET_FILE:fuzzc> export ${data}/shared_values.fuzzy --to fis -o -)
 
-# The whole error catalogue through compile and both exports.
+# The error catalogues through compile, both exports and import.
 add_test(NAME cli.catalogue_keeps_outputs
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DCASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad
-                 -DFLL_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fll_bad -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
+                 -DFLL_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fll_bad -DFUZZYLITE_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_bad
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
 
 # segway-sim sweep: the (q, M1) map; of the four runs only q = 1 at 7 N·m holds (its limit is 7.28; q = 0.9 holds less)
 fuzzc_cli_test(sim_sweep EXIT 0 WORKDIR ${sim_dir}

@@ -96,6 +96,22 @@ TEST_CASE("broken FLL files are refused, each with its message, line and column"
   }
 }
 
+TEST_CASE("broken files under semantics fuzzylite are refused, each with its message, line and column", "[dsl][cases][fuzzylite]") {
+  const auto files = cases("fuzzylite_bad");
+  REQUIRE(files.size() >= 10);
+  for (const auto& path : files) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      const auto source = fuzzy::dsl::read_source(path);
+      REQUIRE_FALSE(expected_in(source.text).empty());
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::load_system(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      CHECK_FALSE(system.has_value());
+      CHECK(reported(diagnostics) == expected_in(source.text));
+    }
+  }
+}
+
 TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {
   // Kept from fuzzing (tests/fuzz/fuzz_fll.cpp) and other edge cases.
   for (const auto& path : cases("fll_good", ".fll")) {
