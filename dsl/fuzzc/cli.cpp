@@ -97,6 +97,11 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
 }
 
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
+  if (path.ends_with(".fll")) {
+    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite "
+                       "system (eval, explain, check, import and export read it)\n", path);
+    throw InputError(path);
+  }
   const auto source = read_or_report(path);
   if (!source) throw InputError(path);
   fuzzy::dsl::Diagnostics diagnostics;

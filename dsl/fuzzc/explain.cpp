@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "cli.hpp"
+#include "fuzzy/dsl/spelling.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/engine/shortest.hpp"
@@ -34,13 +35,12 @@ std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::f
 
 std::string number(double x) { return fmt::format("{:.6g}", x); }
 
-template <class Specs>
-std::string norm_name(const Specs& specs, std::size_t index) {
-  return index == fuzzy::no_operator ? "none" : std::string(specs[index].keyword);
-}
-
 int explain_system(const std::string& path, const CommandLine& line) {
   const fuzzy::System system = load_system(path);
+  // Names as the file spells them: fuzzylite's class names in FLL, snake case in .fuzzy.
+  const auto spelling = path.ends_with(".fll") ? fuzzy::dsl::Spelling::fll : fuzzy::dsl::Spelling::fuzzy;
+  const auto word = [&](std::string_view keyword) { return fuzzy::dsl::spelled(keyword, spelling); };
+  const auto norm_name = [&](const auto& specs, std::size_t index) { return index == fuzzy::no_operator ? std::string("none") : word(specs[index].keyword); };
   std::vector<std::string> names;
   for (const auto& in : system.inputs) names.push_back(in.name);
   const std::vector<double> x = every_input(names, system.name, line, "explain");
@@ -67,7 +67,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
     }
     fmt::print("\n{} (conjunction {}, disjunction {}, implication {}, activation {}): {} of {} rules fired\n", title,
                norm_name(fuzzy::tnorm_specs(), block.conjunction), norm_name(fuzzy::snorm_specs(), block.disjunction),
-               norm_name(fuzzy::tnorm_specs(), block.implication), fuzzy::activation_specs()[block.activation].keyword,
+               norm_name(fuzzy::tnorm_specs(), block.implication), word(fuzzy::activation_specs()[block.activation].keyword),
                trace.fired[b].size(), block.rules.size());
     for (const auto& f : trace.fired[b]) {
       const auto& rule = block.rules[f.rule];
@@ -86,9 +86,10 @@ int explain_system(const std::string& path, const CommandLine& line) {
     const auto& d = out.defuzzifier;
     const std::string defuzzifier =
         d.family == fuzzy::Defuzzifier::Family::integral
-            ? fmt::format("{} {}", fuzzy::integral_defuzzifier_specs()[d.spec].keyword, d.resolution)
+            ? fmt::format("{} {}", word(fuzzy::integral_defuzzifier_specs()[d.spec].keyword), d.resolution)
             : d.family == fuzzy::Defuzzifier::Family::weighted
-                  ? fmt::format("{} {}", fuzzy::weighted_defuzzifier_specs()[d.spec].keyword, fuzzy::weighted_type_names[static_cast<int>(d.type)])
+                  ? fmt::format("{} {}", word(fuzzy::weighted_defuzzifier_specs()[d.spec].keyword),
+                                word(fuzzy::weighted_type_names[static_cast<int>(d.type)]))
                   : std::string("none");
     fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, norm_name(fuzzy::snorm_specs(), out.aggregation), defuzzifier,
                out.enabled ? "" : ": disabled");

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzzy/dsl/spelling.hpp"
 #include "fuzzy/engine/system.hpp"
 
 namespace fuzzy::dsl {
@@ -22,27 +23,6 @@ struct Word {
 
 /// Reports an error at a byte of the file.
 using Complain = std::function<void(std::size_t byte, std::string message)>;
-
-/// FLL writes fuzzylite's class names (`SigmoidDifference`); .fuzzy writes them in snake case (`sigmoid_difference`).
-enum class Spelling { fll, fuzzy };
-
-[[nodiscard]] std::string spelled(std::string_view keyword, Spelling spelling);
-
-template <class Specs>
-[[nodiscard]] std::optional<std::size_t> find_spelled(const Specs& specs, std::string_view word, Spelling spelling) {
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    if (spelled(specs[i].keyword, spelling) == word) return i;
-  return std::nullopt;
-}
-
-/// "a, b or c" in the spelling.
-template <class Specs>
-[[nodiscard]] std::string spelled_list(const Specs& specs, Spelling spelling) {
-  std::string out;
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == specs.size() ? " or " : ", ") + spelled(specs[i].keyword, spelling);
-  return out;
-}
 
 /// A number as fuzzylite's Op::toScalar reads one: a whole decimal number, nan, inf or -inf.
 [[nodiscard]] std::optional<double> fll_number(std::string_view text);

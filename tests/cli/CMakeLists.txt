@@ -90,6 +90,12 @@ fuzzc_cli_test(check_fll EXIT 0
 fuzzc_cli_test(explain_fll EXIT 0
   STDOUT "Dirt is not high = 0.5\n.*Detergent \\(aggregation Maximum, defuzzifier MeanOfMaximum 500\\)\n  activated, in firing order: less_than_usual 0.5, usual 0.5\n  aggregated set:\n    x   0  8   16        24   32   40   48   56   64   72  80\n    μ   0  0  0.2  0.466667  0.5  0.5  0.5  0.5  0.5  0.4   0\n  Detergent = 47.519999999999996\n"
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
+fuzzc_cli_test(fll_elsewhere EXIT 1
+  STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system"
+  COMMAND $<TARGET_FILE:fuzzc> table ${fuzzylite_examples}/mamdani/Laundry.fll)
+fuzzc_cli_test(explain_imported_spelling EXIT 0
+  STDOUT "block 1 \\(conjunction minimum, disjunction maximum, implication minimum, activation general\\): 2 of 6 rules fired"
+  COMMAND $<TARGET_FILE:fuzzc> explain tests/golden/Laundry.fuzzy --set Load=1 --set Dirt=1)
 fuzzc_cli_test(semantics_elsewhere EXIT 1
   STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\); this command reads only files in fuzzc's own semantics so far"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/golden/approximation.fuzzy -o -)
