@@ -106,7 +106,7 @@ std::string activation(const RuleBlock& b) {
   const ActivationParameters& p = b.activation_parameters;
   const ActivationParameters defaults;
   std::string text = word(spec.keyword);
-  if (spec.parameters == "n") text += " " + number(p.count);
+  if (spec.parameters == "n") text += fmt::format(" {}", number(p.count));
   if (spec.parameters == "n threshold" && (p.count != defaults.count || p.threshold != defaults.threshold))
     text += fmt::format(" {} {}", number(p.count), number(p.threshold));
   if (spec.parameters == "comparison value" && (p.comparison != defaults.comparison || p.threshold != defaults.threshold))
@@ -119,7 +119,7 @@ std::string block(const System& system, const RuleBlock& b, const std::string& i
   if (b.conjunction != no_operator) text += indent + "conjunction " + word(tnorm_specs()[b.conjunction].keyword) + "\n";
   if (b.disjunction != no_operator) text += indent + "disjunction " + word(snorm_specs()[b.disjunction].keyword) + "\n";
   if (b.implication != no_operator) text += indent + "implication " + word(tnorm_specs()[b.implication].keyword) + "\n";
-  text += indent + "activation " + activation(b) + "\n";
+  text += fmt::format("{}activation {}\n", indent, activation(b));
   for (const auto& r : b.rules) text += indent + rule(system, r);
   return text;
 }
@@ -138,13 +138,13 @@ std::string text_of(const System& system) {
   if (!system.description.empty()) out += "# " + system.description + "\n";
   out += fmt::format("system {}\nsemantics fuzzylite\n", name(system.name.empty() ? std::string("imported") : system.name, system.source));
   for (const auto& in : system.inputs) {
-    out += "\n" + comment(in.origin, in.description);
+    out += fmt::format("\n{}", comment(in.origin, in.description));
     out += fmt::format("input {}{}{} {{\n", name(in.name, in.origin), range(in.low, in.high), flags(in.lock_range, false, in.enabled));
     for (const auto& t : in.terms) out += term(t, in.origin, false);
     out += "}\n";
   }
   for (const auto& o : system.outputs) {
-    out += "\n" + comment(o.origin, o.description);
+    out += fmt::format("\n{}", comment(o.origin, o.description));
     out += fmt::format("output {}{}{} {{\n", name(o.name, o.origin), range(o.low, o.high), flags(o.lock_range, o.lock_previous, o.enabled));
     for (const auto& t : o.terms) out += term(t, o.origin, true);
     if (!std::isnan(o.default_value)) out += "  default = " + number(o.default_value) + "\n";
@@ -156,7 +156,7 @@ std::string text_of(const System& system) {
   const bool top_level = !system.blocks.empty() && system.blocks[0].enabled && system.blocks[0].name.empty();
   for (std::size_t b = 0; b < system.blocks.size(); ++b) {
     const RuleBlock& rb = system.blocks[b];
-    out += "\n" + comment(rb.origin, rb.description);
+    out += fmt::format("\n{}", comment(rb.origin, rb.description));
     if (b == 0 && top_level) {
       out += block(system, rb, "");
       continue;

@@ -27,8 +27,8 @@ std::string term(const Term& t) {
   const TermSpec& s = term_specs()[t.spec];
   std::string out = fmt::format("  term: {} {}", t.name, s.keyword);
   if (s.arity == TermArity::formula) return out + " " + t.formula.source + "\n";
-  for (const double p : t.parameters) out += " " + number(p);
-  if (s.height && t.height != 1.0) out += " " + number(t.height);
+  for (const double p : t.parameters) out += fmt::format(" {}", number(p));
+  if (s.height && t.height != 1.0) out += fmt::format(" {}", number(t.height));
   return out + "\n";
 }
 
@@ -47,7 +47,7 @@ std::string activation(const RuleBlock& b) {
   const ActivationSpec& spec = activation_specs()[b.activation];
   const ActivationParameters& p = b.activation_parameters;
   std::string out(spec.keyword);
-  if (spec.parameters == "n") out += " " + number(p.count);
+  if (spec.parameters == "n") out += fmt::format(" {}", number(p.count));
   if (spec.parameters == "n threshold") out += fmt::format(" {} {}", number(p.count), number(p.threshold));
   if (spec.parameters == "comparison value") out += fmt::format(" {} {}", threshold_comparisons()[p.comparison].keyword, number(p.threshold));
   return out;

@@ -495,7 +495,7 @@ std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept {
 std::string proposition_text(const System& system, const Proposition& p) {
   const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
   std::string out = name + " is";
-  for (const std::size_t h : p.hedges) out += " " + std::string(hedges[h].keyword);
+  for (const std::size_t h : p.hedges) out.append(" ").append(hedges[h].keyword);
   if (p.term != no_term) out += " " + (p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name;
   return out;
 }
@@ -503,7 +503,7 @@ std::string proposition_text(const System& system, const Proposition& p) {
 std::string conclusion_text(const System& system, const Conclusion& c) {
   const SystemOutput& out = system.outputs[c.output];
   std::string text = out.name + " is";
-  for (const std::size_t h : c.hedges) text += " " + std::string(hedges[h].keyword);
+  for (const std::size_t h : c.hedges) text.append(" ").append(hedges[h].keyword);
   return text + " " + out.terms[c.term].name;
 }
 

@@ -11,7 +11,7 @@ namespace fuzzy::dsl {
 /// Something the system has that a .fuzzy file cannot say; `origin` is where
 /// it came from ("Laundry.fll:12"), or empty.
 struct ImportError : std::runtime_error {
-  ImportError(std::string origin, const std::string& message) : std::runtime_error(message), origin(std::move(origin)) {}
+  ImportError(std::string where, const std::string& message) : std::runtime_error(message), origin(std::move(where)) {}
   std::string origin;
 };
 
