@@ -18,28 +18,6 @@
 namespace fuzzy::dsl {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-/// The words of `text` (which starts at byte `base` of the file), split at
-/// white space; each character of `marks` is a word of its own.
-std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks = {}) {
-  std::vector<Word> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    if (is_space(text[i])) {
-      ++i;
-    } else if (marks.find(text[i]) != std::string_view::npos) {
-      out.push_back({text.substr(i, 1), base + i});
-      ++i;
-    } else {
-      const std::size_t start = i;
-      while (i < text.size() && !is_space(text[i]) && marks.find(text[i]) == std::string_view::npos) ++i;
-      out.push_back({text.substr(start, i - start), base + start});
-    }
-  }
-  return out;
-}
-
 Word trimmed(std::string_view text, std::size_t base) {
   std::size_t first = 0, last = text.size();
   while (first < last && is_space(text[first])) ++first;
@@ -389,9 +367,9 @@ class Reader {
       Proposition p;
       const Word name = *w;
       ++at_;
-      if (const auto i = input_named(name.text)) {
+      if (const auto i = system_.input_index(name.text)) {
         p.variable = *i;
-      } else if (const auto o = output_named(name.text)) {
+      } else if (const auto o = system_.output_index(name.text)) {
         p.on_output = true;  // a chained system: the activation this output has so far
         p.variable = *o;
       } else {
@@ -419,9 +397,9 @@ class Reader {
       }
       const Word* w = peek();
       if (!w) return fail(end_byte_, "expected a term");
-      const auto t = std::find_if(terms.begin(), terms.end(), [&](const Term& x) { return x.name == w->text; });
-      if (t == terms.end()) return fail(w->byte, fmt::format("unknown term '{}'", w->text));
-      term = static_cast<std::size_t>(t - terms.begin());
+      const auto t = index_by_name(terms, w->text);
+      if (!t) return fail(w->byte, fmt::format("unknown term '{}'", w->text));
+      term = *t;
       ++at_;
       return true;
     }
@@ -431,8 +409,8 @@ class Reader {
       if (!w) return fail(end_byte_, "expected a conclusion, 'OUTPUT is TERM'");
       const Word name = *w;
       ++at_;
-      const auto o = output_named(name.text);
-      if (!o) return fail(name.byte, input_named(name.text) ? fmt::format("'{}' is an input: a rule concludes outputs", name.text)
+      const auto o = system_.output_index(name.text);
+      if (!o) return fail(name.byte, system_.input_index(name.text) ? fmt::format("'{}' is an input: a rule concludes outputs", name.text)
                                                             : fmt::format("unknown output variable '{}'", name.text));
       if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
       Conclusion c;
@@ -441,17 +419,6 @@ class Reader {
       concluded_at_.push_back(name.byte);
       rule_.conclusions.push_back(std::move(c));
       return true;
-    }
-
-    std::optional<std::size_t> input_named(std::string_view name) const {
-      for (std::size_t i = 0; i < system_.inputs.size(); ++i)
-        if (system_.inputs[i].name == name) return i;
-      return std::nullopt;
-    }
-    std::optional<std::size_t> output_named(std::string_view name) const {
-      for (std::size_t i = 0; i < system_.outputs.size(); ++i)
-        if (system_.outputs[i].name == name) return i;
-      return std::nullopt;
     }
 
     Reader& reader_;

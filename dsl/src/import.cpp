@@ -25,12 +25,6 @@ constexpr std::array reserved{"system", "input", "output", "range", "default", "
 
 std::string word(std::string_view keyword) { return spelled(keyword, Spelling::fuzzy); }
 
-std::string number(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return shortest(x);
-}
-
 /// A name as .fuzzy takes it, or an ImportError saying why not.
 const std::string& name(const std::string& text, const std::string& origin) {
   const bool identifier = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_') &&
@@ -52,7 +46,7 @@ std::string flags(bool lock_range, bool lock_previous, bool enabled) {
 
 std::string range(double low, double high) {
   if (std::isinf(low) && std::isinf(high) && low < 0 && high > 0) return "";
-  return fmt::format(" range {} .. {}", number(low), number(high));
+  return fmt::format(" range {} .. {}", number_text(low), number_text(high));
 }
 
 std::string comment(const std::string& origin, const std::string& description) {
@@ -65,40 +59,24 @@ std::string comment(const std::string& origin, const std::string& description) {
 std::string term(const Term& t, const std::string& origin, bool output) {
   const TermSpec& s = term_specs()[t.spec];
   std::string text = "  " + name(t.name, origin) + " = ";
-  if (s.keyword == "Constant" && output) return text + number(t.parameters[0]) + "\n";
+  if (s.keyword == "Constant" && output) return text + number_text(t.parameters[0]) + "\n";
   if (s.arity == TermArity::formula) return text + "function(" + t.formula.source + ")\n";
   std::vector<std::string> numbers;
-  for (const double p : t.parameters) numbers.push_back(number(p));
+  for (const double p : t.parameters) numbers.push_back(number_text(p));
   text += fmt::format("{}({})", word(s.keyword), fmt::join(numbers, ", "));
-  if (s.height && t.height != 1.0) text += " height " + number(t.height);
+  if (s.height && t.height != 1.0) text += " height " + number_text(t.height);
   return text + "\n";
 }
 
-/// A proposition whose names .fuzzy takes.
-std::string proposition(const System& system, const Proposition& p, const std::string& origin) {
-  const auto& v = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
-  (void)name(v, origin);
-  if (p.term != no_term) (void)name((p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name, origin);
-  return proposition_text(system, p);
-}
-
-/// The rule's condition in infix: `and` binds more tightly than `or`, both group to the left.
-std::string condition(const System& system, const SystemRule& rule, std::size_t node, const std::string& origin) {
-  const Condition& c = rule.nodes[node];
-  if (c.kind == Condition::Kind::proposition) return proposition(system, c.proposition, origin);
-  const bool is_and = c.kind == Condition::Kind::conjunction;
-  std::string left = condition(system, rule, c.left, origin), right = condition(system, rule, c.right, origin);
-  const auto kind_of = [&](std::size_t n) { return rule.nodes[n].kind; };
-  if (is_and && kind_of(c.left) == Condition::Kind::disjunction) left = "(" + left + ")";
-  if (kind_of(c.right) == Condition::Kind::disjunction || (is_and && kind_of(c.right) == Condition::Kind::conjunction)) right = "(" + right + ")";
-  return left + (is_and ? " and " : " or ") + right;
-}
-
+/// A rule whose names .fuzzy takes (the variables and terms its propositions name), with its origin as a comment.
 std::string rule(const System& system, const SystemRule& r) {
-  std::string text = "if " + condition(system, r, r.nodes.size() - 1, r.origin) + " then ";
-  for (std::size_t k = 0; k < r.conclusions.size(); ++k) text += (k == 0 ? "" : " and ") + conclusion_text(system, r.conclusions[k]);
-  if (r.weight != 1.0) text += " with " + number(r.weight);
-  return text + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
+  for (const Condition& c : r.nodes) {
+    if (c.kind != Condition::Kind::proposition) continue;
+    const Proposition& p = c.proposition;
+    (void)name(p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name, r.origin);
+    if (p.term != no_term) (void)name((p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name, r.origin);
+  }
+  return rule_text(system, r, Grouping::needed) + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
 }
 
 std::string activation(const RuleBlock& b) {
@@ -106,11 +84,11 @@ std::string activation(const RuleBlock& b) {
   const ActivationParameters& p = b.activation_parameters;
   const ActivationParameters defaults;
   std::string text = word(spec.keyword);
-  if (spec.parameters == "n") text += fmt::format(" {}", number(p.count));
+  if (spec.parameters == "n") text += fmt::format(" {}", number_text(p.count));
   if (spec.parameters == "n threshold" && (p.count != defaults.count || p.threshold != defaults.threshold))
-    text += fmt::format(" {} {}", number(p.count), number(p.threshold));
+    text += fmt::format(" {} {}", number_text(p.count), number_text(p.threshold));
   if (spec.parameters == "comparison value" && (p.comparison != defaults.comparison || p.threshold != defaults.threshold))
-    text += fmt::format(" {} {}", threshold_comparisons()[p.comparison].keyword, number(p.threshold));
+    text += fmt::format(" {} {}", threshold_comparisons()[p.comparison].keyword, number_text(p.threshold));
   return text;
 }
 
@@ -147,7 +125,7 @@ std::string text_of(const System& system) {
     out += fmt::format("\n{}", comment(o.origin, o.description));
     out += fmt::format("output {}{}{} {{\n", name(o.name, o.origin), range(o.low, o.high), flags(o.lock_range, o.lock_previous, o.enabled));
     for (const auto& t : o.terms) out += term(t, o.origin, true);
-    if (!std::isnan(o.default_value)) out += "  default = " + number(o.default_value) + "\n";
+    if (!std::isnan(o.default_value)) out += "  default = " + number_text(o.default_value) + "\n";
     if (o.aggregation != no_operator) out += "  aggregation " + word(snorm_specs()[o.aggregation].keyword) + "\n";
     out += "  defuzzifier " + defuzzifier(o.defuzzifier) + "\n";
     out += "}\n";

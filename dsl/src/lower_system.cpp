@@ -11,6 +11,7 @@
 #include <set>
 
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/spec_list.hpp"
 #include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
@@ -307,8 +308,7 @@ class SystemLowering {
 
   std::optional<std::size_t> term_named(const Variable& v, const ast::Name& term) {
     const auto& terms = terms_of(v);
-    const auto it = std::find_if(terms.begin(), terms.end(), [&](const Term& t) { return t.name == term.text; });
-    if (it != terms.end()) return static_cast<std::size_t>(it - terms.begin());
+    if (const auto index = index_by_name(terms, term.text)) return index;
     std::string list;
     for (const auto& t : terms) list += (list.empty() ? "" : ", ") + t.name;
     error(term.position, fmt::format("{} '{}' has no term '{}'; its terms are {}", v.is_output ? "output" : "input",

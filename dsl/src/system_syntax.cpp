@@ -90,14 +90,13 @@ class FormulaParser {
     const auto specs = formula_function_specs();
     for (std::size_t i = 0; i < specs.size(); ++i)
       if (!specs[i].is_operator && specs[i].keyword == w.text) return call(w, i);
-    if (const auto in = std::find_if(system_.inputs.begin(), system_.inputs.end(), [&](const auto& v) { return v.name == w.text; });
-        w.text != "x" && in != system_.inputs.end()) {
-      emit({FormulaStep::Kind::input, 0.0, static_cast<std::size_t>(in - system_.inputs.begin())}, 1);
+    // The argument x hides a variable of that name (fuzzylite sets it last).
+    if (const auto in = system_.input_index(w.text); w.text != "x" && in) {
+      emit({FormulaStep::Kind::input, 0.0, *in}, 1);
       return true;
     }
-    if (const auto out = std::find_if(system_.outputs.begin(), system_.outputs.end(), [&](const auto& v) { return v.name == w.text; });
-        w.text != "x" && out != system_.outputs.end()) {
-      emit({FormulaStep::Kind::output, 0.0, static_cast<std::size_t>(out - system_.outputs.begin())}, 1);
+    if (const auto out = system_.output_index(w.text); w.text != "x" && out) {
+      emit({FormulaStep::Kind::output, 0.0, *out}, 1);
       return true;
     }
     if (w.text == "x") {
@@ -147,6 +146,24 @@ class FormulaParser {
 
 
 }  // namespace
+
+std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks) {
+  std::vector<Word> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (is_space(text[i])) {
+      ++i;
+    } else if (marks.find(text[i]) != std::string_view::npos) {
+      out.push_back({text.substr(i, 1), base + i});
+      ++i;
+    } else {
+      const std::size_t start = i;
+      while (i < text.size() && !is_space(text[i]) && marks.find(text[i]) == std::string_view::npos) ++i;
+      out.push_back({text.substr(start, i - start), base + start});
+    }
+  }
+  return out;
+}
 
 std::string spelled(std::string_view keyword, Spelling spelling) {
   if (spelling == Spelling::fll) return std::string(keyword);
@@ -275,23 +292,7 @@ bool read_defuzzifier(const std::vector<Word>& w, Spelling spelling, Defuzzifier
 
 bool read_formula(Word text, const System& system, Formula& formula, const Complain& complain) {
   // fuzzylite's tokens: these characters stand alone, the rest split at blanks.
-  static constexpr std::string_view marks = "()!~^*/%+-,";
-  std::vector<Word> words;
-  for (std::size_t i = 0; i < text.text.size();) {
-    const char c = text.text[i];
-    if (c == ' ' || c == '\t' || c == '\r') {
-      ++i;
-    } else if (marks.find(c) != std::string_view::npos) {
-      words.push_back({text.text.substr(i, 1), text.byte + i});
-      ++i;
-    } else {
-      const std::size_t start = i;
-      while (i < text.text.size() && text.text[i] != ' ' && text.text[i] != '\t' && text.text[i] != '\r' &&
-             marks.find(text.text[i]) == std::string_view::npos)
-        ++i;
-      words.push_back({text.text.substr(start, i - start), text.byte + start});
-    }
-  }
+  std::vector<Word> words = split_words(text.text, text.byte, "()!~^*/%+-,");
   formula.source = std::string(text.text);
   formula.steps.clear();
   if (words.empty()) {

@@ -21,6 +21,13 @@ struct Word {
   std::size_t byte = 0;
 };
 
+/// The blanks that separate FLL's words (a line's end is not among them).
+[[nodiscard]] inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// The words of `text` (which starts at byte `base` of the file), split at
+/// white space; each character of `marks` is a word of its own.
+[[nodiscard]] std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks = {});
+
 /// Reports an error at a byte of the file.
 using Complain = std::function<void(std::size_t byte, std::string message)>;
 

@@ -105,6 +105,6 @@ std::vector<std::vector<double>> numbers(const Table& table, std::span<const std
   return out;
 }
 
-std::string format_number(double value) { return std::isnan(value) ? "nan" : shortest(value); }  // not -nan: its sign means nothing here
+std::string format_number(double value) { return number_text(value); }
 
 }  // namespace fuzzy::csv

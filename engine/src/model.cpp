@@ -3,15 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fuzzy/engine/spec_list.hpp"
+
 namespace fuzzy {
-namespace {
-template <class Variables>
-std::optional<std::size_t> index_by_name(const Variables& variables, std::string_view name) {
-  const auto it = std::find_if(variables.begin(), variables.end(), [&](const auto& v) { return v.name == name; });
-  if (it == variables.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - variables.begin());
-}
-}  // namespace
 
 Range extent(const InputVariable& input) {
   Range range = input.range.value_or(Range{INFINITY, -INFINITY});

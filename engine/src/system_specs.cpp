@@ -6,8 +6,12 @@
 #include <array>
 #include <cmath>
 #include <queue>
+
+#include <fmt/format.h>
 #include <string>
 
+#include "fuzzy/engine/shortest.hpp"
+#include "fuzzy/engine/spec_list.hpp"
 #include "fuzzy/engine/system.hpp"
 
 namespace fuzzy {
@@ -381,19 +385,28 @@ constexpr std::array activations{
 };
 
 
-double centroid(const AggregatedSet& set, double low, double high, int resolution, Tol) {
-  if (!std::isfinite(low + high)) return nan;
+/// fuzzylite's grid for the integral defuzzifiers: `resolution` samples at the
+/// middles of equal steps across [low, high], visited in order with the set's membership.
+template <class Visit>
+void for_each_sample(const AggregatedSet& set, double low, double high, int resolution, Visit visit) {
   const double dx = (high - low) / resolution;
-  double area = 0, moment = 0;
   for (int i = 0; i < resolution; ++i) {
     const double x = low + (i + 0.5) * dx;
-    const double y = set.membership(x);
+    visit(x, set.membership(x));
+  }
+}
+
+double centroid(const AggregatedSet& set, double low, double high, int resolution, Tol) {
+  if (!std::isfinite(low + high)) return nan;
+  double area = 0, moment = 0;
+  for_each_sample(set, low, high, resolution, [&](double x, double y) {
     moment += y * x;
     area += y;
-  }
+  });
   return moment / area;
 }
 
+/// Fills from both ends towards the middle, one sample at a time on the side with less area.
 double bisector(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
   const double dx = (high - low) / resolution;
@@ -415,16 +428,13 @@ double bisector(const AggregatedSet& set, double low, double high, int resolutio
 
 double smallest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
-  const double dx = (high - low) / resolution;
   double y_max = -1.0, x_smallest = low;
-  for (int i = 0; i < resolution; ++i) {
-    const double x = low + (i + 0.5) * dx;
-    const double y = set.membership(x);
+  for_each_sample(set, low, high, resolution, [&](double x, double y) {
     if (q.gt(y, y_max)) {
       x_smallest = x;
       y_max = y;
     }
-  }
+  });
   return x_smallest;
 }
 
@@ -432,28 +442,22 @@ double smallest_of_maximum(const AggregatedSet& set, double low, double high, in
 /// so on a slope shallower than the tolerance per sample the result drifts right.
 double largest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
-  const double dx = (high - low) / resolution;
   double y_max = -1.0, x_largest = high;
-  for (int i = 0; i < resolution; ++i) {
-    const double x = low + (i + 0.5) * dx;
-    const double y = set.membership(x);
+  for_each_sample(set, low, high, resolution, [&](double x, double y) {
     if (q.ge(y, y_max)) {
       y_max = y;
       x_largest = x;
     }
-  }
+  });
   return x_largest;
 }
 
 /// The middle of the first plateau at the maximum.
 double mean_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
-  const double dx = (high - low) / resolution;
   double y_max = -1.0, x_smallest = low, x_largest = high;
   bool same_plateau = false;
-  for (int i = 0; i < resolution; ++i) {
-    const double x = low + (i + 0.5) * dx;
-    const double y = set.membership(x);
+  for_each_sample(set, low, high, resolution, [&](double x, double y) {
     if (q.gt(y, y_max)) {
       y_max = y;
       x_smallest = x;
@@ -464,7 +468,7 @@ double mean_of_maximum(const AggregatedSet& set, double low, double high, int re
     } else if (q.lt(y, y_max)) {
       same_plateau = false;
     }
-  }
+  });
   return 0.5 * (x_largest + x_smallest);
 }
 
@@ -492,6 +496,9 @@ std::span<const ThresholdComparison> threshold_comparisons() noexcept { return c
 std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
 
+std::optional<std::size_t> System::input_index(std::string_view name) const noexcept { return index_by_name(inputs, name); }
+std::optional<std::size_t> System::output_index(std::string_view name) const noexcept { return index_by_name(outputs, name); }
+
 std::string proposition_text(const System& system, const Proposition& p) {
   const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
   std::string out = name + " is";
@@ -505,6 +512,29 @@ std::string conclusion_text(const System& system, const Conclusion& c) {
   std::string text = out.name + " is";
   for (const std::size_t h : c.hedges) text.append(" ").append(hedges[h].keyword);
   return text + " " + out.terms[c.term].name;
+}
+
+namespace {
+std::string condition_text(const System& system, const SystemRule& rule, std::size_t node, Grouping grouping) {
+  const Condition& c = rule.nodes[node];
+  if (c.kind == Condition::Kind::proposition) return proposition_text(system, c.proposition);
+  const bool is_and = c.kind == Condition::Kind::conjunction;
+  const auto kind_of = [&](std::size_t n) { return rule.nodes[n].kind; };
+  const auto grouped = [&](std::size_t n, bool needed) {
+    const std::string text = condition_text(system, rule, n, grouping);
+    const bool group = kind_of(n) != Condition::Kind::proposition && (grouping == Grouping::every || needed);
+    return group ? fmt::format("({})", text) : text;
+  };
+  return grouped(c.left, is_and && kind_of(c.left) == Condition::Kind::disjunction) + (is_and ? " and " : " or ") +
+         grouped(c.right, kind_of(c.right) == Condition::Kind::disjunction || (is_and && kind_of(c.right) == Condition::Kind::conjunction));
+}
+}  // namespace
+
+std::string rule_text(const System& system, const SystemRule& rule, Grouping grouping) {
+  std::string text = "if " + condition_text(system, rule, rule.nodes.size() - 1, grouping) + " then ";
+  for (std::size_t k = 0; k < rule.conclusions.size(); ++k) text += (k == 0 ? "" : " and ") + conclusion_text(system, rule.conclusions[k]);
+  if (rule.weight != 1.0) text += fmt::format(" with {}", number_text(rule.weight));
+  return text;
 }
 
 bool same_meaning(const System& a, const System& b) {

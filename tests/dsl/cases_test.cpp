@@ -59,6 +59,18 @@ void check_case(const std::string& path, bool must_load) {
   CHECK(reported(diagnostics) == expected_in(source.text));
 }
 
+/// A broken file `load` must refuse, with exactly the errors its '# expect: ' lines list.
+template <class Load>
+void check_refused(const std::string& path, Load load) {
+  const auto source = fuzzy::dsl::read_source(path);
+  REQUIRE_FALSE(expected_in(source.text).empty());
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto loaded = load(source, diagnostics);
+  INFO(fuzzy::dsl::format(source, diagnostics));
+  CHECK_FALSE(loaded.has_value());
+  CHECK(reported(diagnostics) == expected_in(source.text));
+}
+
 }  // namespace
 
 TEST_CASE("valid files load, with exactly the warnings they list", "[dsl][cases]") {
@@ -83,33 +95,15 @@ TEST_CASE("broken files are refused, each with its message, line and column", "[
 TEST_CASE("broken FLL files are refused, each with its message, line and column", "[dsl][cases][fll]") {
   const auto files = cases("fll_bad", ".fll");
   REQUIRE(files.size() >= 30);
-  for (const auto& path : files) {
-    DYNAMIC_SECTION(fs::path(path).filename().string()) {
-      const auto source = fuzzy::dsl::read_source(path);
-      REQUIRE_FALSE(expected_in(source.text).empty());
-      fuzzy::dsl::Diagnostics diagnostics;
-      const auto system = fuzzy::dsl::read_fll(source, diagnostics);
-      INFO(fuzzy::dsl::format(source, diagnostics));
-      CHECK_FALSE(system.has_value());
-      CHECK(reported(diagnostics) == expected_in(source.text));
-    }
-  }
+  for (const auto& path : files)
+    DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::read_fll); }
 }
 
 TEST_CASE("broken files under semantics fuzzylite are refused, each with its message, line and column", "[dsl][cases][fuzzylite]") {
   const auto files = cases("fuzzylite_bad");
   REQUIRE(files.size() >= 10);
-  for (const auto& path : files) {
-    DYNAMIC_SECTION(fs::path(path).filename().string()) {
-      const auto source = fuzzy::dsl::read_source(path);
-      REQUIRE_FALSE(expected_in(source.text).empty());
-      fuzzy::dsl::Diagnostics diagnostics;
-      const auto system = fuzzy::dsl::load_system(source, diagnostics);
-      INFO(fuzzy::dsl::format(source, diagnostics));
-      CHECK_FALSE(system.has_value());
-      CHECK(reported(diagnostics) == expected_in(source.text));
-    }
-  }
+  for (const auto& path : files)
+    DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::load_system); }
 }
 
 TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {

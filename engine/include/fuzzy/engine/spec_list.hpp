@@ -15,6 +15,14 @@ template <class Specs>
   return std::nullopt;
 }
 
+/// Index of the element whose `name` is `name` (a variable, a term), the first if several.
+template <class Named>
+[[nodiscard]] std::optional<std::size_t> index_by_name(const Named& items, std::string_view name) noexcept {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return i;
+  return std::nullopt;
+}
+
 /// "a, b or c": the keywords of a spec list, for "expected ..." messages.
 template <class Specs>
 [[nodiscard]] std::string keywords_of(const Specs& specs) {

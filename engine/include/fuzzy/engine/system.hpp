@@ -260,6 +260,9 @@ struct System {
   std::vector<SystemInput> inputs;
   std::vector<SystemOutput> outputs;
   std::vector<RuleBlock> blocks;
+
+  [[nodiscard]] std::optional<std::size_t> input_index(std::string_view name) const noexcept;
+  [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
   bool operator==(const System&) const = default;
 };
 
@@ -273,5 +276,13 @@ struct System {
 
 /// `output is [hedges] term`.
 [[nodiscard]] std::string conclusion_text(const System& system, const Conclusion& conclusion);
+
+/// How rule_text groups a condition: with the parentheses its tree needs (`and`
+/// binds more tightly than `or`, both group to the left, as fuzzylite and
+/// .fuzzy read them), or around every operation.
+enum class Grouping : unsigned char { needed, every };
+
+/// `if CONDITION then CONCLUSIONS [with WEIGHT]`, as FLL and .fuzzy both write it.
+[[nodiscard]] std::string rule_text(const System& system, const SystemRule& rule, Grouping grouping);
 
 }  // namespace fuzzy
