@@ -7,6 +7,7 @@ add_library(fuzzc_dsl
   src/formatter.cpp
   src/parameters.cpp
   src/fll_reader.cpp
+  src/fis_reader.cpp
   src/system_syntax.cpp
   src/lower_system.cpp
   src/import.cpp

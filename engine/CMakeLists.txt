@@ -11,6 +11,7 @@ add_library(fuzzc_engine
   src/system_specs.cpp
   src/inference.cpp
   src/system_checks.cpp
+  src/fis_names.cpp
 )
 add_library(fuzzc::engine ALIAS fuzzc_engine)
 target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

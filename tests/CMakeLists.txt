@@ -15,6 +15,8 @@ add_executable(fuzzc_tests
   dsl/segway_test.cpp
   dsl/fll_interop_test.cpp
   dsl/fis_interop_test.cpp
+  dsl/octave_examples_test.cpp
+  dsl/fis_semantics_test.cpp
   dsl/stress_test.cpp
   dsl/formatter_test.cpp
   dsl/parameters_test.cpp

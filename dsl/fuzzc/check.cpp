@@ -38,7 +38,7 @@ int run_check(Args args) {
     fuzzy::dsl::Diagnostics diagnostics;
     std::string summary;
     std::size_t warnings = 0;
-    if (fuzzy::dsl::declares_fuzzylite(*source)) {
+    if (fuzzy::dsl::is_system_file(*source)) {
       const auto system = fuzzy::dsl::load_system(*source, diagnostics);
       report(*source, diagnostics);
       if (system) {

@@ -97,9 +97,10 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
 }
 
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
-  if (path.ends_with(".fll")) {
-    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite "
-                       "system (eval, explain, check, import and export read it)\n", path);
+  if (path.ends_with(".fll") || path.ends_with(".fis")) {
+    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} "
+                       "system (eval, explain, check, import and export read it)\n", path, path.ends_with(".fll") ? "FLL" : "FIS",
+               path.ends_with(".fll") ? "fuzzylite" : "MATLAB");
     throw InputError(path);
   }
   const auto source = read_or_report(path);
@@ -114,10 +115,10 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
   return std::move(*model);
 }
 
-bool means_fuzzylite(const std::string& path) {
-  if (path.ends_with(".fll")) return true;
+bool is_system_file(const std::string& path) {
+  if (path.ends_with(".fll") || path.ends_with(".fis")) return true;
   const auto source = read_or_report(path);
-  return source && fuzzy::dsl::declares_fuzzylite(*source);
+  return source && fuzzy::dsl::is_system_file(*source);
 }
 
 fuzzy::System load_system(const std::string& path) {

@@ -46,11 +46,11 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
 /// appends each warning there as it was printed (without colour).
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
-/// Whether `path` is read as a fuzzylite System: an .fll file, or a .fuzzy
+/// Whether `path` is read as a System: an .fll or .fis file, or a .fuzzy
 /// file that declares `semantics fuzzylite` (fuzzc's own semantics gives a Model).
-bool means_fuzzylite(const std::string& path);
+bool is_system_file(const std::string& path);
 
-/// Reads a fuzzylite System (see means_fuzzylite), printing every diagnostic;
+/// Reads a System (see is_system_file), printing every diagnostic;
 /// throws InputError when there was an error.
 fuzzy::System load_system(const std::string& path);
 

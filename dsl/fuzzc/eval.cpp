@@ -96,7 +96,7 @@ int run_eval(Args args) {
   const std::string rules = line.file();
   const std::string table_path = line.value("--csv");
   if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
-  if (means_fuzzylite(rules)) return eval_system(rules, table_path);
+  if (is_system_file(rules)) return eval_system(rules, table_path);
 
   const fuzzy::Model model = load_model(rules);
   std::vector<std::string> inputs, outputs;

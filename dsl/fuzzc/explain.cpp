@@ -14,7 +14,7 @@
 
 namespace fuzzc {
 
-const std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy|FILE.fll --set INPUT=VALUE ...
+const std::string_view explain_help = R"(usage: fuzzc explain FILE.fuzzy|FILE.fll|FILE.fis --set INPUT=VALUE ...
 
 Evaluates the rules once, with the reference interpreter, and shows each step:
 every input's memberships, the rules that fired with their strengths (strongest
@@ -27,7 +27,8 @@ weight and the activation method, and under it the value of each of its
 propositions with their hedges; then per output the activated terms, the
 aggregated set at 11 points across the range (an integrating defuzzifier) or
 each term's z (a weighted one), and the value. Evaluated once, from a fresh
-state (lock-previous has no last value).
+state (lock-previous has no last value). A MATLAB FIS (.fis) is shown the
+same way, in one block, with MATLAB's names for its methods.
 )";
 namespace {
 
@@ -38,7 +39,7 @@ std::string number(double x) { return fmt::format("{:.6g}", x); }
 int explain_system(const std::string& path, const CommandLine& line) {
   const fuzzy::System system = load_system(path);
   // Names as the file spells them: fuzzylite's class names in FLL, snake case in .fuzzy.
-  const auto spelling = path.ends_with(".fll") ? fuzzy::dsl::Spelling::fll : fuzzy::dsl::Spelling::fuzzy;
+  const auto spelling = path.ends_with(".fuzzy") ? fuzzy::dsl::Spelling::fuzzy : fuzzy::dsl::Spelling::fll;
   const auto word = [&](std::string_view keyword) { return fuzzy::dsl::spelled(keyword, spelling); };
   const auto norm_name = [&](const auto& specs, std::size_t index) { return index == fuzzy::no_operator ? std::string("none") : word(specs[index].keyword); };
   std::vector<std::string> names;
@@ -49,6 +50,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
   trace.record_conditions = true;
   fuzzy::evaluate(system, x, state, trace);
   const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
+  const bool fired_any = std::any_of(trace.fired.begin(), trace.fired.end(), [](const auto& block) { return !block.empty(); });
 
   fmt::print("inputs\n");
   for (std::size_t i = 0; i < system.inputs.size(); ++i) {
@@ -84,18 +86,31 @@ int explain_system(const std::string& path, const CommandLine& line) {
   for (std::size_t o = 0; o < system.outputs.size(); ++o) {
     const auto& out = system.outputs[o];
     const auto& d = out.defuzzifier;
-    const std::string defuzzifier =
-        d.family == fuzzy::Defuzzifier::Family::integral
-            ? fmt::format("{} {}", word(fuzzy::integral_defuzzifier_specs()[d.spec].keyword), d.resolution)
-            : d.family == fuzzy::Defuzzifier::Family::weighted
-                  ? fmt::format("{} {}", word(fuzzy::weighted_defuzzifier_specs()[d.spec].keyword),
-                                word(fuzzy::weighted_type_names[static_cast<int>(d.type)]))
-                  : std::string("none");
+    const bool fis = d.family == fuzzy::Defuzzifier::Family::fis;
+    const bool integrates = d.family == fuzzy::Defuzzifier::Family::integral || (fis && fuzzy::fis_defuzzifier_specs()[d.spec].defuzzify);
+    std::string defuzzifier = "none";
+    switch (d.family) {
+      case fuzzy::Defuzzifier::Family::none: break;
+      case fuzzy::Defuzzifier::Family::integral:
+        defuzzifier = fmt::format("{} {}", word(fuzzy::integral_defuzzifier_specs()[d.spec].keyword), d.resolution);
+        break;
+      case fuzzy::Defuzzifier::Family::weighted:
+        defuzzifier = fmt::format("{} {}", word(fuzzy::weighted_defuzzifier_specs()[d.spec].keyword), word(fuzzy::weighted_type_names[static_cast<int>(d.type)]));
+        break;
+      case fuzzy::Defuzzifier::Family::fis:
+        defuzzifier = integrates ? fmt::format("{} over {} points", fuzzy::fis_defuzzifier_specs()[d.spec].keyword, d.resolution)
+                                 : std::string(fuzzy::fis_defuzzifier_specs()[d.spec].keyword);
+        break;
+    }
     fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, norm_name(fuzzy::snorm_specs(), out.aggregation), defuzzifier,
                out.enabled ? "" : ": disabled");
     if (!out.enabled) continue;
     const auto& activated = trace.activated[o];
-    if (activated.empty()) {
+    if (system.semantics == fuzzy::Semantics::matlab && !fired_any) {
+      fmt::print("  no rule fired: {} = {} (the middle of its range, as evalfis gives)\n", out.name, fuzzy::shortest(trace.outputs[o]));
+      continue;
+    }
+    if (activated.empty() && !fis) {
       fmt::print("  nothing activated: {} = {} (the default{})\n", out.name, fuzzy::shortest(trace.outputs[o]),
                  out.lock_previous ? ", no last value yet" : "");
       continue;
@@ -103,7 +118,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
     std::string list;
     for (const auto& a : activated) list += fmt::format("{}{} {}", list.empty() ? "" : ", ", a.term->name, number(a.degree));
     fmt::print("  activated, in firing order: {}\n", list);
-    if (d.family == fuzzy::Defuzzifier::Family::integral && std::isfinite(out.low + out.high)) {
+    if (integrates && std::isfinite(out.low + out.high)) {
       const fuzzy::AggregatedSet set{activated, out.aggregation, &context};
       std::string xs, mus;
       for (int k = 0; k <= 10; ++k) {
@@ -114,10 +129,10 @@ int explain_system(const std::string& path, const CommandLine& line) {
         mus += fmt::format("  {:>{}}", m, width);
       }
       fmt::print("  aggregated set:\n    x {}\n    μ {}\n", xs, mus);
-    } else if (d.family == fuzzy::Defuzzifier::Family::weighted) {
+    } else if (d.family == fuzzy::Defuzzifier::Family::weighted || fis) {
       std::string zs;
       for (const auto& a : activated) {
-        const double z = d.type == fuzzy::WeightedType::takagi_sugeno ? a.term->membership(a.degree, context)
+        const double z = d.type == fuzzy::WeightedType::takagi_sugeno || fis ? a.term->membership(a.degree, context)
                                                                       : a.term->tsukamoto(a.degree, out.low, out.high, context);
         zs += fmt::format("{}{} {}", zs.empty() ? "" : ", ", a.term->name, number(z));
       }
@@ -133,7 +148,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
 int run_explain(Args args) {
   const CommandLine line("explain", args, {"--set"});
   const std::string rules = line.file();
-  if (means_fuzzylite(rules)) return explain_system(rules, line);
+  if (is_system_file(rules)) return explain_system(rules, line);
   const fuzzy::Model model = load_model(rules);
   const std::vector<double> x = every_input(model, line, "explain");
 

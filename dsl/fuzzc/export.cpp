@@ -56,7 +56,7 @@ int run_export(Args args) {
                                   : fmt::format("export: unknown format '{}'; fll and fis are supported", name));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
   try {
-    if (means_fuzzylite(rules)) {
+    if (is_system_file(rules)) {
       const fuzzy::System system = load_system(rules);
       if (format->write_system == nullptr)
         throw fuzzy::ExportError("a system in fuzzylite's semantics goes only to FLL so far (--to fll)");

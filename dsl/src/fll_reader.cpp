@@ -382,13 +382,14 @@ class Reader {
       return true;
     }
 
-    /// Hedges first (a word that names a hedge is one, as in fuzzylite), then the term or `any`.
-    bool hedges_and_term(const std::vector<Term>& terms, std::vector<std::size_t>& hedges, std::size_t& term, bool allow_any) {
+    /// Hedges first (a word that names one of fuzzylite's hedges is one, as in
+    /// fuzzylite), then the term or `any`.
+    bool hedges_and_term(const std::vector<Term>& terms, std::vector<Hedge>& hedges, std::size_t& term, bool allow_any) {
       while (const Word* w = peek()) {
         const auto h = find_spec(hedge_specs(), w->text);
-        if (!h) break;
+        if (!h || hedge_specs()[*h].takes_exponent) break;
         ++at_;
-        hedges.push_back(*h);
+        hedges.push_back({*h});
         if (hedge_specs()[*h].replaces_term) {
           if (!allow_any) return fail(w->byte, "'any' has no place in a conclusion");
           term = no_term;

@@ -107,6 +107,7 @@ std::string defuzzifier(const Defuzzifier& d) {
     case Defuzzifier::Family::none: return "none";
     case Defuzzifier::Family::integral: return fmt::format("{} {}", word(integral_defuzzifier_specs()[d.spec].keyword), d.resolution);
     case Defuzzifier::Family::weighted: break;
+    case Defuzzifier::Family::fis: return fmt::format("{} {}", fis_defuzzifier_specs()[d.spec].keyword, d.resolution);
   }
   return fmt::format("{} {}", word(weighted_defuzzifier_specs()[d.spec].keyword), word(weighted_type_names[static_cast<int>(d.type)]));
 }

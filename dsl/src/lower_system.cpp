@@ -294,14 +294,14 @@ class SystemLowering {
     return v.is_output ? system_.outputs[v.index].terms : system_.inputs[v.index].terms;
   }
 
-  std::optional<std::size_t> hedges(const std::vector<ast::Name>& written, std::vector<std::size_t>& out) {
+  std::optional<std::size_t> hedges(const std::vector<ast::Name>& written, std::vector<Hedge>& out) {
     for (const auto& h : written) {
       const auto index = find_spelled(hedge_specs(), h.text, fuzzy_spelling);
-      if (!index || hedge_specs()[*index].replaces_term) {
+      if (!index || hedge_specs()[*index].replaces_term || hedge_specs()[*index].takes_exponent) {
         error(h.position, fmt::format("unknown hedge '{}'; expected {}", h.text, "extremely, not, seldom, somewhat or very"));
         return std::nullopt;
       }
-      out.push_back(*index);
+      out.push_back({*index});
     }
     return out.size();
   }
@@ -324,7 +324,7 @@ class SystemLowering {
     p.variable = v->index;
     if (!hedges(c.hedges, p.hedges)) return false;
     if (c.term.text == "any") {
-      p.hedges.push_back(*find_spelled(hedge_specs(), "any", fuzzy_spelling));
+      p.hedges.push_back({*find_spelled(hedge_specs(), "any", fuzzy_spelling)});
       p.term = no_term;
       return true;
     }

@@ -4,6 +4,7 @@
 
 #include "actions.hpp"
 #include "errors.hpp"
+#include "fuzzy/dsl/fis.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "grammar.hpp"
@@ -65,6 +66,7 @@ std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
 
 std::optional<System> load_system(const Source& source, Diagnostics& diagnostics) {
   if (source.name.ends_with(".fll")) return read_fll(source, diagnostics);
+  if (source.name.ends_with(".fis")) return read_fis(source, diagnostics);
   auto file = parse(source, diagnostics);
   if (!file) return std::nullopt;
   if (!file->semantics) {
@@ -75,8 +77,8 @@ std::optional<System> load_system(const Source& source, Diagnostics& diagnostics
   return lower_system(*file, source, diagnostics);
 }
 
-bool declares_fuzzylite(const Source& source) {
-  if (source.name.ends_with(".fll")) return true;
+bool is_system_file(const Source& source) {
+  if (source.name.ends_with(".fll") || source.name.ends_with(".fis")) return true;
   Diagnostics ignored;
   const auto file = parse(source, ignored);
   return file && file->semantics;

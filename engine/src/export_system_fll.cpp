@@ -41,6 +41,7 @@ std::string defuzzifier(const Defuzzifier& d) {
     case Defuzzifier::Family::none: return "none";
     case Defuzzifier::Family::integral: return fmt::format("{} {}", integral_defuzzifier_specs()[d.spec].keyword, d.resolution);
     case Defuzzifier::Family::weighted: break;
+    case Defuzzifier::Family::fis: throw ExportError(fmt::format("MATLAB's {} has no FLL equivalent", fis_defuzzifier_specs()[d.spec].keyword));
   }
   return fmt::format("{} {}", weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)]);
 }
@@ -48,6 +49,9 @@ std::string defuzzifier(const Defuzzifier& d) {
 }  // namespace
 
 std::string export_fll(const System& system) {
+  // Its tolerance, sample grid, defuzzifiers and no-rule-fired default are MATLAB's, not fuzzylite's.
+  if (system.semantics == Semantics::matlab)
+    throw ExportError(fmt::format("{} means what MATLAB's evalfis computes, which an FLL file cannot say; export it to FIS instead", system.source));
   std::string out = fmt::format("# Exported by fuzzc from {}.\nEngine: {}\n", system.source, system.name);
   if (!system.description.empty()) out += "description: " + system.description + "\n";
   for (const auto& in : system.inputs) {

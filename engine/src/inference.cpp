@@ -1,5 +1,6 @@
 #include "fuzzy/engine/inference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,7 +38,7 @@ class Run {
       mu = system_.inputs[p.variable].terms[p.term].membership(context_.inputs[p.variable], context_);
     }
     for (std::size_t h = p.hedges.size(); h-- > 0;)
-      if (!hedges[p.hedges[h]].replaces_term) mu = hedges[p.hedges[h]].apply(mu, context_.tolerance);
+      if (!hedges[p.hedges[h].spec].replaces_term) mu = p.hedges[h].apply(mu, context_.tolerance);
     return mu;
   }
 
@@ -79,10 +80,13 @@ class Run {
         degrees_[r] = degree;
         if (!run_.context_.tolerance.gt(degree, 0.0)) return;
         fired_.push_back({r, degree});
+        const bool each_from_firing = run_.system_.semantics == Semantics::matlab;
+        const double firing = degree;
         for (const Conclusion& c : block_.rules[r].conclusions) {
           const SystemOutput& out = run_.system_.outputs[c.output];
           if (!out.enabled) continue;
-          for (std::size_t h = c.hedges.size(); h-- > 0;) degree = hedge_specs()[c.hedges[h]].apply(degree, run_.context_.tolerance);
+          if (each_from_firing) degree = firing;
+          for (std::size_t h = c.hedges.size(); h-- > 0;) degree = c.hedges[h].apply(degree, run_.context_.tolerance);
           run_.trace_.activated[c.output].push_back({&out.terms[c.term], degree, block_.implication});
         }
       }
@@ -106,6 +110,7 @@ class Run {
       const AggregatedSet set{activated, out.aggregation, &context_};
       return integral_defuzzifier_specs()[d.spec].defuzzify(set, out.low, out.high, d.resolution, context_.tolerance);
     }
+    if (d.family == Defuzzifier::Family::fis) return defuzzify_fis(o);
     // Automatic means Tsukamoto: fuzzylite infers the type from the first
     // activated term's wrapper, never a Constant, Linear or Function; for those
     // Tsukamoto's z is their membership at w, exactly TakagiSugeno's.
@@ -118,6 +123,30 @@ class Run {
       weights += w;
     }
     return weighted_defuzzifier_specs()[d.spec].averages ? sum / weights : sum;
+  }
+
+  /// MATLAB's: Mamdani over the aggregated set; Sugeno over the fired rules,
+  /// dividing by every rule's degree, a rule that concludes the output with
+  /// the degree its conclusion gives it (after Octave's hedges).
+  double defuzzify_fis(std::size_t o) const {
+    const SystemOutput& out = system_.outputs[o];
+    const auto& activated = trace_.activated[o];
+    const FisDefuzzifierSpec& spec = fis_defuzzifier_specs()[out.defuzzifier.spec];
+    if (spec.defuzzify) return spec.defuzzify({activated, out.aggregation, &context_}, out.low, out.high, out.defuzzifier.resolution);
+    double sum = 0.0, weights = 0.0;
+    for (const Activated& a : activated) {
+      sum += a.degree * a.term->membership(a.degree, context_);
+      weights += a.degree;
+    }
+    if (!spec.averages) return sum;
+    for (std::size_t b = 0; b < system_.blocks.size(); ++b) {
+      const auto& rules = system_.blocks[b].rules;
+      for (std::size_t r = 0; r < rules.size(); ++r) {
+        const auto& c = rules[r].conclusions;
+        if (std::none_of(c.begin(), c.end(), [&](const Conclusion& k) { return k.output == o; })) weights += trace_.degrees[b][r];
+      }
+    }
+    return sum / weights;
   }
 
  private:
@@ -162,12 +191,18 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
   for (std::size_t b = 0; b < system.blocks.size(); ++b)
     if (system.blocks[b].enabled) run.run_block(b);
 
+  // MATLAB's evalfis: every output takes its default only when no rule fires.
+  bool fired_any = false;
+  for (const auto& block : trace.fired) fired_any = fired_any || !block.empty();
+
   for (std::size_t o = 0; o < system.outputs.size(); ++o) {
     const SystemOutput& out = system.outputs[o];
     if (!out.enabled) continue;  // its value stays as it was
     if (std::isfinite(state.values[o])) state.previous[o] = state.values[o];
     double value = 0.0;
-    if (!trace.activated[o].empty())
+    if (system.semantics == Semantics::matlab)
+      value = fired_any ? run.defuzzify(o) : out.default_value;
+    else if (!trace.activated[o].empty())
       value = run.defuzzify(o);  // NaN from a fired rule stays NaN: no default
     else
       value = out.lock_previous && !std::isnan(state.previous[o]) ? state.previous[o] : out.default_value;

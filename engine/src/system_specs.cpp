@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <queue>
+#include <vector>
 
 #include <fmt/format.h>
 #include <string>
@@ -275,12 +276,13 @@ constexpr std::array terms{
 };
 
 constexpr std::array hedges{
-    HedgeSpec{"any", [](double, Tol) { return 1.0; }, true},
-    HedgeSpec{"extremely", [](double x, Tol q) { return q.le(x, 0.5) ? 2.0 * x * x : (1.0 - 2.0 * (1.0 - x) * (1.0 - x)); }, false},
-    HedgeSpec{"not", [](double x, Tol) { return 1.0 - x; }, false},
-    HedgeSpec{"seldom", [](double x, Tol q) { return q.le(x, 0.5) ? std::sqrt(0.5 * x) : (1.0 - std::sqrt(0.5 * (1.0 - x))); }, false},
-    HedgeSpec{"somewhat", [](double x, Tol) { return std::sqrt(x); }, false},
-    HedgeSpec{"very", [](double x, Tol) { return x * x; }, false},
+    HedgeSpec{"any", [](double, double, Tol) { return 1.0; }, true, false},
+    HedgeSpec{"extremely", [](double x, double, Tol q) { return q.le(x, 0.5) ? 2.0 * x * x : (1.0 - 2.0 * (1.0 - x) * (1.0 - x)); }, false, false},
+    HedgeSpec{"not", [](double x, double, Tol) { return 1.0 - x; }, false, false},
+    HedgeSpec{"power", [](double x, double e, Tol) { return std::pow(x, e); }, false, true},
+    HedgeSpec{"seldom", [](double x, double, Tol q) { return q.le(x, 0.5) ? std::sqrt(0.5 * x) : (1.0 - std::sqrt(0.5 * (1.0 - x))); }, false, false},
+    HedgeSpec{"somewhat", [](double x, double, Tol) { return std::sqrt(x); }, false, false},
+    HedgeSpec{"very", [](double x, double, Tol) { return x * x; }, false, false},
 };
 
 constexpr std::array tnorms{
@@ -480,6 +482,82 @@ constexpr std::array integral_defuzzifiers{
     IntegralDefuzzifierSpec{"SmallestOfMaximum", smallest_of_maximum},
 };
 
+/// MATLAB's grid: `points` samples from low to high, both included.
+template <class Visit>
+void for_each_point(const AggregatedSet& set, double low, double high, int points, Visit visit) {
+  const double step = (high - low) / (points - 1);
+  for (int i = 0; i < points; ++i) {
+    const double x = low + step * i;
+    visit(i, x, set.membership(x));
+  }
+}
+
+double fis_centroid(const AggregatedSet& set, double low, double high, int points) {
+  double area = 0, moment = 0;
+  for_each_point(set, low, high, points, [&](int, double x, double y) {
+    area += y;
+    moment += y * x;
+  });
+  return area == 0 ? (low + high) / 2 : moment / area;
+}
+
+/// The first sample at which the running sum reaches half the total.
+double fis_bisector(const AggregatedSet& set, double low, double high, int points) {
+  std::vector<double> y(static_cast<std::size_t>(points));
+  double area = 0;
+  for_each_point(set, low, high, points, [&](int i, double, double mu) { area += y[static_cast<std::size_t>(i)] = mu; });
+  if (area == 0) return (low + high) / 2;
+  const double step = (high - low) / (points - 1);
+  double running = 0;
+  int i = 0;
+  for (; i < points; ++i) {
+    running += y[static_cast<std::size_t>(i)];
+    if (running >= area / 2) break;
+  }
+  return low + step * i;
+}
+
+double largest_sample(const AggregatedSet& set, double low, double high, int points) {
+  double y_max = -inf;
+  for_each_point(set, low, high, points, [&](int, double, double y) { y_max = std::max(y_max, y); });
+  return y_max;
+}
+
+/// The mean index of every sample at the maximum, wherever they are.
+double fis_mean_of_maximum(const AggregatedSet& set, double low, double high, int points) {
+  const double y_max = largest_sample(set, low, high, points);
+  double sum = 0;
+  int count = 0;
+  for_each_point(set, low, high, points, [&](int i, double, double y) {
+    if (y == y_max) ++count, sum += i;
+  });
+  return low + (high - low) / (points - 1) * sum / count;
+}
+
+/// smallest and largest "in magnitude": MATLAB picks among the maxima by |x|,
+/// the first in order on a tie, starting from ±(2^31 - 1) as its code does.
+template <bool Smallest>
+double fis_extreme_of_maximum(const AggregatedSet& set, double low, double high, int points) {
+  const double y_max = largest_sample(set, low, high, points);
+  double best = Smallest ? 2147483647.0 : -2147483647.0;
+  int index = 0;
+  for_each_point(set, low, high, points, [&](int i, double x, double y) {
+    if (y != y_max) return;
+    if (Smallest ? best > std::abs(x) : best < std::abs(x)) best = std::abs(x), index = i;
+  });
+  return low + (high - low) / (points - 1) * index;
+}
+
+constexpr std::array fis_defuzzifiers{
+    FisDefuzzifierSpec{"centroid", fis_centroid, false},
+    FisDefuzzifierSpec{"bisector", fis_bisector, false},
+    FisDefuzzifierSpec{"mom", fis_mean_of_maximum, false},
+    FisDefuzzifierSpec{"som", fis_extreme_of_maximum<true>, false},
+    FisDefuzzifierSpec{"lom", fis_extreme_of_maximum<false>, false},
+    FisDefuzzifierSpec{"wtaver", nullptr, true},
+    FisDefuzzifierSpec{"wtsum", nullptr, false},
+};
+
 constexpr std::array weighted_defuzzifiers{
     WeightedDefuzzifierSpec{"WeightedAverage", true},
     WeightedDefuzzifierSpec{"WeightedSum", false},
@@ -495,14 +573,20 @@ std::span<const ActivationSpec> activation_specs() noexcept { return activations
 std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
 std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
+std::span<const FisDefuzzifierSpec> fis_defuzzifier_specs() noexcept { return fis_defuzzifiers; }
 
 std::optional<std::size_t> System::input_index(std::string_view name) const noexcept { return index_by_name(inputs, name); }
 std::optional<std::size_t> System::output_index(std::string_view name) const noexcept { return index_by_name(outputs, name); }
 
+std::string hedge_text(const Hedge& hedge) {
+  const auto& spec = hedges[hedge.spec];
+  return spec.takes_exponent ? fmt::format("{} {}", spec.keyword, number_text(hedge.exponent)) : std::string(spec.keyword);
+}
+
 std::string proposition_text(const System& system, const Proposition& p) {
   const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
   std::string out = name + " is";
-  for (const std::size_t h : p.hedges) out.append(" ").append(hedges[h].keyword);
+  for (const Hedge& h : p.hedges) out.append(" ").append(hedge_text(h));
   if (p.term != no_term) out += " " + (p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name;
   return out;
 }
@@ -510,7 +594,7 @@ std::string proposition_text(const System& system, const Proposition& p) {
 std::string conclusion_text(const System& system, const Conclusion& c) {
   const SystemOutput& out = system.outputs[c.output];
   std::string text = out.name + " is";
-  for (const std::size_t h : c.hedges) text.append(" ").append(hedges[h].keyword);
+  for (const Hedge& h : c.hedges) text.append(" ").append(hedge_text(h));
   return text + " " + out.terms[c.term].name;
 }
 

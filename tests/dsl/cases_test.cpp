@@ -1,13 +1,15 @@
 // The parser's catalogue: every file under cases/good must load, every file
 // under cases/bad must not, and each file lists, in '# expect: ' comments, the
 // errors and warnings it must produce (line:column: severity: message), in order.
-// cases/fll_bad holds the same for FLL files read by fuzzc's FLL reader.
+// cases/fll_bad holds the same for FLL files read by fuzzc's FLL reader,
+// cases/fis_bad for FIS files read by its FIS reader.
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "fuzzy/dsl/fis.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/import.hpp"
 #include "fuzzy/dsl/parse.hpp"
@@ -97,6 +99,13 @@ TEST_CASE("broken FLL files are refused, each with its message, line and column"
   REQUIRE(files.size() >= 30);
   for (const auto& path : files)
     DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::read_fll); }
+}
+
+TEST_CASE("broken FIS files are refused, each with its message, line and column", "[dsl][cases][fis]") {
+  const auto files = cases("fis_bad", ".fis");
+  REQUIRE(files.size() >= 30);
+  for (const auto& path : files)
+    DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::read_fis); }
 }
 
 TEST_CASE("broken files under semantics fuzzylite are refused, each with its message, line and column", "[dsl][cases][fuzzylite]") {

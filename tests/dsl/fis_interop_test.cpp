@@ -11,13 +11,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "../points.hpp"
+#include "../octave.hpp"
 #include "../support.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/export.hpp"
@@ -27,44 +26,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view octave = "octave --no-gui --quiet --norc";
-
-bool toolkit_installed() {
-  return std::system(fmt::format("{} --eval 'pkg load fuzzy-logic-toolkit' > /dev/null 2>&1", octave).c_str()) == 0;
-}
-
 /// evalfis on `points`, each clipped to its input's Range first.
 std::vector<std::vector<double>> octave_evalfis(const fuzzy::Model& model, const std::vector<std::vector<double>>& points) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("fuzzc_fis_{}_{}", ::getpid(), model.system);
   fs::create_directories(dir);
   std::ofstream(dir / "model.fis") << fuzzy::export_fis(model);
-  {
-    std::ofstream in(dir / "in.txt");
-    for (const auto& x : points) {
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const auto range = fuzzy::extent(model.inputs[i]);
-        in << fmt::format("{}{}", i == 0 ? "" : " ", std::clamp(x[i], range.low, range.high));
-      }
-      in << '\n';
+  std::vector<std::vector<double>> clipped = points;
+  for (auto& x : clipped)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto range = fuzzy::extent(model.inputs[i]);
+      x[i] = std::clamp(x[i], range.low, range.high);
     }
-  }
-  const std::string script = fmt::format(
-      "pkg load fuzzy-logic-toolkit; fis = readfis('{0}/model.fis'); y = evalfis(dlmread('{0}/in.txt'), fis); "
-      "dlmwrite('{0}/out.txt', y, 'delimiter', ' ', 'precision', '%.17g');",
-      dir.string());
-  const int status = std::system(fmt::format("{} --eval \"{}\" > '{}/log.txt' 2>&1", octave, script, dir.string()).c_str());
-  std::ifstream log(dir / "log.txt");
-  INFO("octave said: " << std::string(std::istreambuf_iterator<char>(log), {}));
-  REQUIRE(status == 0);
-  std::vector<std::vector<double>> outputs;
-  std::ifstream out(dir / "out.txt");
-  for (std::string line; std::getline(out, line);) {
-    std::istringstream values(line);
-    auto& row = outputs.emplace_back();
-    for (double v; values >> v;) row.push_back(v);
-  }
+  auto outputs = test::octave_evalfis(dir / "model.fis", clipped);
   fs::remove_all(dir);
-  REQUIRE(outputs.size() == points.size());
   return outputs;
 }
 
@@ -76,7 +50,7 @@ bool some_rule_fired(const fuzzy::Trace& trace, std::size_t output) {
 }  // namespace
 
 TEST_CASE("Octave's evalfis running the FIS export of the thesis's rules agrees with fuzzc and with Anexo B", "[export][fis]") {
-  if (!toolkit_installed()) {
+  if (!test::octave_toolkit_installed()) {
     WARN("Octave's fuzzy-logic-toolkit is not installed (Debian: apt-get install octave-fuzzy-logic-toolkit): FIS interop not checked");
     return;
   }
@@ -105,7 +79,7 @@ TEST_CASE("Octave's evalfis running the FIS export of the thesis's rules agrees 
 }
 
 TEST_CASE("Octave's evalfis agrees with fuzzc on product, sum, weighted sum, trapezoids and two conclusions", "[export][fis]") {
-  if (!toolkit_installed()) {
+  if (!test::octave_toolkit_installed()) {
     WARN("Octave's fuzzy-logic-toolkit is not installed: FIS interop not checked");
     return;
   }

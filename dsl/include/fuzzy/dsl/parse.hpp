@@ -25,11 +25,12 @@ namespace fuzzy::dsl {
 [[nodiscard]] std::optional<System> lower_system(const ast::File& file, const Source& source, Diagnostics& diagnostics);
 
 /// What any readable file means as a System: an FLL file (by its `.fll`
-/// extension) as fuzzylite reads it, a .fuzzy file under `semantics fuzzylite`.
+/// extension) as fuzzylite reads it, a FIS file (`.fis`) as MATLAB's evalfis
+/// means it, a .fuzzy file under `semantics fuzzylite`.
 /// A .fuzzy file in fuzzc's own semantics is an error here (a Model, not a System).
 [[nodiscard]] std::optional<System> load_system(const Source& source, Diagnostics& diagnostics);
 
-/// Whether a parsed file declares `semantics fuzzylite`.
-[[nodiscard]] bool declares_fuzzylite(const Source& source);
+/// Whether a file is read as a System: .fll, .fis, or a .fuzzy file that declares `semantics fuzzylite`.
+[[nodiscard]] bool is_system_file(const Source& source);
 
 }  // namespace fuzzy::dsl

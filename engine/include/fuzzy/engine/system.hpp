@@ -80,13 +80,23 @@ struct Term {
 };
 
 /// A hedge h(μ). `any` stands in place of the term (the proposition is 1
-/// before the hedges written in front of it).
+/// before the hedges written in front of it). `power` is Octave's fractional
+/// rule code (2.3 in a FIS rule: term 2, μ^3); FLL cannot write its exponent.
 struct HedgeSpec {
   std::string_view keyword;
-  double (*apply)(double mu, const Tolerance& tolerance);
+  double (*apply)(double mu, double exponent, const Tolerance& tolerance);
   bool replaces_term;
+  bool takes_exponent;
 };
 [[nodiscard]] std::span<const HedgeSpec> hedge_specs() noexcept;
+
+/// A hedge as a rule applies it.
+struct Hedge {
+  std::size_t spec = 0;   ///< into hedge_specs()
+  double exponent = 1.0;  ///< HedgeSpec::takes_exponent only
+  [[nodiscard]] double apply(double mu, const Tolerance& tolerance) const { return hedge_specs()[spec].apply(mu, exponent, tolerance); }
+  bool operator==(const Hedge&) const = default;
+};
 
 /// A T-norm (conjunction, implication) or an S-norm (disjunction, aggregation).
 struct NormSpec {
@@ -165,11 +175,25 @@ struct WeightedDefuzzifierSpec {
 };
 [[nodiscard]] std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept;
 
+/// MATLAB's defuzzification methods (a FIS's DefuzzMethod), as its evalfis
+/// computes them (MATLAB's own fis.c): Mamdani's over the aggregated set at
+/// `points` samples low + i·(high - low)/(points - 1), i = 0 … points - 1;
+/// Sugeno's over the fired rules.
+struct FisDefuzzifierSpec {
+  std::string_view keyword;
+  /// Mamdani; nullptr for Sugeno's weighted forms.
+  double (*defuzzify)(const AggregatedSet& set, double low, double high, int points);
+  /// Sugeno: Σ w·z / Σ w, where a rule that does not conclude the output still
+  /// counts in Σ w (evalfis divides by every rule's firing strength); else Σ w·z.
+  bool averages;
+};
+[[nodiscard]] std::span<const FisDefuzzifierSpec> fis_defuzzifier_specs() noexcept;
+
 struct Defuzzifier {
-  enum class Family : unsigned char { none, integral, weighted };
+  enum class Family : unsigned char { none, integral, weighted, fis };
   Family family = Family::none;
   std::size_t spec = 0;  ///< into the family's list
-  int resolution = 100;
+  int resolution = 100;  ///< integral: fuzzylite's resolution; fis (Mamdani): the number of points
   WeightedType type = WeightedType::automatic;
   bool operator==(const Defuzzifier&) const = default;
 };
@@ -208,7 +232,7 @@ struct Proposition {
   bool on_output = false;       ///< tests an output's activation (a chained system)
   std::size_t variable = 0;
   std::size_t term = no_term;
-  std::vector<std::size_t> hedges;  ///< as written, into hedge_specs(); applied last to first
+  std::vector<Hedge> hedges;  ///< as written; applied last to first
   bool operator==(const Proposition&) const = default;
 };
 
@@ -225,7 +249,7 @@ struct Condition {
 struct Conclusion {
   std::size_t output = 0;
   std::size_t term = 0;
-  std::vector<std::size_t> hedges;  ///< into hedge_specs(); they change the degree for this and later conclusions
+  std::vector<Hedge> hedges;  ///< they change the degree for this and later conclusions
   bool operator==(const Conclusion&) const = default;
 };
 
@@ -252,10 +276,21 @@ struct RuleBlock {
   bool operator==(const RuleBlock&) const = default;
 };
 
+/// Whose meaning a system has. fuzzylite: Engine::process, as the interpreter's
+/// header says. matlab: MATLAB's evalfis for a FIS (its readers set the
+/// tolerance to 0, every comparison exact, and each output's default to the
+/// middle of its range): when no rule of the system fires, every output takes
+/// its default; otherwise every output is defuzzified, even one that no fired
+/// rule concludes (an empty set: the defuzzifier says what that gives). A
+/// conclusion's hedges (Octave's codes) start from the rule's firing degree,
+/// not from what the conclusions before it made of it.
+enum class Semantics : unsigned char { fuzzylite, matlab };
+
 struct System {
   std::string name;
   std::string description;
   std::string source;  ///< the file it was read from, as given
+  Semantics semantics = Semantics::fuzzylite;
   Tolerance tolerance;
   std::vector<SystemInput> inputs;
   std::vector<SystemOutput> outputs;
@@ -270,6 +305,9 @@ struct System {
 /// and what they say of themselves (the system's and the blocks' names, source,
 /// origins, descriptions, rule and formula texts).
 [[nodiscard]] bool same_meaning(const System& a, const System& b);
+
+/// A hedge's name, and its exponent after it for `power`.
+[[nodiscard]] std::string hedge_text(const Hedge& hedge);
 
 /// `variable is [hedges] term` (or `any`) as FLL and .fuzzy both write it.
 [[nodiscard]] std::string proposition_text(const System& system, const Proposition& proposition);
