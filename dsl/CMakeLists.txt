@@ -10,6 +10,7 @@ add_library(fuzzc_dsl
   src/fis_reader.cpp
   src/system_syntax.cpp
   src/lower_system.cpp
+  src/matlab_checks.cpp
   src/import.cpp
 )
 add_library(fuzzc::dsl ALIAS fuzzc_dsl)

@@ -1,4 +1,4 @@
-// fuzzc export FILE.fuzzy --to fll|fis -o OUT: the rules in another tool's format.
+// fuzzc export FILE --to fll|fis -o OUT: the rules in another tool's format.
 
 #include <fmt/format.h>
 
@@ -10,11 +10,14 @@
 
 namespace fuzzc {
 
-const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy|FILE.fll --to fll|fis -o OUT
+const std::string_view export_help = R"(usage: fuzzc export FILE.fuzzy|FILE.fll|FILE.fis --to fll|fis -o OUT
 
 Writes the rules in another tool's format, meaning what they mean in fuzzc.
 A .fll file or a .fuzzy file under 'semantics fuzzylite' goes to FLL key for
-key, every number as the shortest text that reads back to the same double.
+key, a .fis file or a .fuzzy file under 'semantics matlab' to FIS key for key,
+every number as the shortest text that reads back to the same double; each
+the other way is refused (fuzzylite and MATLAB compute different things from
+the same constructs). For fuzzc's own semantics:
   --to fll  fuzzylite 6's FLL: each output term becomes one rule whose
             antecedent joins that term's rules with 'or' (Maximum), so
             fuzzylite's Takagi-Sugeno average over rules equals fuzzc's average
@@ -35,13 +38,13 @@ key, every number as the shortest text that reads back to the same double.
 
 namespace {
 
-/// A format and its writers: from fuzzc's own semantics, and from a fuzzylite System (nullptr: not yet).
+/// A format and its writers: from fuzzc's own semantics, and from a System.
 struct Format {
   std::string_view name;
   std::string (*write)(const fuzzy::Model&);
-  std::string (*write_system)(const fuzzy::System&);
+  std::string (*write_system)(const fuzzy::System&);  ///< FLL: fuzzylite's systems, FIS: MATLAB's
 };
-constexpr std::array formats{Format{"fll", fuzzy::export_fll, fuzzy::export_fll}, Format{"fis", fuzzy::export_fis, nullptr}};
+constexpr std::array formats{Format{"fll", fuzzy::export_fll, fuzzy::export_fll}, Format{"fis", fuzzy::export_fis, fuzzy::export_fis}};
 
 }  // namespace
 
@@ -58,8 +61,6 @@ int run_export(Args args) {
   try {
     if (is_system_file(rules)) {
       const fuzzy::System system = load_system(rules);
-      if (format->write_system == nullptr)
-        throw fuzzy::ExportError("a system in fuzzylite's semantics goes only to FLL so far (--to fll)");
       write_output(out_path, format->write_system(system));
     } else {
       write_output(out_path, format->write(load_model(rules)));

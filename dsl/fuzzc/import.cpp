@@ -1,4 +1,4 @@
-// fuzzc import FILE.fll [-o OUT.fuzzy]: a fuzzylite engine as a .fuzzy file.
+// fuzzc import FILE.fll|FILE.fis [-o OUT.fuzzy]: a fuzzylite engine or a MATLAB FIS as a .fuzzy file.
 
 #include <fmt/format.h>
 
@@ -9,14 +9,17 @@
 
 namespace fuzzc {
 
-const std::string_view import_help = R"(usage: fuzzc import FILE.fll [-o OUT.fuzzy]
+const std::string_view import_help = R"(usage: fuzzc import FILE.fll|FILE.fis [-o OUT.fuzzy]
 
 Writes the fuzzylite engine in FILE.fll as a .fuzzy file that declares
-'semantics fuzzylite': it means exactly what fuzzylite 6 computes for
-FILE.fll, every number kept to the bit, in the layout 'fuzzc fmt' writes.
-Comments say which line of FILE.fll each variable, block and rule came from.
-Before writing, fuzzc reads its own output back and checks that it means the
-same system.
+'semantics fuzzylite', or the MATLAB fuzzy system in FILE.fis as one that
+declares 'semantics matlab': it means exactly what fuzzylite 6 or MATLAB's
+evalfis computes for the source, every number kept to the bit, in the layout
+'fuzzc fmt' writes. Comments say which line of the source each variable,
+block and rule came from. A name .fuzzy cannot hold ('Food-Quality') is
+written with '_' for each other character ('Food_Quality'), and the comments
+say so. Before writing, fuzzc reads its own output back and checks that it
+means the same system.
 
 Without -o (or with -o -) the file goes to standard output. A failed import
 writes nothing and leaves an existing OUT.fuzzy as it was.
@@ -26,7 +29,7 @@ int run_import(Args args) {
   const CommandLine line("import", args, {"-o"});
   const std::string path = line.file();
   const std::string out = line.value("-o").empty() ? "-" : line.value("-o");
-  if (!path.ends_with(".fll")) throw UsageError(fmt::format("import: '{}' is not an .fll file", path));
+  if (!path.ends_with(".fll") && !path.ends_with(".fis")) throw UsageError(fmt::format("import: '{}' is not an .fll or .fis file", path));
   const fuzzy::System system = load_system(path);
   std::string text;
   try {

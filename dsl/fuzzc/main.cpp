@@ -24,7 +24,7 @@ constexpr std::array commands{
     Command{"export", "write the rules in another tool's format (fuzzylite FLL, MATLAB FIS)", fuzzc::run_export, fuzzc::export_help},
     Command{"explain", "one evaluation step by step: memberships, rules fired, activations", fuzzc::run_explain, fuzzc::explain_help},
     Command{"fmt", "print or rewrite .fuzzy files in the canonical layout", fuzzc::run_fmt, fuzzc::fmt_help},
-    Command{"import", "write a fuzzylite engine (.fll) as a .fuzzy file with its meaning", fuzzc::run_import, fuzzc::import_help},
+    Command{"import", "write a fuzzylite engine (.fll) or a MATLAB FIS (.fis) as a .fuzzy file with its meaning", fuzzc::run_import, fuzzc::import_help},
     Command{"plot", "draw memberships, control surfaces, rule maps or one evaluation as SVG", fuzzc::run_plot, fuzzc::plot_help},
     Command{"report", "write one offline HTML page with every picture and warning", fuzzc::run_report, fuzzc::report_help},
     Command{"table", "print each rule map as the thesis prints its tables", fuzzc::run_table, fuzzc::table_help},

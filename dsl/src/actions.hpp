@@ -204,6 +204,9 @@ void add_term(ast::Clause& clause, const Input& in) {
 template <> struct action<grammar::condition_term> {
   template <typename Input> static void apply(const Input& in, Builder& b) { add_term(b.condition->back().clause, in); }
 };
+template <> struct action<grammar::condition_exponent> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.condition->back().clause.power = number_of(in); }
+};
 template <> struct action<grammar::conjunction_keyword> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.operators.push_back(position_of(in)); }
 };
@@ -239,6 +242,9 @@ template <> struct action<grammar::conclusion_variable> {
 };
 template <> struct action<grammar::conclusion_term> {
   template <typename Input> static void apply(const Input& in, Builder& b) { add_term(b.current<ast::RuleDecl>().conclusions.back(), in); }
+};
+template <> struct action<grammar::conclusion_exponent> {
+  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::RuleDecl>().conclusions.back().power = number_of(in); }
 };
 template <> struct action<grammar::rule_weight> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::RuleDecl>().weight = number_of(in); }

@@ -41,7 +41,7 @@ template <> inline constexpr auto error_message<grammar::output_close> = "expect
 
 template <> inline constexpr auto error_message<grammar::operator_value> = "expected the operator's name";
 template <> inline constexpr auto error_message<grammar::setting_value> = "expected the operator's name";
-template <> inline constexpr auto error_message<grammar::semantics_name> = "expected the semantics after 'semantics': fuzzylite";
+template <> inline constexpr auto error_message<grammar::semantics_name> = "expected the semantics after 'semantics': fuzzylite or matlab";
 template <> inline constexpr auto error_message<grammar::formula_open> = "expected '(' and the formula after 'function'";
 template <> inline constexpr auto error_message<grammar::formula_close> = "expected ')' to close the formula (it stays on one line)";
 template <> inline constexpr auto error_message<grammar::height_value> = "expected the term's height, a number";
@@ -58,6 +58,8 @@ template <> inline constexpr auto error_message<grammar::disjunction_operand> = 
 template <> inline constexpr auto error_message<grammar::condition_close> = "expected 'and', 'or' or ')' after a condition";
 template <> inline constexpr auto error_message<grammar::condition_is> = "expected 'is' after the variable";
 template <> inline constexpr auto error_message<grammar::condition_term> = "expected a term after 'is'";
+template <> inline constexpr auto error_message<grammar::condition_exponent> = "expected the exponent after '^', a number";
+template <> inline constexpr auto error_message<grammar::conclusion_exponent> = "expected the exponent after '^', a number";
 template <> inline constexpr auto error_message<grammar::rule_then> = "expected 'and' or 'then' after a condition";
 template <> inline constexpr auto error_message<grammar::conclusion> = "expected a conclusion, 'OUTPUT is TERM'";
 template <> inline constexpr auto error_message<grammar::conclusion_is> = "expected 'is' after the output";

@@ -273,12 +273,16 @@ class Reader {
     if (!conjunction || !disjunction) return;
     block.conjunction = *conjunction;
     block.disjunction = *disjunction;
+    // A Sugeno system keeps them too, though evalfis ignores them there (Octave merges equal consequents with AggMethod).
     std::size_t aggregation = no_operator;
-    if (mamdani_) {
+    if (mamdani_ || s.keys.contains("ImpMethod")) {
       const auto implication = norm(s, "ImpMethod", fis_tnorms(), tnorm_specs());
-      const auto aggregate = norm(s, "AggMethod", fis_snorms(), snorm_specs());
-      if (!implication || !aggregate) return;
+      if (!implication) return;
       block.implication = *implication;
+    }
+    if (mamdani_ || s.keys.contains("AggMethod")) {
+      const auto aggregate = norm(s, "AggMethod", fis_snorms(), snorm_specs());
+      if (!aggregate) return;
       aggregation = *aggregate;
     }
     const auto defuzzifier = defuzzify_method(s);

@@ -62,7 +62,9 @@ std::string words(const std::vector<ast::Name>& list) {
   return out;
 }
 
-std::string clause(const ast::Clause& c) { return fmt::format("{} is{} {}", c.variable.text, words(c.hedges), c.term.text); }
+std::string clause(const ast::Clause& c) {
+  return fmt::format("{} is{} {}{}", c.variable.text, words(c.hedges), c.term.text, c.power ? "^" + c.power->text : "");
+}
 
 std::string clauses(const std::vector<ast::Clause>& list) {
   std::string out;

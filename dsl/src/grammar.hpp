@@ -65,7 +65,7 @@ struct unit_text : seq<star<one<' ', '\t'>>, not_one<']', ' ', '\t', '\r', '\n'>
 struct unit_close : one<']'> {};
 struct unit : seq<one<'['>, must<unit_text>, must<unit_close>> {};
 
-// system NAME [semantics fuzzylite]
+// system NAME [semantics fuzzylite|matlab]
 struct system_name : name {};
 struct system_decl : seq<kw_system, skip, must<system_name>, skip> {};
 struct semantics_name : name {};
@@ -144,7 +144,10 @@ struct condition_is : kw_is {};
 // A word followed by `is` starts the next clause: it is not this clause's term.
 struct term_word : seq<name, not_at<star<blank>, kw_is>> {};
 struct condition_term : term_word {};
-struct condition : seq<condition_variable, skip, must<condition_is>, skip, must<condition_term>, skip, star<condition_term, skip>> {};
+// semantics matlab: Octave's power hedge after the term, TERM^EXPONENT
+struct condition_exponent : number {};
+struct condition_power : seq<one<'^'>, skip, must<condition_exponent>, skip> {};
+struct condition : seq<condition_variable, skip, must<condition_is>, skip, must<condition_term>, skip, star<condition_term, skip>, opt<condition_power>> {};
 struct disjunction;
 struct condition_open : one<'('> {};
 struct condition_close : one<')'> {};
@@ -162,7 +165,9 @@ struct conditions : must<disjunction> {};
 struct conclusion_variable : name {};
 struct conclusion_is : kw_is {};
 struct conclusion_term : term_word {};
-struct conclusion : seq<conclusion_variable, skip, must<conclusion_is>, skip, must<conclusion_term>, skip, star<conclusion_term, skip>> {};
+struct conclusion_exponent : number {};
+struct conclusion_power : seq<one<'^'>, skip, must<conclusion_exponent>, skip> {};
+struct conclusion : seq<conclusion_variable, skip, must<conclusion_is>, skip, must<conclusion_term>, skip, star<conclusion_term, skip>, opt<conclusion_power>> {};
 struct rule_start : kw_if {};
 struct rule_then : kw_then {};
 struct rule_weight : number {};

@@ -10,6 +10,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <set>
 
 #include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parse.hpp"
@@ -25,15 +26,46 @@ constexpr std::array reserved{"system", "input", "output", "range", "default", "
 
 std::string word(std::string_view keyword) { return spelled(keyword, Spelling::fuzzy); }
 
-/// A name as .fuzzy takes it, or an ImportError saying why not.
-const std::string& name(const std::string& text, const std::string& origin) {
-  const bool identifier = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_') &&
-                          std::all_of(text.begin(), text.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-  if (!identifier)
-    throw ImportError(origin, fmt::format("'{}' cannot be a name in a .fuzzy file (letters, digits and '_', not starting with a digit)", text));
-  if (std::find(reserved.begin(), reserved.end(), text) != reserved.end())
-    throw ImportError(origin, fmt::format("'{}' is a word of the .fuzzy language and cannot name a variable or term", text));
-  return text;
+/// `text` as a .fuzzy name: each character other than a letter, a digit or
+/// '_' becomes '_', a leading digit gets a '_' before it, a word of the
+/// language one after it (MATLAB names such as 'Food-Quality' are common).
+std::string fuzzy_name(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), '_');
+  if (std::find(reserved.begin(), reserved.end(), out) != reserved.end()) out += '_';
+  return out;
+}
+
+/// Renames `named` (variables, or one variable's terms) to .fuzzy names; a
+/// note for each name changed. Two names that would become one are an ImportError.
+template <class Named>
+std::vector<std::string> rename(std::vector<Named>& named, const std::string& origin) {
+  std::vector<std::string> notes;
+  std::set<std::string> taken;
+  for (auto& item : named) {
+    const std::string renamed = fuzzy_name(item.name);
+    if (!taken.insert(renamed).second)
+      throw ImportError(origin, fmt::format("'{}' would be '{}' in a .fuzzy file, which another name there already is", item.name, renamed));
+    if (renamed != item.name) notes.push_back(fmt::format("'{}' is '{}' there", renamed, item.name));
+    item.name = renamed;
+  }
+  return notes;
+}
+
+/// The system with .fuzzy names; what was renamed goes into the descriptions (comments).
+System with_fuzzy_names(System system) {
+  const auto note = [](std::string& description, const std::vector<std::string>& notes) {
+    for (const auto& n : notes) description += (description.empty() ? "" : "; ") + n;
+  };
+  note(system.description, rename(system.inputs, system.source));
+  std::vector<std::string> output_notes = rename(system.outputs, system.source);
+  note(system.description, output_notes);
+  for (auto& in : system.inputs) note(in.description, rename(in.terms, in.origin));
+  for (auto& out : system.outputs) note(out.description, rename(out.terms, out.origin));
+  if (system.name.empty()) system.name = "imported";
+  system.name = fuzzy_name(system.name);
+  return system;
 }
 
 std::string flags(bool lock_range, bool lock_previous, bool enabled) {
@@ -56,9 +88,9 @@ std::string comment(const std::string& origin, const std::string& description) {
 }
 
 /// An output's Constant is a bare number; an input's is written as a call (inputs take only shapes).
-std::string term(const Term& t, const std::string& origin, bool output) {
+std::string term(const Term& t, bool output) {
   const TermSpec& s = term_specs()[t.spec];
-  std::string text = "  " + name(t.name, origin) + " = ";
+  std::string text = fmt::format("  {} = ", t.name);
   if (s.keyword == "Constant" && output) return text + number_text(t.parameters[0]) + "\n";
   if (s.arity == TermArity::formula) return text + "function(" + t.formula.source + ")\n";
   std::vector<std::string> numbers;
@@ -68,14 +100,8 @@ std::string term(const Term& t, const std::string& origin, bool output) {
   return text + "\n";
 }
 
-/// A rule whose names .fuzzy takes (the variables and terms its propositions name), with its origin as a comment.
+/// A rule with its origin as a comment.
 std::string rule(const System& system, const SystemRule& r) {
-  for (const Condition& c : r.nodes) {
-    if (c.kind != Condition::Kind::proposition) continue;
-    const Proposition& p = c.proposition;
-    (void)name(p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name, r.origin);
-    if (p.term != no_term) (void)name((p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name, r.origin);
-  }
   return rule_text(system, r, Grouping::needed) + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
 }
 
@@ -107,28 +133,42 @@ std::string defuzzifier(const Defuzzifier& d) {
     case Defuzzifier::Family::none: return "none";
     case Defuzzifier::Family::integral: return fmt::format("{} {}", word(integral_defuzzifier_specs()[d.spec].keyword), d.resolution);
     case Defuzzifier::Family::weighted: break;
-    case Defuzzifier::Family::fis: return fmt::format("{} {}", fis_defuzzifier_specs()[d.spec].keyword, d.resolution);
+    case Defuzzifier::Family::fis: {
+      const FisDefuzzifierSpec& spec = fis_defuzzifier_specs()[d.spec];
+      return spec.defuzzify ? fmt::format("{} {}", spec.keyword, d.resolution) : std::string(spec.keyword);
+    }
   }
   return fmt::format("{} {}", word(weighted_defuzzifier_specs()[d.spec].keyword), word(weighted_type_names[static_cast<int>(d.type)]));
 }
 
+/// An output's aggregation and defuzzifier; under semantics matlab the top level's, one for all.
+std::string output_settings(const SystemOutput& o, const std::string& indent) {
+  std::string out;
+  if (o.aggregation != no_operator) out += indent + "aggregation " + word(snorm_specs()[o.aggregation].keyword) + "\n";
+  return out + indent + "defuzzifier " + defuzzifier(o.defuzzifier) + "\n";
+}
+
 std::string text_of(const System& system) {
-  std::string out = fmt::format("# Imported by fuzzc from {}: it means what fuzzylite 6 computes for it.\n", system.source);
+  const bool matlab = system.semantics == Semantics::matlab;
+  std::string out = fmt::format("# Imported by fuzzc from {}: it means what {} computes for it.\n", system.source,
+                                matlab ? "MATLAB's evalfis" : "fuzzylite 6");
   if (!system.description.empty()) out += "# " + system.description + "\n";
-  out += fmt::format("system {}\nsemantics fuzzylite\n", name(system.name.empty() ? std::string("imported") : system.name, system.source));
+  out += fmt::format("system {}\nsemantics {}\n", system.name, matlab ? "matlab" : "fuzzylite");
+  if (matlab && !system.outputs.empty()) out += "\n" + output_settings(system.outputs.front(), "");
   for (const auto& in : system.inputs) {
     out += fmt::format("\n{}", comment(in.origin, in.description));
-    out += fmt::format("input {}{}{} {{\n", name(in.name, in.origin), range(in.low, in.high), flags(in.lock_range, false, in.enabled));
-    for (const auto& t : in.terms) out += term(t, in.origin, false);
+    out += fmt::format("input {}{}{} {{\n", in.name, range(in.low, in.high), flags(in.lock_range, false, in.enabled));
+    for (const auto& t : in.terms) out += term(t, false);
     out += "}\n";
   }
   for (const auto& o : system.outputs) {
     out += fmt::format("\n{}", comment(o.origin, o.description));
-    out += fmt::format("output {}{}{} {{\n", name(o.name, o.origin), range(o.low, o.high), flags(o.lock_range, o.lock_previous, o.enabled));
-    for (const auto& t : o.terms) out += term(t, o.origin, true);
-    if (!std::isnan(o.default_value)) out += "  default = " + number_text(o.default_value) + "\n";
-    if (o.aggregation != no_operator) out += "  aggregation " + word(snorm_specs()[o.aggregation].keyword) + "\n";
-    out += "  defuzzifier " + defuzzifier(o.defuzzifier) + "\n";
+    out += fmt::format("output {}{}{} {{\n", o.name, range(o.low, o.high), flags(o.lock_range, o.lock_previous, o.enabled));
+    for (const auto& t : o.terms) out += term(t, true);
+    if (!matlab) {
+      if (!std::isnan(o.default_value)) out += "  default = " + number_text(o.default_value) + "\n";
+      out += output_settings(o, "  ");
+    }
     out += "}\n";
   }
   // A first block without a name (and enabled) is the top level's, as .fuzzy reads it back.
@@ -140,15 +180,16 @@ std::string text_of(const System& system) {
       out += block(system, rb, "");
       continue;
     }
-    const std::string block_name = rb.name.empty() ? fmt::format("block{}", b + 1) : rb.name;
-    out += fmt::format("block {}{} {{\n", name(block_name, rb.origin), rb.enabled ? "" : " disabled") + block(system, rb, "  ") + "}\n";
+    const std::string block_name = fuzzy_name(rb.name.empty() ? fmt::format("block{}", b + 1) : rb.name);
+    out += fmt::format("block {}{} {{\n", block_name, rb.enabled ? "" : " disabled") + block(system, rb, "  ") + "}\n";
   }
   return out;
 }
 
 }  // namespace
 
-std::string to_fuzzy(const System& system) {
+std::string to_fuzzy(const System& original) {
+  const System system = with_fuzzy_names(original);
   const std::string raw = text_of(system);
   const std::string file = system.source.empty() ? "imported.fuzzy" : system.source + ".fuzzy";
   const Source source{file, raw};

@@ -67,8 +67,9 @@ class Lowering {
     model_.system = file.system.text;
     model_.source = source_.name;
     if (file.semantics) {
-      diag_.error(file.semantics->position, "this file means what fuzzylite computes (semantics fuzzylite); this command reads only "
-                                            "files in fuzzc's own semantics so far (eval, explain, check and fmt read both)");
+      diag_.error(file.semantics->position, fmt::format("this file means what {} computes (semantics {}); this command reads only "
+                                                        "files in fuzzc's own semantics so far (eval, explain, check and fmt read both)",
+                                                        file.semantics->text == "matlab" ? "MATLAB's evalfis" : "fuzzylite", file.semantics->text));
       return std::nullopt;
     }
     refuse_fuzzylite_constructs(file);
@@ -119,7 +120,13 @@ class Lowering {
       if (node.kind == ast::ConditionNode::Kind::disjunction) needs_fuzzylite(node.position, "'or'");
       if (node.kind == ast::ConditionNode::Kind::clause && !node.clause.hedges.empty())
         needs_fuzzylite(node.clause.hedges.front().position, "a hedge");
+      if (node.kind == ast::ConditionNode::Kind::clause) refuse_power(node.clause);
     }
+  }
+
+  void refuse_power(const ast::Clause& clause) {
+    if (clause.power)
+      diag_.error(clause.power->position, "a power hedge (term^p, Octave's) needs 'semantics matlab' after the system's name (fuzzc's own semantics has none)");
   }
 
   void refuse_in(const ast::OperatorDecl& op) {
@@ -144,8 +151,10 @@ class Lowering {
         refuse_in(*op);
       } else if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) {
         refuse_in(rule->conditions);
-        for (const auto& c : rule->conclusions)
+        for (const auto& c : rule->conclusions) {
           if (!c.hedges.empty()) needs_fuzzylite(c.hedges.front().position, "a hedge");
+          refuse_power(c);
+        }
         if (rule->weight) needs_fuzzylite(rule->weight->position, "a rule's weight");
       } else if (const auto* map = std::get_if<ast::MapDecl>(&d)) {
         refuse_in(map->when);

@@ -1,6 +1,7 @@
-// The semantic pass for `semantics fuzzylite`: a .fuzzy file to the System it
-// means, names resolved and everything fuzzylite would find only when running
-// checked here, each message at the token it is about. The words are the
+// The semantic pass for `semantics fuzzylite` and `semantics matlab`: a .fuzzy
+// file to the System it means, names resolved and everything fuzzylite would
+// find only when running checked here, each message at the token it is about
+// (matlab_checks.hpp refuses what a FIS cannot hold). The words are the
 // spec lists' own, in snake case (`sigmoid_difference`, `algebraic_product`).
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/spec_list.hpp"
+#include "matlab_checks.hpp"
 #include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
@@ -24,9 +26,15 @@ class SystemLowering {
   SystemLowering(const Source& source, Diagnostics& diagnostics) : source_(source), diag_(diagnostics) {}
 
   std::optional<System> run(const ast::File& file) {
-    if (file.semantics->text != "fuzzylite") {
-      diag_.error(file.semantics->position, fmt::format("unknown semantics '{}'; fuzzc knows fuzzylite", file.semantics->text));
+    if (file.semantics->text != "fuzzylite" && file.semantics->text != "matlab") {
+      diag_.error(file.semantics->position, fmt::format("unknown semantics '{}'; fuzzc knows fuzzylite and matlab", file.semantics->text));
       return std::nullopt;
+    }
+    matlab_ = file.semantics->text == "matlab";
+    if (matlab_) {
+      check_matlab(file, diag_);
+      system_.semantics = Semantics::matlab;
+      system_.tolerance = Tolerance{0.0};
     }
     system_.name = file.system.text;
     system_.source = source_.name;
@@ -47,6 +55,8 @@ class SystemLowering {
     for (const auto& d : file.declarations)
       if (const auto* op = std::get_if<ast::OperatorDecl>(&d)) declare(*op);
     apply_output_defaults();
+    if (matlab_)
+      for (auto& out : system_.outputs) out.default_value = (out.low + out.high) / 2;  // evalfis when no rule fires
     read_terms();
     for (const auto& d : file.declarations) {
       if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) add(*rule);
@@ -174,6 +184,8 @@ class SystemLowering {
       out.aggregation = norm(op, snorm_specs(), "S-norm");
     } else if (op.value.text == "none") {
       out.defuzzifier = {};
+    } else if (matlab_) {
+      (void)read_fis_defuzzifier(words_of(op), out.defuzzifier, complain_);
     } else {
       (void)read_defuzzifier(words_of(op), fuzzy_spelling, out.defuzzifier, complain_);
     }
@@ -316,13 +328,28 @@ class SystemLowering {
     return std::nullopt;
   }
 
+  /// Octave's `term^p`, the hedge applied first (semantics matlab only).
+  bool power(const ast::Clause& c, std::vector<Hedge>& out) {
+    if (!c.power) return true;
+    if (!matlab_) {
+      error(c.power->position, "a power hedge (term^p, Octave's) needs 'semantics matlab'");
+      return false;
+    }
+    if (!(std::isfinite(c.power->value) && c.power->value > 0)) {
+      error(c.power->position, "the exponent of a power hedge is a positive number");
+      return false;
+    }
+    out.push_back({*find_spec(hedge_specs(), "power"), c.power->value});
+    return true;
+  }
+
   /// A clause of a condition: `any` stands in place of a term.
   bool proposition(const ast::Clause& c, Proposition& p) {
     const auto v = variable(c.variable);
     if (!v) return false;
     p.on_output = v->is_output;
     p.variable = v->index;
-    if (!hedges(c.hedges, p.hedges)) return false;
+    if (!hedges(c.hedges, p.hedges) || !power(c, p.hedges)) return false;
     if (c.term.text == "any") {
       p.hedges.push_back({*find_spelled(hedge_specs(), "any", fuzzy_spelling)});
       p.term = no_term;
@@ -369,7 +396,13 @@ class SystemLowering {
       return false;
     }
     out.output = v->index;
-    if (!hedges(c.hedges, out.hedges)) return false;
+    if (!hedges(c.hedges, out.hedges) || !power(c, out.hedges)) return false;
+    const Defuzzifier& d = system_.outputs[out.output].defuzzifier;
+    if (matlab_ && !out.hedges.empty() && d.family == Defuzzifier::Family::fis && fis_defuzzifier_specs()[d.spec].defuzzify) {
+      error(c.hedges.empty() ? c.power->position : c.hedges.front().position,
+            "a mamdani consequent with NOT or a hedge changes the output set itself; fuzzc cannot express that yet");
+      return false;
+    }
     if (c.term.text == "any") {
       error(c.term.position, "'any' has no place in a conclusion");
       return false;
@@ -416,7 +449,7 @@ class SystemLowering {
         for (std::size_t k = 0; k < map.outputs.size(); ++k) {
           ast::Condition written = map.when;
           const auto clause = [&](const ast::Name& variable, const ast::Name& term) {
-            written.push_back({ast::ConditionNode::Kind::clause, {variable, {}, term}, variable.position});
+            written.push_back({ast::ConditionNode::Kind::clause, {variable, {}, term, std::nullopt}, variable.position});
             if (written.size() > 1) written.push_back({ast::ConditionNode::Kind::conjunction, {}, variable.position});
           };
           clause(map.row_variables[k], row.label);
@@ -426,7 +459,7 @@ class SystemLowering {
           rule.text = fmt::format("{} is {} and {} is {} then {} is {}", map.row_variables[k].text, row.label.text, map.column_variable.text,
                                   map.columns[c].text, map.outputs[k].text, row.cells[c].text);
           bool ok = condition(written, block, rule.nodes);
-          ok = conclusion({map.outputs[k], {}, row.cells[c]}, b, rule.conclusions.emplace_back()) && ok;
+          ok = conclusion({map.outputs[k], {}, row.cells[c], std::nullopt}, b, rule.conclusions.emplace_back()) && ok;
           if (ok) block.rules.push_back(std::move(rule));
         }
       }
@@ -445,6 +478,7 @@ class SystemLowering {
   Diagnostics& diag_;
   System system_;
   long block_offset_ = 0;
+  bool matlab_ = false;
   std::map<std::string, Variable, std::less<>> variables_;
   std::vector<const ast::InputDecl*> inputs_;
   std::vector<const ast::OutputDecl*> outputs_;

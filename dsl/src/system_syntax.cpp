@@ -1,5 +1,8 @@
 #include "system_syntax.hpp"
 
+#include "fuzzy/dsl/fis.hpp"
+#include "fuzzy/engine/spec_list.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -290,6 +293,31 @@ bool read_defuzzifier(const std::vector<Word>& w, Spelling spelling, Defuzzifier
   return false;
 }
 
+bool read_fis_defuzzifier(const std::vector<Word>& w, Defuzzifier& d, const Complain& complain) {
+  constexpr int max_points = 1000000;
+  const auto specs = fis_defuzzifier_specs();
+  const auto spec = find_spec(specs, w[0].text);
+  if (!spec) {
+    complain(w[0].byte, fmt::format("unknown defuzzifier '{}' under semantics matlab: expected none, {}", w[0].text, keywords_of(specs)));
+    return false;
+  }
+  d = Defuzzifier{Defuzzifier::Family::fis, *spec, fis_sample_points, WeightedType::automatic};
+  const bool integrates = specs[*spec].defuzzify != nullptr;
+  if (w.size() > (integrates ? 2u : 1u)) {
+    complain(w[integrates ? 2 : 1].byte, integrates ? "a defuzzifier takes one parameter at most" : fmt::format("{} takes no parameters", w[0].text));
+    return false;
+  }
+  if (w.size() == 2) {
+    const auto n = fll_number(w[1].text);
+    if (!n || *n != std::floor(*n) || *n < 2 || *n > max_points) {
+      complain(w[1].byte, fmt::format("expected the number of points, a whole number from 2 to {}, not '{}'", max_points, w[1].text));
+      return false;
+    }
+    d.resolution = static_cast<int>(*n);
+  }
+  return true;
+}
+
 bool read_formula(Word text, const System& system, Formula& formula, const Complain& complain) {
   // fuzzylite's tokens: these characters stand alone, the rest split at blanks.
   std::vector<Word> words = split_words(text.text, text.byte, "()!~^*/%+-,");
@@ -312,12 +340,20 @@ void check_system(const System& system, const std::vector<Concluded>& concluded,
     const Defuzzifier& d = out.defuzzifier;
     if (d.family == Defuzzifier::Family::none) {
       complain(byte, fmt::format("output '{}' has no defuzzifier, so a rule that concludes it cannot be evaluated", out.name));
-    } else if (d.family == Defuzzifier::Family::integral) {
-      const std::string name = spelled(integral_defuzzifier_specs()[d.spec].keyword, spelling);
+    } else if (d.family == Defuzzifier::Family::integral || (d.family == Defuzzifier::Family::fis && fis_defuzzifier_specs()[d.spec].defuzzify)) {
+      const bool fis = d.family == Defuzzifier::Family::fis;
+      const std::string name = fis ? std::string(fis_defuzzifier_specs()[d.spec].keyword) : spelled(integral_defuzzifier_specs()[d.spec].keyword, spelling);
       if (out.aggregation == no_operator)
         complain(byte, fmt::format("output '{}' is defuzzified by {} and needs an aggregation (it has none)", out.name, name));
       if (system.blocks[block].implication == no_operator)
         complain(byte, fmt::format("output '{}' is defuzzified by {}, so this rule block needs an implication (it has none)", out.name, name));
+      if (fis && term_specs()[out.terms[term].spec].takagi_sugeno)
+        complain(byte, fmt::format("output '{}' is defuzzified by {} (Mamdani), so its terms are membership functions, not '{}'", out.name, name,
+                                   out.terms[term].name));
+    } else if (d.family == Defuzzifier::Family::fis) {
+      if (!term_specs()[out.terms[term].spec].takagi_sugeno)
+        complain(byte, fmt::format("output '{}' is defuzzified by {} (Sugeno), so its terms are numbers or linear(...), not '{}'", out.name,
+                                   fis_defuzzifier_specs()[d.spec].keyword, out.terms[term].name));
     } else if (d.type != WeightedType::takagi_sugeno) {
       const TermSpec& s = term_specs()[out.terms[term].spec];
       if (!s.monotonic && !s.takagi_sugeno)

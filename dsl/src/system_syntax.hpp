@@ -40,6 +40,10 @@ bool read_activation(const std::vector<Word>& words, Spelling spelling, RuleBloc
 /// words[0] names the defuzzifier (not none), words[1] is its resolution or type. False after complaining.
 bool read_defuzzifier(const std::vector<Word>& words, Spelling spelling, Defuzzifier& defuzzifier, const Complain& complain);
 
+/// words[0] names one of MATLAB's defuzzification methods (semantics matlab),
+/// words[1] a Mamdani one's number of points (101 when not given). False after complaining.
+bool read_fis_defuzzifier(const std::vector<Word>& words, Defuzzifier& defuzzifier, const Complain& complain);
+
 /// Reads `text` (fuzzylite's formula language) into `formula` against the
 /// system's variables. False after complaining.
 bool read_formula(Word text, const System& system, Formula& formula, const Complain& complain);

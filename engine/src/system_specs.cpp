@@ -575,27 +575,30 @@ std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept {
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
 std::span<const FisDefuzzifierSpec> fis_defuzzifier_specs() noexcept { return fis_defuzzifiers; }
 
-std::optional<std::size_t> System::input_index(std::string_view name) const noexcept { return index_by_name(inputs, name); }
-std::optional<std::size_t> System::output_index(std::string_view name) const noexcept { return index_by_name(outputs, name); }
+std::optional<std::size_t> System::input_index(std::string_view wanted) const noexcept { return index_by_name(inputs, wanted); }
+std::optional<std::size_t> System::output_index(std::string_view wanted) const noexcept { return index_by_name(outputs, wanted); }
 
-std::string hedge_text(const Hedge& hedge) {
-  const auto& spec = hedges[hedge.spec];
-  return spec.takes_exponent ? fmt::format("{} {}", spec.keyword, number_text(hedge.exponent)) : std::string(spec.keyword);
+namespace {
+/// `[hedges] term`, a power hedge (always the last, applied first) as `term^p`.
+std::string hedged(const std::vector<Hedge>& hedges_written, const std::string& term) {
+  std::string out;
+  const bool power = !hedges_written.empty() && hedges[hedges_written.back().spec].takes_exponent;
+  for (std::size_t h = 0; h + (power ? 1 : 0) < hedges_written.size(); ++h) out.append(" ").append(hedges[hedges_written[h].spec].keyword);
+  if (!term.empty()) out.append(" ").append(term);
+  if (power) out.append("^").append(number_text(hedges_written.back().exponent));
+  return out;
 }
+}  // namespace
 
 std::string proposition_text(const System& system, const Proposition& p) {
   const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
-  std::string out = name + " is";
-  for (const Hedge& h : p.hedges) out.append(" ").append(hedge_text(h));
-  if (p.term != no_term) out += " " + (p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms)[p.term].name;
-  return out;
+  const auto& terms = p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms;
+  return fmt::format("{} is{}", name, hedged(p.hedges, p.term == no_term ? std::string() : terms[p.term].name));
 }
 
 std::string conclusion_text(const System& system, const Conclusion& c) {
   const SystemOutput& out = system.outputs[c.output];
-  std::string text = out.name + " is";
-  for (const Hedge& h : c.hedges) text.append(" ").append(hedge_text(h));
-  return text + " " + out.terms[c.term].name;
+  return fmt::format("{} is{}", out.name, hedged(c.hedges, out.terms[c.term].name));
 }
 
 namespace {

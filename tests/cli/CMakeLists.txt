@@ -70,17 +70,42 @@ endforeach()
 fuzzc_cli_test(eval_imported EXIT 0
   STDOUT "^inputX,outputFx,trueFx,diffFx\n1,0.84,0.8414709848078965,0.001470984807896536\n0,0.84,nan,nan\n10,0.84,-0.05440211108893698,0.894402111088937\n$"
   COMMAND $<TARGET_FILE:fuzzc> eval tests/golden/approximation.fuzzy --csv ${data}/approximation_rows.csv)
-fuzzc_cli_test(import_not_fll EXIT 2 STDERR "import: 'rules/segway.fuzzy' is not an .fll file" COMMAND $<TARGET_FILE:fuzzc> import rules/segway.fuzzy)
-fuzzc_cli_test(import_name_not_fuzzy EXIT 1
-  STDERR "dotted_name.fll:2: error: 'in.put' cannot be a name in a .fuzzy file \\(letters, digits and '_', not starting with a digit\\)"
+fuzzc_cli_test(import_not_fll EXIT 2 STDERR "import: 'rules/segway.fuzzy' is not an .fll or .fis file" COMMAND $<TARGET_FILE:fuzzc> import rules/segway.fuzzy)
+# A name .fuzzy cannot hold is written with '_' for each other character, and the comment says so.
+fuzzc_cli_test(import_renames EXIT 0
+  STDOUT "# 'in_put' is 'in.put' there\nsystem dotted\n.*input in_put range 0 .. 1 {\n.*if in_put is A then y is c"
   COMMAND $<TARGET_FILE:fuzzc> import ${data}/dotted_name.fll)
-fuzzc_cli_test(import_help EXIT 0 STDOUT "usage: fuzzc import FILE.fll \\[-o OUT.fuzzy\\]" COMMAND $<TARGET_FILE:fuzzc> import --help)
+fuzzc_cli_test(import_help EXIT 0 STDOUT "usage: fuzzc import FILE.fll\\|FILE.fis \\[-o OUT.fuzzy\\]" COMMAND $<TARGET_FILE:fuzzc> import --help)
+
+# MATLAB's FIS: Octave's toolkit examples (Debian's octave-fuzzy-logic-toolkit) read directly and imported.
+set(octave_examples /usr/share/octave/packages/fuzzy-logic-toolkit-0.4.6)
+if(EXISTS ${octave_examples}/investment_portfolio.fis)
+  foreach(stem investment_portfolio sugeno_tip_calculator)
+    fuzzc_cli_test(golden_import_${stem} EXIT 0
+      STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/${stem}.fuzzy
+      REFRESH "build/dsl/fuzzc/fuzzc import ${octave_examples}/${stem}.fis -o tests/golden/${stem}.fuzzy"
+      COMMAND $<TARGET_FILE:fuzzc> import ${octave_examples}/${stem}.fis)
+    fuzzc_cli_test(golden_import_${stem}_is_formatted EXIT 0 COMMAND $<TARGET_FILE:fuzzc> fmt --check tests/golden/${stem}.fuzzy)
+  endforeach()
+  # The three tips at (Food-Quality, Service) = (5, 5); Octave's evalfis prints
+  # 10.868108506072003 13.680879449403406 19.138418304699996 (the middle one an
+  # ulp away: it merges the equal consequents first, fuzzc sums over rules).
+  fuzzc_cli_test(eval_fis EXIT 0
+    STDOUT "^Food-Quality,Service,Cheap-Tip,Average-Tip,Generous-Tip\n5,5,10.868108506072003,13.680879449403408,19.138418304699996\n$"
+    COMMAND $<TARGET_FILE:fuzzc> eval ${octave_examples}/sugeno_tip_calculator.fis --csv ${data}/tips.csv)
+  fuzzc_cli_test(export_fis_from_fis EXIT 0
+    STDOUT "Type='sugeno'.*AggMethod='sum'.*\\[Rules\\]\n1.30 1.30, 1.30 1.20 1 \\(1\\) : 1\n"
+    COMMAND $<TARGET_FILE:fuzzc> export ${octave_examples}/sugeno_tip_calculator.fis --to fis -o -)
+  fuzzc_cli_test(export_matlab_to_fll_refused EXIT 1
+    STDERR "cannot export to fll: .*means what MATLAB's evalfis computes, which an FLL file cannot say; export it to FIS instead"
+    COMMAND $<TARGET_FILE:fuzzc> export tests/golden/investment_portfolio.fuzzy --to fll -o -)
+endif()
 # A fuzzylite system exported back to FLL, key for key.
 fuzzc_cli_test(export_system_fll EXIT 0
   STDOUT "OutputVariable: outputFx\n  enabled: true\n  range: -1 1\n  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage TakagiSugeno\n  default: nan\n  lock-previous: true\n  term: f1 Constant 0.84\n"
   COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fll -o -)
 fuzzc_cli_test(export_system_fis_refused EXIT 1
-  STDERR "approximation.fuzzy: error: cannot export to fis: a system in fuzzylite's semantics goes only to FLL so far \\(--to fll\\)"
+  STDERR "approximation.fuzzy: error: cannot export to fis: .*approximation.fuzzy means what fuzzylite computes, which a FIS cannot say"
   COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fis -o -)
 # check and explain on fuzzylite systems
 fuzzc_cli_test(check_fll EXIT 0

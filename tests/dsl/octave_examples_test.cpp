@@ -21,6 +21,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -29,7 +31,9 @@
 
 #include "../octave.hpp"
 #include "fuzzy/dsl/fis.hpp"
+#include "fuzzy/dsl/import.hpp"
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/inference.hpp"
 
 namespace {
@@ -103,21 +107,12 @@ double octave_mamdani(const fuzzy::System& system, const fuzzy::SystemTrace& tra
   return trapz_centroid(x, y);
 }
 
-/// The file's AggMethod: MATLAB ignores it in a Sugeno system (so the System
-/// does not keep it), Octave merges with it.
-std::string aggregation_method(const fs::path& path) {
-  const std::string text = fuzzy::dsl::read_source(path.string()).text;
-  const auto key = text.find("AggMethod");
-  REQUIRE(key != std::string::npos);
-  const auto open = text.find('\'', key), close = text.find('\'', open + 1);
-  return text.substr(open + 1, close - open - 1);
-}
-
 /// What the toolkit computes for a Sugeno output: fuzzc's fired conclusions,
-/// those at the same value merged by the AggMethod, then Σ w·z / Σ w.
-double octave_sugeno(const fuzzy::System& system, const fuzzy::SystemTrace& trace, const fuzzy::SystemState& state, std::size_t o,
-                     const std::string& aggregation, bool& merged) {
-  REQUIRE((aggregation == "max" || aggregation == "sum"));  // what the examples use
+/// those at the same value merged by the AggMethod (which the System keeps
+/// for that, though MATLAB ignores it), then Σ w·z / Σ w.
+double octave_sugeno(const fuzzy::System& system, const fuzzy::SystemTrace& trace, const fuzzy::SystemState& state, std::size_t o, bool& merged) {
+  const auto& out = system.outputs[o];
+  REQUIRE(out.aggregation != fuzzy::no_operator);  // the examples all give an AggMethod
   const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
   std::map<double, double> at;  // value -> merged degree
   merged = false;
@@ -126,7 +121,7 @@ double octave_sugeno(const fuzzy::System& system, const fuzzy::SystemTrace& trac
     const auto [it, fresh] = at.emplace(z, a.degree);
     if (fresh) continue;
     merged = true;
-    it->second = aggregation == "max" ? std::max(it->second, a.degree) : it->second + a.degree;
+    it->second = fuzzy::snorm_specs()[out.aggregation].apply(it->second, a.degree, system.tolerance);
   }
   double sum = 0, weights = 0;
   for (const auto& [z, w] : at) sum += w * z, weights += w;
@@ -149,7 +144,6 @@ TEST_CASE("Octave's toolkit examples: fuzzc agrees with evalfis, and each known 
   const auto system = read(path);
   const auto points = points_for(system);
   const auto octave = test::octave_evalfis(path, points);
-  const std::string aggregation = aggregation_method(path);
 
   int equal = 0, trapz = 0, merged = 0, no_rule = 0;
   double worst = 0, worst_difference = 0;
@@ -171,7 +165,7 @@ TEST_CASE("Octave's toolkit examples: fuzzc agrees with evalfis, and each known 
         continue;
       }
       bool had_merge = false;
-      const double rebuilt = is_mamdani(system) ? octave_mamdani(system, trace, state, o) : octave_sugeno(system, trace, state, o, aggregation, had_merge);
+      const double rebuilt = is_mamdani(system) ? octave_mamdani(system, trace, state, o) : octave_sugeno(system, trace, state, o, had_merge);
       const double scale = std::max(1.0, std::abs(theirs));
       worst = std::max(worst, std::abs(rebuilt - theirs) / scale);
       CHECK_THAT(rebuilt, Catch::Matchers::WithinAbs(theirs, 1e-12 * scale));
@@ -190,4 +184,49 @@ TEST_CASE("Octave's toolkit examples: fuzzc agrees with evalfis, and each known 
                    "fuzzc (MATLAB's meaning) within {:.1e}",
                    example, points.size(), equal, trapz, merged, no_rule, worst, worst_difference));
   CHECK(equal + trapz + merged + no_rule == static_cast<int>(points.size() * system.outputs.size()));
+}
+
+TEST_CASE("Octave's toolkit examples round-trip: import gives the same outputs bit for bit, the FIS export reads back to the same system "
+          "and evalfis computes the same from it",
+          "[fis][octave][import]") {
+  const std::string example = GENERATE("cubic_approximator", "heart_disease_risk", "investment_portfolio", "linear_tip_calculator",
+                                       "mamdani_tip_calculator", "sugeno_tip_calculator");
+  const fs::path path = toolkit / (example + ".fis");
+  if (!fs::exists(path)) {
+    WARN("Octave's fuzzy-logic-toolkit is not installed: " << path << " not checked");
+    return;
+  }
+  const auto system = read(path);
+  const auto points = points_for(system);
+
+  // .fis -> .fuzzy (semantics matlab) -> System: the same outputs at every point, bit for bit.
+  const fuzzy::dsl::Source imported{example + ".fuzzy", fuzzy::dsl::to_fuzzy(system)};
+  fuzzy::dsl::Diagnostics diagnostics;
+  const auto back = fuzzy::dsl::load_system(imported, diagnostics);
+  INFO(fuzzy::dsl::format(imported, diagnostics) << imported.text);
+  REQUIRE(back.has_value());
+  for (const auto& x : points) {
+    auto a = fuzzy::initial_state(system), b = fuzzy::initial_state(*back);
+    const auto ours = fuzzy::evaluate(system, x, a), theirs = fuzzy::evaluate(*back, x, b);
+    REQUIRE(ours.size() == theirs.size());
+    for (std::size_t o = 0; o < ours.size(); ++o) CHECK(std::memcmp(&ours[o], &theirs[o], sizeof(double)) == 0);
+  }
+
+  // System -> FIS -> System: the same system.
+  const std::string exported = fuzzy::export_fis(system);
+  const fuzzy::dsl::Source fis{example + ".fis", exported};
+  fuzzy::dsl::Diagnostics fis_diagnostics;
+  const auto reread = fuzzy::dsl::read_fis(fis, fis_diagnostics);
+  INFO(fuzzy::dsl::format(fis, fis_diagnostics) << exported);
+  REQUIRE(reread.has_value());
+  CHECK(fuzzy::same_meaning(*reread, system));
+
+  // And Octave's evalfis on fuzzc's FIS computes exactly what it does on the original.
+  if (!test::octave_toolkit_installed()) return;
+  const auto dir = fs::temp_directory_path() / fmt::format("fuzzc_export_{}_{}", ::getpid(), example);
+  fs::create_directories(dir);
+  std::ofstream(dir / "exported.fis") << exported;
+  const auto original = test::octave_evalfis(path, points), ours = test::octave_evalfis(dir / "exported.fis", points);
+  fs::remove_all(dir);
+  for (std::size_t p = 0; p < points.size(); ++p) CHECK(original[p] == ours[p]);
 }

@@ -80,6 +80,7 @@ struct Clause {
   Name variable;
   std::vector<Name> hedges;  ///< as written, before the term
   Name term;
+  std::optional<Number> power;  ///< `term^p` (semantics matlab): Octave's hedge μ^p, applied first
 };
 
 /// A condition in postfix order: clauses, `and` / `or` over the two before,
@@ -137,7 +138,7 @@ struct Comment {
 
 struct File {
   Name system;
-  std::optional<Name> semantics;  ///< `semantics fuzzylite`: the file means what fuzzylite 6 computes
+  std::optional<Name> semantics;  ///< `semantics fuzzylite` or `matlab`: the file means what fuzzylite 6 or MATLAB's evalfis computes
   std::vector<Declaration> declarations;  ///< in source order
   std::vector<Comment> comments;          ///< in source order
 };

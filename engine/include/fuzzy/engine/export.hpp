@@ -38,4 +38,9 @@ struct ExportError : std::runtime_error {
 /// stops with an error, and other tools pick a value of their own.
 [[nodiscard]] std::string export_fis(const Model& model);
 
+/// A System in MATLAB's semantics (from a FIS or `semantics matlab`) as a FIS
+/// that reads back to the same system; anything else throws ExportError (a
+/// fuzzylite system means what a FIS cannot say).
+[[nodiscard]] std::string export_fis(const System& system);
+
 }  // namespace fuzzy

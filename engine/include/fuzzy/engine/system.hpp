@@ -90,7 +90,8 @@ struct HedgeSpec {
 };
 [[nodiscard]] std::span<const HedgeSpec> hedge_specs() noexcept;
 
-/// A hedge as a rule applies it.
+/// A hedge as a rule applies it. A `power` hedge, when there is one, is the
+/// last of its list (the first applied): FIS readers and .fuzzy's `term^p` put it there.
 struct Hedge {
   std::size_t spec = 0;   ///< into hedge_specs()
   double exponent = 1.0;  ///< HedgeSpec::takes_exponent only
@@ -306,10 +307,8 @@ struct System {
 /// origins, descriptions, rule and formula texts).
 [[nodiscard]] bool same_meaning(const System& a, const System& b);
 
-/// A hedge's name, and its exponent after it for `power`.
-[[nodiscard]] std::string hedge_text(const Hedge& hedge);
-
-/// `variable is [hedges] term` (or `any`) as FLL and .fuzzy both write it.
+/// `variable is [hedges] term` (or `any`) as FLL and .fuzzy both write it
+/// (`term^p` for a power hedge).
 [[nodiscard]] std::string proposition_text(const System& system, const Proposition& proposition);
 
 /// `output is [hedges] term`.
