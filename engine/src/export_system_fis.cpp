@@ -37,15 +37,20 @@ std::string term_line(std::size_t k, const Term& t, std::size_t inputs) {
   return fmt::format("MF{}='{}':'{}',[{}]\n", k + 1, t.name, entry->fis, fmt::join(numbers, " "));
 }
 
-/// Octave's fractional code for the hedge x^h: h/10 after the term's number.
-std::string code(std::size_t term, bool negated, double exponent, const std::string& rule) {
+/// Octave's hedge code h for an exponent the System applies: μ^h in an
+/// antecedent, d^(1/h) in a Sugeno consequent (`inverse`); h is 0.1 to 9.9 in
+/// tenths, and must give back exactly the exponent the FIS reader computes.
+double octave_code(double applied, bool inverse, const std::string& rule) {
+  const double h = std::round((inverse ? 1 / applied : applied) * 10) / 10;
+  if (h < 0.1 || h > 9.9 || (inverse ? 1 / h : h) != applied)
+    throw ExportError(fmt::format("{}: the hedge ^{} has no FIS code (Octave's codes give exponents 0.1 to 9.9 in tenths)", rule, number_text(applied)));
+  return h;
+}
+
+/// A rule code: the term's number, Octave's hedge h as the fraction h/10, negative for NOT.
+std::string code(std::size_t term, bool negated, double h) {
   std::string number = fmt::format("{}", term + 1);
-  if (exponent != 0) {
-    const double tenths = std::round(exponent * 10);
-    if (tenths < 1 || tenths > 99 || tenths / 10 != exponent)
-      throw ExportError(fmt::format("{}: the hedge ^{} has no FIS code (Octave's codes give 0.1 to 9.9 in tenths)", rule, number_text(exponent)));
-    number += fmt::format(".{:02}", static_cast<int>(tenths));
-  }
+  if (h != 0) number += fmt::format(".{:02}", static_cast<int>(std::round(h * 10)));
   return negated ? "-" + number : number;
 }
 
@@ -81,7 +86,7 @@ std::string rule_line(const System& system, const SystemRule& rule) {
       continue;  // code 0: AND folds a 1 in, OR a 0; the all-`any` rules are below
     }
     every_any = false;
-    antecedent[p.variable] = code(p.term, h.negated, h.exponent, where);
+    antecedent[p.variable] = code(p.term, h.negated, h.exponent == 0 ? 0 : octave_code(h.exponent, false, where));
   }
   bool connection_or = disjunction;
   if (every_any) {
@@ -94,7 +99,7 @@ std::string rule_line(const System& system, const SystemRule& rule) {
   }
   for (const Conclusion& c : rule.conclusions) {
     const Hedges h = hedges_of(c.hedges, where);
-    consequent[c.output] = code(c.term, h.negated, h.exponent == 0 ? 0 : 1 / h.exponent, where);  // the reader gives d^(1/h)
+    consequent[c.output] = code(c.term, h.negated, h.exponent == 0 ? 0 : octave_code(h.exponent, true, where));
   }
   return fmt::format("{}, {} ({}) : {}\n", fmt::join(antecedent, " "), fmt::join(consequent, " "), number_text(rule.weight), connection_or ? 2 : 1);
 }
@@ -119,12 +124,14 @@ std::string export_fis(const System& system) {
   std::size_t rules = block.rules.size();
   std::string out = fmt::format(
       "% Exported by fuzzc from {}.\n\n[System]\nName='{}'\nType='{}'\nVersion=2.0\nNumInputs={}\nNumOutputs={}\nNumRules={}\n"
-      "AndMethod='{}'\nOrMethod='{}'\nImpMethod='{}'\nAggMethod='{}'\nDefuzzMethod='{}'\n",
+      "AndMethod='{}'\nOrMethod='{}'\n",
       system.source, system.name, mamdani ? "mamdani" : "sugeno", system.inputs.size(), system.outputs.size(), rules,
-      norm_name(fis_tnorms(), tnorm_specs(), block.conjunction, "min"), norm_name(fis_snorms(), snorm_specs(), block.disjunction, "max"),
-      norm_name(fis_tnorms(), tnorm_specs(), block.implication, "prod"),
-      norm_name(fis_snorms(), snorm_specs(), first ? first->aggregation : no_operator, "sum"),
-      first ? fis_defuzzifier_specs()[first->defuzzifier.spec].keyword : "centroid");
+      norm_name(fis_tnorms(), tnorm_specs(), block.conjunction, "min"), norm_name(fis_snorms(), snorm_specs(), block.disjunction, "max"));
+  // A Sugeno FIS may leave out the two evalfis ignores there.
+  const std::size_t aggregation = first ? first->aggregation : no_operator;
+  if (mamdani || block.implication != no_operator) out += fmt::format("ImpMethod='{}'\n", norm_name(fis_tnorms(), tnorm_specs(), block.implication, "min"));
+  if (mamdani || aggregation != no_operator) out += fmt::format("AggMethod='{}'\n", norm_name(fis_snorms(), snorm_specs(), aggregation, "max"));
+  out += fmt::format("DefuzzMethod='{}'\n", first ? fis_defuzzifier_specs()[first->defuzzifier.spec].keyword : "centroid");
   for (std::size_t i = 0; i < system.inputs.size(); ++i) {
     const auto& in = system.inputs[i];
     out += fmt::format("\n[Input{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", i + 1, in.name, number_text(in.low), number_text(in.high), in.terms.size());

@@ -254,7 +254,7 @@ fuzzc_cli_test(export_fis_shared_values EXIT 1
 add_test(NAME cli.catalogue_keeps_outputs
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DCASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/bad
                  -DFLL_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fll_bad -DFUZZYLITE_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_bad
-                 -DFIS_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fis_bad
+                 -DFIS_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/fis_bad -DMATLAB_CASES=${PROJECT_SOURCE_DIR}/tests/dsl/cases/matlab_bad
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/catalogue_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_outputs.cmake)
 
 # segway-sim sweep: the (q, M1) map; of the four runs only q = 1 at 7 N·m holds (its limit is 7.28; q = 0.9 holds less)

@@ -41,3 +41,4 @@ catalogue(${CASES}/*.fuzzy 40 "compile -o out.hpp" "export --to fll -o out.fll" 
 catalogue(${FLL_CASES}/*.fll 30 "import -o out.fuzzy" "export --to fll -o out.fll")
 catalogue(${FUZZYLITE_CASES}/*.fuzzy 10 "export --to fll -o out.fll")
 catalogue(${FIS_CASES}/*.fis 30 "import -o out.fuzzy" "export --to fis -o out.fis")
+catalogue(${MATLAB_CASES}/*.fuzzy 15 "export --to fis -o out.fis")

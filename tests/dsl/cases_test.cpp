@@ -13,6 +13,7 @@
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/import.hpp"
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/export.hpp"
 
 namespace {
 
@@ -113,6 +114,32 @@ TEST_CASE("broken files under semantics fuzzylite are refused, each with its mes
   REQUIRE(files.size() >= 10);
   for (const auto& path : files)
     DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::load_system); }
+}
+
+TEST_CASE("files under semantics matlab refuse what a FIS cannot hold, each at its place", "[dsl][cases][matlab]") {
+  const auto files = cases("matlab_bad");
+  REQUIRE(files.size() >= 15);
+  for (const auto& path : files)
+    DYNAMIC_SECTION(fs::path(path).filename().string()) { check_refused(path, fuzzy::dsl::load_system); }
+}
+
+TEST_CASE("files under semantics matlab read, and export to a FIS that reads back to the same system", "[dsl][cases][matlab]") {
+  for (const auto& path : cases("matlab_good")) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      const auto source = fuzzy::dsl::read_source(path);
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::load_system(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      REQUIRE(system.has_value());
+      CHECK(diagnostics.items().empty());
+      const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(*system)};
+      fuzzy::dsl::Diagnostics again;
+      const auto back = fuzzy::dsl::read_fis(fis, again);
+      INFO(fuzzy::dsl::format(fis, again) << fis.text);
+      REQUIRE(back.has_value());
+      CHECK(fuzzy::same_meaning(*back, *system));
+    }
+  }
 }
 
 TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {
