@@ -3,29 +3,43 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 namespace fuzzy {
 namespace {
 
-/// How many of the output's `resolution` sample points fall where the term
-/// exceeds the tolerance, and how wide that stretch is, measured on a grid
-/// 16 times finer.
+/// The points an output's integrating defuzzifier samples: fuzzylite's
+/// `resolution` cell middles, or MATLAB's `points` from end to end.
+struct Grid {
+  int count;
+  bool ends;  ///< MATLAB's, both ends included
+  [[nodiscard]] double at(int i, double low, double high) const {
+    return ends ? low + (high - low) / (count - 1) * i : low + (i + 0.5) * ((high - low) / count);
+  }
+};
+
+/// How many of the grid's points fall where the term exceeds the tolerance,
+/// and how wide that stretch is, measured on a grid 16 times finer.
 struct Support {
   int samples = 0;
   double width = 0;
 };
 
-Support support(const Term& term, const SystemOutput& out, const TermContext& context) {
-  const int n = out.defuzzifier.resolution;
-  const double dx = (out.high - out.low) / n;
+Support support(const Term& term, const SystemOutput& out, const Grid& grid, const TermContext& context) {
   Support s;
-  for (int i = 0; i < n; ++i)
-    if (term.membership(out.low + (i + 0.5) * dx, context) > context.tolerance.epsilon) ++s.samples;
-  const int fine = 16 * n;
+  for (int i = 0; i < grid.count; ++i)
+    if (term.membership(grid.at(i, out.low, out.high), context) > context.tolerance.epsilon) ++s.samples;
+  const int fine = 16 * grid.count;
   const double fx = (out.high - out.low) / fine;
   for (int i = 0; i < fine; ++i)
     if (term.membership(out.low + (i + 0.5) * fx, context) > context.tolerance.epsilon) s.width += fx;
   return s;
+}
+
+std::optional<Grid> grid_of(const Defuzzifier& d) {
+  if (d.family == Defuzzifier::Family::integral) return Grid{d.resolution, false};
+  if (d.family == Defuzzifier::Family::fis && fis_defuzzifier_specs()[d.spec].defuzzify) return Grid{d.resolution, true};
+  return std::nullopt;
 }
 
 }  // namespace
@@ -36,7 +50,8 @@ std::vector<SystemWarning> warnings(const System& system) {
   const std::vector<double> inputs(system.inputs.size(), 0.0), outputs(system.outputs.size(), 0.0);
   const TermContext context{system.tolerance, inputs, outputs};
   for (const SystemOutput& o : system.outputs) {
-    if (o.defuzzifier.family != Defuzzifier::Family::integral || !std::isfinite(o.low + o.high)) continue;
+    const auto grid = grid_of(o.defuzzifier);
+    if (!grid || !std::isfinite(o.low + o.high)) continue;
     const double beyond = 1e-9 * (o.high - o.low);
     for (const Term& t : o.terms) {
       for (const double edge : {o.low, o.high}) {
@@ -47,12 +62,12 @@ std::vector<SystemWarning> warnings(const System& system) {
                                                "leaves out the part of the set past it",
                                                t.name, o.name, mu, edge)});
       }
-      const Support s = support(t, o, context);
+      const Support s = support(t, o, *grid, context);
       if (s.width > 0 && s.samples < min_samples) {
-        const int needed = static_cast<int>(std::ceil(min_samples * (o.high - o.low) / s.width));
-        out.push_back({o.origin, fmt::format("resolution {} samples term '{}' of output '{}' at {} point{} (it is {:.3g} wide); "
-                                             "give at least {}",
-                                             o.defuzzifier.resolution, t.name, o.name, s.samples, s.samples == 1 ? "" : "s", s.width, needed)});
+        const int needed = static_cast<int>(std::ceil(min_samples * (o.high - o.low) / s.width)) + (grid->ends ? 1 : 0);
+        out.push_back({o.origin, fmt::format("{} {} samples term '{}' of output '{}' at {} point{} (it is {:.3g} wide); give at least {}",
+                                             grid->ends ? "the number of points" : "resolution", grid->count, t.name, o.name, s.samples,
+                                             s.samples == 1 ? "" : "s", s.width, needed)});
       }
     }
   }

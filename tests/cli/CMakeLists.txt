@@ -108,6 +108,10 @@ fuzzc_cli_test(export_system_fis_refused EXIT 1
   STDERR "approximation.fuzzy: error: cannot export to fis: .*approximation.fuzzy means what fuzzylite computes, which a FIS cannot say"
   COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fis -o -)
 # check and explain on fuzzylite systems
+# A FIS's Mamdani output: 101 points miss a term 1 wide, and a term reaching past the range is cut.
+fuzzc_cli_test(check_fis_sampling EXIT 0
+  STDERR "narrow_output_term.fis:19: warning: the number of points 101 samples term 'spike' of output 'y' at 0 points \\(it is 0.99 wide\\); give at least 405\n.*narrow_output_term.fis:19: warning: term 'wide' of output 'y' is 1 just beyond the range's end at 100"
+  COMMAND $<TARGET_FILE:fuzzc> check ${data}/narrow_output_term.fis)
 fuzzc_cli_test(check_fll EXIT 0
   STDERR "Laundry.fll:14: warning: term 'more_than_usual' of output 'Detergent' is 1 just beyond the range's end at 80"
   STDOUT "Laundry.fll: 0 errors, 3 warnings; 6 rules in 1 block, 2 inputs, 2 outputs\n$"
