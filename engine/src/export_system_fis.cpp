@@ -63,6 +63,7 @@ Hedges hedges_of(const std::vector<Hedge>& hedges, const std::string& rule) {
   Hedges out;
   for (const Hedge& h : hedges) {
     const auto& spec = hedge_specs()[h.spec];
+    if (spec.replaces_term) continue;  // `any`: code 0
     if (spec.keyword == "not" && !out.negated && out.exponent == 0) out.negated = true;
     else if (spec.takes_exponent) out.exponent = h.exponent;
     else throw ExportError(fmt::format("{}: hedge '{}' has no FIS code", rule, spec.keyword));

@@ -142,6 +142,26 @@ TEST_CASE("files under semantics matlab read, and export to a FIS that reads bac
   }
 }
 
+TEST_CASE("FIS files that read, import to a .fuzzy file and export to a FIS of the same meaning", "[dsl][cases][fis][import]") {
+  // Kept from fuzzing (tests/fuzz/fuzz_fis.cpp) and other edge cases.
+  for (const auto& path : cases("fis_good", ".fis")) {
+    DYNAMIC_SECTION(fs::path(path).filename().string()) {
+      const auto source = fuzzy::dsl::read_source(path);
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::read_fis(source, diagnostics);
+      INFO(fuzzy::dsl::format(source, diagnostics));
+      REQUIRE(system.has_value());
+      (void)fuzzy::dsl::to_fuzzy(*system);  // checks its own result
+      const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(*system)};
+      fuzzy::dsl::Diagnostics again;
+      const auto back = fuzzy::dsl::read_fis(fis, again);
+      INFO(fuzzy::dsl::format(fis, again) << fis.text);
+      REQUIRE(back.has_value());
+      CHECK(fuzzy::same_meaning(*back, *system));
+    }
+  }
+}
+
 TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {
   // Kept from fuzzing (tests/fuzz/fuzz_fll.cpp) and other edge cases.
   for (const auto& path : cases("fll_good", ".fll")) {
