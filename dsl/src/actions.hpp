@@ -297,11 +297,41 @@ template <> struct action<grammar::row_variable> {
 template <> struct action<grammar::column_variable> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::MapDecl>().column_variable = name_of(in); }
 };
+/// An axis label, `term` or `(hedge ... term)`: the words with their places (one line, blanks between).
+template <typename Input>
+std::vector<ast::Name> label_words(const Input& in) {
+  const ast::Name whole = name_of(in);
+  if (whole.text.front() != '(') return {whole};
+  std::vector<ast::Name> words;
+  const std::string& t = whole.text;
+  for (std::size_t at = 1; at < t.size();) {
+    if (t[at] == ' ' || t[at] == '\t' || t[at] == ')') {
+      ++at;
+      continue;
+    }
+    const std::size_t end = t.find_first_of(" \t)", at);
+    words.push_back({t.substr(at, end - at), {whole.position.line, whole.position.column + at, whole.position.byte + at}});
+    at = end;
+  }
+  return words;
+}
 template <> struct action<grammar::column_label> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::MapDecl>().columns.push_back(name_of(in)); }
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    auto words = label_words(in);
+    auto& map = b.current<ast::MapDecl>();
+    map.columns.push_back(std::move(words.back()));
+    words.pop_back();
+    map.column_hedges.push_back(std::move(words));
+  }
 };
 template <> struct action<grammar::row_label> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::MapDecl>().rows.emplace_back().label = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    auto words = label_words(in);
+    auto& row = b.current<ast::MapDecl>().rows.emplace_back();
+    row.label = std::move(words.back());
+    words.pop_back();
+    row.hedges = std::move(words);
+  }
 };
 template <> struct action<grammar::cell> {
   template <typename Input> static void apply(const Input& in, Builder& b) { b.current<ast::MapDecl>().rows.back().cells.push_back(name_of(in)); }

@@ -62,6 +62,11 @@ std::string words(const std::vector<ast::Name>& list) {
   return out;
 }
 
+/// A map's row or column label: `term`, or `(hedge ... term)`.
+std::string axis_label(const std::vector<ast::Name>& hedges, const ast::Name& term) {
+  return hedges.empty() ? term.text : fmt::format("({} {})", words(hedges).substr(1), term.text);
+}
+
 std::string clause(const ast::Clause& c) {
   return fmt::format("{} is{} {}{}", c.variable.text, words(c.hedges), c.term.text, c.power ? "^" + c.power->text : "");
 }
@@ -243,22 +248,27 @@ class Layout {
     for (const auto& v : d.row_variables) corner += fmt::format("{}{}", corner.empty() ? "" : ", ", v.text);
     corner += " \\ " + d.column_variable.text;
     std::size_t label_width = corner.size();
-    for (const auto& r : d.rows) label_width = std::max(label_width, r.label.text.size());
+    for (const auto& r : d.rows) label_width = std::max(label_width, axis_label(r.hedges, r.label).size());
     const std::size_t cell_width = widest_word(d);
 
-    const auto grid_line = [&](const std::string& label, const std::vector<ast::Name>& words) {
+    const auto grid_line = [&](const std::string& label, const std::vector<std::string>& words) {
       std::string line = fmt::format("{:<{}} :", label, label_width);
-      for (const auto& w : words) line += fmt::format("  {:<{}}", w.text, cell_width);
+      for (const auto& w : words) line += fmt::format("  {:<{}}", w, cell_width);
       line.erase(line.find_last_not_of(' ') + 1);
       return line;
     };
     Extent columns(d.row_variables.front().position);
-    for (const auto& c : d.columns) columns.cover(c.position);
-    out_.push_back(columns.cover(d.column_variable.position).line(Kind::code, base + 1, grid_line(corner, d.columns)));
+    std::vector<std::string> headers;
+    for (std::size_t c = 0; c < d.columns.size(); ++c) {
+      columns.cover(d.columns[c].position);
+      headers.push_back(axis_label(d.column_hedges[c], d.columns[c]));
+    }
+    out_.push_back(columns.cover(d.column_variable.position).line(Kind::code, base + 1, grid_line(corner, headers)));
     for (const auto& r : d.rows) {
       Extent row(r.label.position);
-      for (const auto& c : r.cells) row.cover(c.position);
-      out_.push_back(row.line(Kind::code, base + 1, grid_line(r.label.text, r.cells)));
+      std::vector<std::string> cells;
+      for (const auto& c : r.cells) row.cover(c.position), cells.push_back(c.text);
+      out_.push_back(row.line(Kind::code, base + 1, grid_line(axis_label(r.hedges, r.label), cells)));
     }
     out_.push_back(Extent(d.close).line(Kind::closes, base, "}"));
   }
@@ -267,7 +277,7 @@ class Layout {
   /// the map's outputs, so writing another term in a cell keeps the columns.
   [[nodiscard]] std::size_t widest_word(const ast::MapDecl& d) const {
     std::size_t width = 0;
-    for (const auto& c : d.columns) width = std::max(width, c.text.size());
+    for (std::size_t c = 0; c < d.columns.size(); ++c) width = std::max(width, axis_label(d.column_hedges[c], d.columns[c]).size());
     for (const auto& r : d.rows)
       for (const auto& c : r.cells) width = std::max(width, c.text.size());
     for (const auto& decl : file_.declarations) {

@@ -189,9 +189,11 @@ struct header_backslash : one<'\\'> {};
 struct column_variable : name {};
 struct header_colon : colon {};
 struct ends_row_label : seq<skip, colon> {};
-struct column_label : seq<name, not_at<ends_row_label>> {};
+// An axis label with hedges (semantics fuzzylite): (HEDGE ... TERM), blanks only inside.
+struct hedged_label : seq<one<'('>, star<blank>, name, star<plus<blank>, name>, star<blank>, one<')'>> {};
+struct column_label : seq<sor<hedged_label, name>, not_at<ends_row_label>> {};
 struct grid_header : seq<row_variable, skip, star<comma, skip, must<row_variable>, skip>, must<header_backslash>, skip, must<column_variable>, skip, must<header_colon>, skip, must<column_label>, skip, star<column_label, skip>> {};
-struct row_label : name {};
+struct row_label : sor<hedged_label, name> {};
 struct row_colon : colon {};
 struct empty_cell : one<'-'> {};
 struct cell : seq<sor<empty_cell, name>, not_at<ends_row_label>> {};

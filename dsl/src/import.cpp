@@ -102,6 +102,8 @@ std::string term(const Term& t, bool output) {
 
 /// A rule with its origin as a comment.
 std::string rule(const System& system, const SystemRule& r) {
+  // A FIS rule may conclude nothing; under MATLAB's average it still counts in the divisor.
+  if (r.conclusions.empty()) throw ImportError(r.origin, "this rule concludes no output, which a .fuzzy rule cannot say");
   return rule_text(system, r, Grouping::needed) + (r.origin.empty() ? "" : "  # " + r.origin) + "\n";
 }
 

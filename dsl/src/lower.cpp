@@ -158,6 +158,10 @@ class Lowering {
         if (rule->weight) needs_fuzzylite(rule->weight->position, "a rule's weight");
       } else if (const auto* map = std::get_if<ast::MapDecl>(&d)) {
         refuse_in(map->when);
+        for (const auto& hedges : map->column_hedges)
+          if (!hedges.empty()) needs_fuzzylite(hedges.front().position, "a hedge");
+        for (const auto& row : map->rows)
+          if (!row.hedges.empty()) needs_fuzzylite(row.hedges.front().position, "a hedge");
       } else if (const auto* block = std::get_if<ast::BlockDecl>(&d)) {
         needs_fuzzylite(block->name.position, "a rule block");
       }

@@ -448,16 +448,19 @@ class SystemLowering {
         if (row.cells[c].text == "-") continue;
         for (std::size_t k = 0; k < map.outputs.size(); ++k) {
           ast::Condition written = map.when;
-          const auto clause = [&](const ast::Name& variable, const ast::Name& term) {
-            written.push_back({ast::ConditionNode::Kind::clause, {variable, {}, term, std::nullopt}, variable.position});
+          std::string text;
+          const auto clause = [&](const ast::Name& variable, const std::vector<ast::Name>& hedges, const ast::Name& term) {
+            written.push_back({ast::ConditionNode::Kind::clause, {variable, hedges, term, std::nullopt}, variable.position});
             if (written.size() > 1) written.push_back({ast::ConditionNode::Kind::conjunction, {}, variable.position});
+            text += fmt::format("{}{} is", text.empty() ? "" : " and ", variable.text);
+            for (const auto& h : hedges) text.append(" ").append(h.text);
+            text.append(" ").append(term.text);
           };
-          clause(map.row_variables[k], row.label);
-          clause(map.column_variable, map.columns[c]);
+          clause(map.row_variables[k], row.hedges, row.label);
+          clause(map.column_variable, map.column_hedges[c], map.columns[c]);
           SystemRule rule;
           rule.origin = origin(row.cells[c].position);
-          rule.text = fmt::format("{} is {} and {} is {} then {} is {}", map.row_variables[k].text, row.label.text, map.column_variable.text,
-                                  map.columns[c].text, map.outputs[k].text, row.cells[c].text);
+          rule.text = fmt::format("{} then {} is {}", text, map.outputs[k].text, row.cells[c].text);
           bool ok = condition(written, block, rule.nodes);
           ok = conclusion({map.outputs[k], {}, row.cells[c], std::nullopt}, b, rule.conclusions.emplace_back()) && ok;
           if (ok) block.rules.push_back(std::move(rule));

@@ -93,6 +93,12 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
   fuzzc_cli_test(eval_fis EXIT 0
     STDOUT "^Food-Quality,Service,Cheap-Tip,Average-Tip,Generous-Tip\n5,5,10.868108506072003,13.680879449403408,19.138418304699996\n$"
     COMMAND $<TARGET_FILE:fuzzc> eval ${octave_examples}/sugeno_tip_calculator.fis --csv ${data}/tips.csv)
+  fuzzc_cli_test(import_fis_rule_without_conclusion EXIT 1
+    STDERR "rule_without_conclusion.fis:30: error: this rule concludes no output, which a .fuzzy rule cannot say"
+    COMMAND $<TARGET_FILE:fuzzc> import ${data}/rule_without_conclusion.fis -o -)
+  # It still counts in the divisor: at x = 0.5, y = 0.5 · 4 / (0.5 + 0.5).
+  fuzzc_cli_test(eval_fis_rule_without_conclusion EXIT 0 STDOUT "^x,y\n0.5,2\n$"
+    COMMAND $<TARGET_FILE:fuzzc> eval ${data}/rule_without_conclusion.fis --csv ${data}/x_half.csv)
   fuzzc_cli_test(export_fis_from_fis EXIT 0
     STDOUT "Type='sugeno'.*AggMethod='sum'.*\\[Rules\\]\n1.30 1.30, 1.30 1.20 1 \\(1\\) : 1\n"
     COMMAND $<TARGET_FILE:fuzzc> export ${octave_examples}/sugeno_tip_calculator.fis --to fis -o -)

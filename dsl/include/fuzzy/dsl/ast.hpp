@@ -110,7 +110,8 @@ struct BlockDecl {
 };
 
 struct GridRow {
-  Name label;
+  Name label;                ///< the row's term
+  std::vector<Name> hedges;  ///< `(very hot)`: the hedges before it (semantics fuzzylite)
   std::vector<Name> cells;  ///< "-" for an empty cell
 };
 
@@ -122,7 +123,8 @@ struct MapDecl {
   Condition when;
   std::vector<Name> row_variables;
   Name column_variable;
-  std::vector<Name> columns;
+  std::vector<Name> columns;                     ///< the columns' terms
+  std::vector<std::vector<Name>> column_hedges;  ///< the hedges before each (semantics fuzzylite)
   std::vector<GridRow> rows;
   Position open, close;  ///< the braces
   std::size_t block = 0;
