@@ -19,13 +19,6 @@
 namespace fuzzy::dsl {
 namespace {
 
-Word trimmed(std::string_view text, std::size_t base) {
-  std::size_t first = 0, last = text.size();
-  while (first < last && is_space(text[first])) ++first;
-  while (last > first && is_space(text[last - 1])) --last;
-  return {text.substr(first, last - first), base + first};
-}
-
 /// The line up to its comment ('%' or '#' outside quotes).
 std::string_view without_comment(std::string_view line) {
   bool quoted = false;

@@ -18,13 +18,6 @@
 namespace fuzzy::dsl {
 namespace {
 
-Word trimmed(std::string_view text, std::size_t base) {
-  std::size_t first = 0, last = text.size();
-  while (first < last && is_space(text[first])) ++first;
-  while (last > first && is_space(text[last - 1])) --last;
-  return {text.substr(first, last - first), base + first};
-}
-
 /// fuzzylite keeps only [A-Za-z0-9_.] of a name.
 std::string valid_name(std::string_view text) {
   std::string out;

@@ -150,6 +150,19 @@ class FormulaParser {
 
 }  // namespace
 
+Word trimmed(std::string_view text, std::size_t base) {
+  std::size_t first = 0, last = text.size();
+  while (first < last && is_space(text[first])) ++first;
+  while (last > first && is_space(text[last - 1])) --last;
+  return {text.substr(first, last - first), base + first};
+}
+
+std::optional<int> whole_number(const Word& w, int least, int most) {
+  const auto n = fll_number(w.text);
+  if (!n || *n != std::floor(*n) || *n < least || *n > most) return std::nullopt;
+  return static_cast<int>(*n);
+}
+
 std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks) {
   std::vector<Word> out;
   std::size_t i = 0;
@@ -264,12 +277,12 @@ bool read_defuzzifier(const std::vector<Word>& w, Spelling spelling, Defuzzifier
   if (const auto i = find_spelled(integral_defuzzifier_specs(), w[0].text, spelling)) {
     d = {Defuzzifier::Family::integral, *i};
     if (w.size() == 2) {
-      const auto n = fll_number(w[1].text);
-      if (!n || *n != std::floor(*n) || *n < 1 || *n > max_resolution) {
+      const auto n = whole_number(w[1], 1, max_resolution);
+      if (!n) {
         complain(w[1].byte, fmt::format("expected the resolution, a whole number from 1 to {}, not '{}'", max_resolution, w[1].text));
         return false;
       }
-      d.resolution = static_cast<int>(*n);
+      d.resolution = *n;
     }
     return true;
   }
@@ -308,12 +321,12 @@ bool read_fis_defuzzifier(const std::vector<Word>& w, Defuzzifier& d, const Comp
     return false;
   }
   if (w.size() == 2) {
-    const auto n = fll_number(w[1].text);
-    if (!n || *n != std::floor(*n) || *n < 2 || *n > max_points) {
+    const auto n = whole_number(w[1], 2, max_points);
+    if (!n) {
       complain(w[1].byte, fmt::format("expected the number of points, a whole number from 2 to {}, not '{}'", max_points, w[1].text));
       return false;
     }
-    d.resolution = static_cast<int>(*n);
+    d.resolution = *n;
   }
   return true;
 }

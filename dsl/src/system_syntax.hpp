@@ -24,6 +24,9 @@ struct Word {
 /// The blanks that separate FLL's words (a line's end is not among them).
 [[nodiscard]] inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
+/// `text` (which starts at byte `base` of the file) without the blanks at its ends.
+[[nodiscard]] Word trimmed(std::string_view text, std::size_t base);
+
 /// The words of `text` (which starts at byte `base` of the file), split at
 /// white space; each character of `marks` is a word of its own.
 [[nodiscard]] std::vector<Word> split_words(std::string_view text, std::size_t base, std::string_view marks = {});
@@ -33,6 +36,9 @@ using Complain = std::function<void(std::size_t byte, std::string message)>;
 
 /// A number as fuzzylite's Op::toScalar reads one: a whole decimal number, nan, inf or -inf.
 [[nodiscard]] std::optional<double> fll_number(std::string_view text);
+
+/// A whole number from `least` to `most` written as `w`, or nothing.
+[[nodiscard]] std::optional<int> whole_number(const Word& w, int least, int most);
 
 /// words[0] names the method (not none), the rest are its parameters. False after complaining.
 bool read_activation(const std::vector<Word>& words, Spelling spelling, RuleBlock& block, const Complain& complain);

@@ -74,6 +74,16 @@ void check_refused(const std::string& path, Load load) {
   CHECK(reported(diagnostics) == expected_in(source.text));
 }
 
+/// The system's FIS export reads back to the same system.
+void check_exports_to_same_fis(const fuzzy::System& system) {
+  const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(system)};
+  fuzzy::dsl::Diagnostics again;
+  const auto back = fuzzy::dsl::read_fis(fis, again);
+  INFO(fuzzy::dsl::format(fis, again) << fis.text);
+  REQUIRE(back.has_value());
+  CHECK(fuzzy::same_meaning(*back, system));
+}
+
 }  // namespace
 
 TEST_CASE("valid files load, with exactly the warnings they list", "[dsl][cases]") {
@@ -132,12 +142,7 @@ TEST_CASE("files under semantics matlab read, and export to a FIS that reads bac
       INFO(fuzzy::dsl::format(source, diagnostics));
       REQUIRE(system.has_value());
       CHECK(diagnostics.items().empty());
-      const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(*system)};
-      fuzzy::dsl::Diagnostics again;
-      const auto back = fuzzy::dsl::read_fis(fis, again);
-      INFO(fuzzy::dsl::format(fis, again) << fis.text);
-      REQUIRE(back.has_value());
-      CHECK(fuzzy::same_meaning(*back, *system));
+      check_exports_to_same_fis(*system);
     }
   }
 }
@@ -152,12 +157,7 @@ TEST_CASE("FIS files that read, import to a .fuzzy file and export to a FIS of t
       INFO(fuzzy::dsl::format(source, diagnostics));
       REQUIRE(system.has_value());
       (void)fuzzy::dsl::to_fuzzy(*system);  // checks its own result
-      const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(*system)};
-      fuzzy::dsl::Diagnostics again;
-      const auto back = fuzzy::dsl::read_fis(fis, again);
-      INFO(fuzzy::dsl::format(fis, again) << fis.text);
-      REQUIRE(back.has_value());
-      CHECK(fuzzy::same_meaning(*back, *system));
+      check_exports_to_same_fis(*system);
     }
   }
 }
