@@ -75,7 +75,7 @@ int run_plot(Args args) {
   if (what == "memberships") svg = fuzzy::plot::memberships_svg(model);
   if (what == "surface") svg = fuzzy::plot::surface_svg(model, surface_request(model, line));
   if (what == "map") {
-    const auto maps = rule_maps(path, model);
+    const auto maps = rule_maps(path, [&](std::string_view name) { return model.output_index(name).value_or(0); });
     if (maps.empty()) {
       fmt::print(stderr, "{}: error: no rule map to draw (the file writes its rules one by one)\n", path);
       return exit_bad_input;

@@ -13,8 +13,9 @@ const std::string_view table_help = R"(usage: fuzzc table FILE.fuzzy [--markdown
 
 Prints each rule map of FILE.fuzzy as a grid: its title (the comment above it),
 the outputs and the 'when' clause, then the row terms down and the column terms
-across, each cell the output term ('-' for none). --markdown writes Markdown
-tables instead of aligned text.
+across (with their hedges, '(very hot)', under semantics fuzzylite), each cell
+the output term ('-' for none). --markdown writes Markdown tables instead of
+aligned text. FLL and FIS files hold rules, not maps: 'fuzzc explain' shows them.
 )";
 namespace {
 
@@ -34,10 +35,23 @@ int run_table(Args args) {
   const CommandLine command_line("table", args, {}, {"--markdown"});
   const std::string path = command_line.file();
   const bool markdown = command_line.flag("--markdown");
-  const fuzzy::Model model = load_model(path);  // the maps are printed only from a file that is right
+  // The maps are printed only from a file that is right.
+  std::vector<fuzzy::plot::RuleMap> maps;
+  if (path.ends_with(".fll") || path.ends_with(".fis")) {
+    (void)load_system(path);
+    fmt::print(stderr, "{}: no rule maps: {} file holds rules only (fuzzc explain shows them)\n", path, path.ends_with(".fll") ? "an FLL" : "a FIS");
+    return exit_ok;
+  }
+  if (is_system_file(path)) {
+    const fuzzy::System system = load_system(path);
+    maps = rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); });
+  } else {
+    const fuzzy::Model model = load_model(path);
+    maps = rule_maps(path, [&](std::string_view name) { return model.output_index(name).value_or(0); });
+  }
 
   bool first = true;
-  for (const auto& map : rule_maps(path, model)) {
+  for (const auto& map : maps) {
     const auto grid = grid_of(map);
     const std::string& title = map.title;
     fmt::print("{}", first ? "" : "\n");

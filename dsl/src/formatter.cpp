@@ -404,4 +404,8 @@ std::string formatted(const ast::File& file, const Source& source) {
   return out;
 }
 
+std::string condition_text(const ast::Condition& condition_nodes) { return condition(condition_nodes); }
+
+std::string label_text(const std::vector<ast::Name>& hedges, const ast::Name& term) { return axis_label(hedges, term); }
+
 }  // namespace fuzzy::dsl

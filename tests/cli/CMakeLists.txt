@@ -113,6 +113,10 @@ fuzzc_cli_test(export_system_fll EXIT 0
 fuzzc_cli_test(export_system_fis_refused EXIT 1
   STDERR "approximation.fuzzy: error: cannot export to fis: .*approximation.fuzzy means what fuzzylite computes, which a FIS cannot say"
   COMMAND $<TARGET_FILE:fuzzc> export tests/golden/approximation.fuzzy --to fis -o -)
+# table on a map with hedged labels, under semantics fuzzylite
+fuzzc_cli_test(table_hedged_labels EXIT 0
+  STDOUT "^fan \\(line 27\\)\n  temperature \\\\ humidity  \\(somewhat dry\\)  \\(very wet\\)\n  \\(not hot\\)               off             slow\n"
+  COMMAND $<TARGET_FILE:fuzzc> table tests/dsl/cases/fuzzylite_good/hedged_grid.fuzzy)
 # check and explain on fuzzylite systems
 # A FIS's Mamdani output: 101 points miss a term 1 wide, and a term reaching past the range is cut.
 fuzzc_cli_test(check_fis_sampling EXIT 0

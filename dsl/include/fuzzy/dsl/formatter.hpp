@@ -29,4 +29,10 @@ namespace fuzzy::dsl {
 /// The result parses to the same syntax tree, and formatting it again changes nothing.
 [[nodiscard]] std::string formatted(const ast::File& file, const Source& source);
 
+/// A condition as fmt writes it (`a is x and (b is very y or c is z)`).
+[[nodiscard]] std::string condition_text(const ast::Condition& condition);
+
+/// A map's row or column label as fmt writes it: `term`, or `(hedge ... term)`.
+[[nodiscard]] std::string label_text(const std::vector<ast::Name>& hedges, const ast::Name& term);
+
 }  // namespace fuzzy::dsl
