@@ -131,6 +131,9 @@ fuzzc_cli_test(explain_fll EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
 fuzzc_cli_test(fll_elsewhere EXIT 1
   STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/Laundry.fll -o -)
+fuzzc_cli_test(table_fll_has_no_maps EXIT 0
+  STDERR "Laundry.fll: no rule maps: an FLL file holds rules only \\(fuzzc explain shows them\\)"
   COMMAND $<TARGET_FILE:fuzzc> table ${fuzzylite_examples}/mamdani/Laundry.fll)
 fuzzc_cli_test(explain_imported_spelling EXIT 0
   STDOUT "block 1 \\(conjunction minimum, disjunction maximum, implication minimum, activation general\\): 2 of 6 rules fired"
