@@ -2,7 +2,9 @@
 // Parsing and lowering must never crash, hang or leak; a file that parses must
 // format into text that parses and formats to itself; for a file that loads,
 // the compiled evaluator must equal the interpreter bit for bit, and the header
-// generator must either write a header or refuse with CodegenError.
+// generator must either write a header or refuse with CodegenError; a file
+// under `semantics fuzzylite` or `matlab` goes through fuzz::exercise and its
+// tool's format and back.
 //
 //   see tests/fuzz/README.md for the build and run commands
 
@@ -13,10 +15,14 @@
 #include <cstring>
 #include <string>
 
+#include "exercise.hpp"
+#include "fuzzy/dsl/fis.hpp"
+#include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/evaluator.hpp"
+#include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 
@@ -38,15 +44,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzzy::dsl::Diagnostics diagnostics;
   const auto file = fuzzy::dsl::parse(source, diagnostics);
   if (file) check_formatting(*file, source);
-  if (file && file->semantics) {  // a fuzzylite system: it must lower or refuse, and evaluate without fault
+  if (file && file->semantics) {
+    // A fuzzylite or MATLAB system: it must lower or refuse, evaluate and import
+    // without fault, and export to its tool's format and back to the same system.
     const auto system = fuzzy::dsl::lower_system(*file, source, diagnostics);
     (void)fuzzy::dsl::format(source, diagnostics);
-    if (!system || system->inputs.size() > 16) return 0;
-    std::size_t work = 0;
-    for (const auto& o : system->outputs) work += static_cast<std::size_t>(o.defuzzifier.resolution) * (o.terms.size() + 1);
-    if (work > 1'000'000) return 0;
-    fuzzy::SystemState state = fuzzy::initial_state(*system);
-    for (const double v : {0.0, 1.0, -1e300, double(INFINITY), double(NAN)}) (void)fuzzy::evaluate(*system, std::vector<double>(system->inputs.size(), v), state);
+    if (!system || !fuzz::exercise(*system)) return 0;
+    fuzzy::dsl::Diagnostics again;
+    const bool matlab = system->semantics == fuzzy::Semantics::matlab;
+    const auto back = matlab ? fuzzy::dsl::read_fis({"fuzz.fis", fuzzy::export_fis(*system)}, again)
+                             : fuzzy::dsl::read_fll({"fuzz.fll", fuzzy::export_fll(*system)}, again);
+    if (!back || !fuzzy::same_meaning(*back, *system)) std::abort();
     return 0;
   }
   const auto model = file ? fuzzy::dsl::lower(*file, source, diagnostics) : std::nullopt;
