@@ -10,7 +10,7 @@
 
 namespace fuzzc {
 
-const std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy|FILE.fll...
+const std::string_view check_help = R"(usage: fuzzc check FILE.fuzzy|FILE.fll|FILE.fis...
 
 Reports every error and warning in each file, then a line with the counts:
 syntax errors; unknown, duplicate or misplaced names; wrong or unordered
@@ -22,7 +22,8 @@ would only find when running (an output concluded without a defuzzifier,
 integrated without aggregation or implication, a Tsukamoto output whose term
 is not monotonic: errors), and warnings for an integrated output whose term
 reaches past the output's range, or that its resolution samples fewer than 4
-times.
+times. For a MATLAB FIS (a .fis file, or 'semantics matlab'): what evalfis
+would reject, and the same warnings for a Mamdani output's 101 points.
 Exit status 1 when a file has an error, 0 otherwise (warnings included).
 )";
 int run_check(Args args) {

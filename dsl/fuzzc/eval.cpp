@@ -1,4 +1,4 @@
-// fuzzc eval FILE.fuzzy|FILE.fll --csv IN.csv: the reference interpreter over a table of inputs.
+// fuzzc eval FILE.fuzzy|FILE.fll|FILE.fis --csv IN.csv: the reference interpreter over a table of inputs.
 
 #include <fmt/format.h>
 
@@ -15,7 +15,7 @@
 
 namespace fuzzc {
 
-const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy|FILE.fll --csv IN.csv
+const std::string_view eval_help = R"(usage: fuzzc eval FILE.fuzzy|FILE.fll|FILE.fis --csv IN.csv
 
 Evaluates the rules of FILE.fuzzy with the reference interpreter at every row
 of IN.csv ('-' reads standard input) and writes a CSV to standard output.
@@ -23,7 +23,10 @@ of IN.csv ('-' reads standard input) and writes a CSV to standard output.
 A fuzzylite file (.fll), or a .fuzzy file that declares 'semantics
 fuzzylite', means what fuzzylite 6 computes: its rows are evaluated in order
 on one state, as fuzzylite's engine would see them, so an output with
-lock-previous keeps its last value through rows where no rule fires.
+lock-previous keeps its last value through rows where no rule fires. A
+MATLAB FIS (.fis), or a .fuzzy file that declares 'semantics matlab', means
+what MATLAB's evalfis computes (the middle of an output's range where no rule
+fires).
 
 IN.csv's header names the input variables, in any order; other columns are
 ignored. The output has the inputs (in the file's declaration order) followed
