@@ -143,7 +143,7 @@ fuzzc_cli_test(semantics_elsewhere EXIT 1
   COMMAND $<TARGET_FILE:fuzzc> compile tests/golden/approximation.fuzzy -o -)
 
 fuzzc_cli_test(help EXIT 0 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc> --help)
-fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)
+fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll\\|FILE.fis --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)
 fuzzc_cli_test(no_command EXIT 2 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc>)
 fuzzc_cli_test(unknown_command EXIT 2 STDERR "unknown command 'frobnicate'" COMMAND $<TARGET_FILE:fuzzc> frobnicate)
 fuzzc_cli_test(eval_without_csv EXIT 2 STDERR "give the inputs with --csv" COMMAND $<TARGET_FILE:fuzzc> eval ${segway})
