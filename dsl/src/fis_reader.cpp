@@ -258,6 +258,7 @@ class Reader {
         !declared("NumRules", rules_.size(), "rules"))
       return;
     if (inputs_.empty()) return error(s.header.byte, "a FIS needs at least one input");
+    if (outputs_.empty()) return error(s.header.byte, "a FIS needs at least one output");
 
     RuleBlock block;
     block.origin = origin(s.header.byte);

@@ -45,8 +45,10 @@ class SystemLowering {
       if (const auto* map = std::get_if<ast::MapDecl>(&d)) return map->block == 0;
       return false;
     });
-    if (top_block) system_.blocks.emplace_back();
-    block_offset_ = top_block ? 0 : -1;
+    // A FIS has its one block even without rules.
+    const bool first_block = top_block || matlab_;
+    if (first_block) system_.blocks.emplace_back();
+    block_offset_ = first_block ? 0 : -1;
     for (const auto& d : file.declarations) {
       if (const auto* input = std::get_if<ast::InputDecl>(&d)) declare(*input);
       if (const auto* output = std::get_if<ast::OutputDecl>(&d)) declare(*output);
@@ -63,6 +65,7 @@ class SystemLowering {
       if (const auto* map = std::get_if<ast::MapDecl>(&d)) add(*map);
     }
     check_system(system_, concluded_, linear_terms_, fuzzy_spelling, complain_);
+    if (matlab_) check_fis_outputs();
     if (diag_.has_errors()) return std::nullopt;
     return std::move(system_);
   }
@@ -326,6 +329,31 @@ class SystemLowering {
     error(term.position, fmt::format("{} '{}' has no term '{}'; its terms are {}", v.is_output ? "output" : "input",
                                      v.is_output ? system_.outputs[v.index].name : system_.inputs[v.index].name, term.text, list));
     return std::nullopt;
+  }
+
+  /// A FIS output is Mamdani (membership functions, an aggregation and the
+  /// block's implication) or Sugeno (numbers and linear terms of one
+  /// coefficient per input, and a constant or not), all of it, used or not.
+  void check_fis_outputs() {
+    const RuleBlock* block = system_.blocks.empty() ? nullptr : &system_.blocks.front();
+    for (std::size_t o = 0; o < system_.outputs.size(); ++o) {
+      const SystemOutput& out = system_.outputs[o];
+      const Position& at = outputs_[o]->name.position;
+      if (out.defuzzifier.family != Defuzzifier::Family::fis) continue;  // no defuzzifier: matlab_checks said so
+      const bool mamdani = fis_defuzzifier_specs()[out.defuzzifier.spec].defuzzify != nullptr;
+      if (mamdani && (out.aggregation == no_operator || block == nullptr || block->implication == no_operator))
+        error(at, fmt::format("output '{}' is Mamdani ({}): a FIS names its aggregation and implication", out.name,
+                              fis_defuzzifier_specs()[out.defuzzifier.spec].keyword));
+      for (const Term& t : out.terms) {
+        const TermSpec& s = term_specs()[t.spec];
+        if (s.takagi_sugeno == mamdani)
+          error(at, fmt::format("output '{}' is {}, so term '{}' cannot be {}", out.name, mamdani ? "Mamdani" : "Sugeno", t.name,
+                                mamdani ? "a number or linear(...)" : "a membership function"));
+        if (s.arity == TermArity::coefficients && t.parameters.size() + 1 < system_.inputs.size() + 1)
+          error(at, fmt::format("term '{}' of output '{}' has {} coefficients for {} inputs; a FIS's linear term has one per input", t.name,
+                                out.name, t.parameters.size(), system_.inputs.size()));
+      }
+    }
   }
 
   /// Octave's `term^p`, the hedge applied first (semantics matlab only).
