@@ -52,8 +52,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!system || !fuzz::exercise(*system)) return 0;
     fuzzy::dsl::Diagnostics again;
     const bool matlab = system->semantics == fuzzy::Semantics::matlab;
-    const auto back = matlab ? fuzzy::dsl::read_fis({"fuzz.fis", fuzzy::export_fis(*system)}, again)
-                             : fuzzy::dsl::read_fll({"fuzz.fll", fuzzy::export_fll(*system)}, again);
+    std::string exported;
+    try {
+      exported = matlab ? fuzzy::export_fis(*system) : fuzzy::export_fll(*system);
+    } catch (const fuzzy::ExportError&) {
+      return 0;  // what the format cannot hold (a FIS samples 101 points), refused
+    }
+    const auto back = matlab ? fuzzy::dsl::read_fis({"fuzz.fis", exported}, again) : fuzzy::dsl::read_fll({"fuzz.fll", exported}, again);
     if (!back || !fuzzy::same_meaning(*back, *system)) std::abort();
     return 0;
   }
