@@ -333,7 +333,7 @@ class SystemLowering {
 
   /// A FIS output is Mamdani (membership functions, an aggregation and the
   /// block's implication) or Sugeno (numbers and linear terms of one
-  /// coefficient per input, and a constant or not), all of it, used or not.
+  /// coefficient per input and a constant), all of it, used or not.
   void check_fis_outputs() {
     const RuleBlock* block = system_.blocks.empty() ? nullptr : &system_.blocks.front();
     for (std::size_t o = 0; o < system_.outputs.size(); ++o) {
@@ -349,8 +349,8 @@ class SystemLowering {
         if (s.takagi_sugeno == mamdani)
           error(at, fmt::format("output '{}' is {}, so term '{}' cannot be {}", out.name, mamdani ? "Mamdani" : "Sugeno", t.name,
                                 mamdani ? "a number or linear(...)" : "a membership function"));
-        if (s.arity == TermArity::coefficients && t.parameters.size() + 1 < system_.inputs.size() + 1)
-          error(at, fmt::format("term '{}' of output '{}' has {} coefficients for {} inputs; a FIS's linear term has one per input", t.name,
+        if (s.arity == TermArity::coefficients && t.parameters.size() != system_.inputs.size() + 1)
+          error(at, fmt::format("term '{}' of output '{}' has {} numbers; a FIS's linear term has one per input ({}) and a constant", t.name,
                                 out.name, t.parameters.size(), system_.inputs.size()));
       }
     }

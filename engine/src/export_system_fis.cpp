@@ -21,14 +21,13 @@ std::string norm_name(std::span<const FisNorm> names, std::span<const NormSpec> 
   throw ExportError(fmt::format("{} has no FIS name", specs[index].keyword));
 }
 
-std::string term_line(std::size_t k, const Term& t, std::size_t inputs) {
+std::string term_line(std::size_t k, const Term& t) {
   const auto names = fis_terms();
   const auto entry = std::find_if(names.begin(), names.end(), [&](const FisTerm& f) { return f.term == term_specs()[t.spec].keyword; });
   if (entry == names.end()) throw ExportError(fmt::format("term '{}' is a {}, which has no MATLAB membership function", t.name, term_specs()[t.spec].keyword));
   std::vector<double> p(t.parameters.size());
   if (entry->count == 0) {
-    p = t.parameters;
-    if (p.size() == inputs) p.push_back(0.0);  // fuzzc's Linear without a constant
+    p = t.parameters;  // one per input and a constant, as semantics matlab and the FIS reader require
   } else {
     for (std::size_t i = 0; i < p.size(); ++i) p[entry->order[i]] = t.parameters[i];
   }
@@ -136,13 +135,13 @@ std::string export_fis(const System& system) {
   for (std::size_t i = 0; i < system.inputs.size(); ++i) {
     const auto& in = system.inputs[i];
     out += fmt::format("\n[Input{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", i + 1, in.name, number_text(in.low), number_text(in.high), in.terms.size());
-    for (std::size_t t = 0; t < in.terms.size(); ++t) out += term_line(t, in.terms[t], system.inputs.size());
+    for (std::size_t t = 0; t < in.terms.size(); ++t) out += term_line(t, in.terms[t]);
   }
   for (std::size_t o = 0; o < system.outputs.size(); ++o) {
     const auto& output = system.outputs[o];
     out += fmt::format("\n[Output{}]\nName='{}'\nRange=[{} {}]\nNumMFs={}\n", o + 1, output.name, number_text(output.low), number_text(output.high),
                        output.terms.size());
-    for (std::size_t t = 0; t < output.terms.size(); ++t) out += term_line(t, output.terms[t], system.inputs.size());
+    for (std::size_t t = 0; t < output.terms.size(); ++t) out += term_line(t, output.terms[t]);
   }
   out += "\n[Rules]\n";
   for (const auto& rule : block.rules) out += rule_line(system, rule);
