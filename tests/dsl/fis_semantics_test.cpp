@@ -134,3 +134,19 @@ TEST_CASE("a rule that tests no input fires fully under AND and never under OR, 
   CHECK_THAT(run(fis(mamdani("centroid", "[0 10]", "MF1='down':'trimf',[0 0 10]\n", "0, 1 (1) : 1\n")), {0.75})[0], WithinAbs(3.3, 1e-12));
   CHECK(run(fis(mamdani("centroid", "[2 10]", flat, "0, 1 (1) : 2\n")), {0.75})[0] == 6.0);
 }
+
+TEST_CASE("Octave's drastic product over three antecedents folds pairwise here, as fuzzylite's norms do", "[fis][semantics]") {
+  const auto system = fis(
+      "[System]\nName='t'\nType='sugeno'\nNumInputs=3\nNumOutputs=1\nNumRules=1\nAndMethod='drastic_product'\nOrMethod='max'\n"
+      "ImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtsum'\n\n"
+      "[Input1]\nName='a'\nRange=[0 1]\nNumMFs=1\nMF1='up':'trimf',[0 1 1]\n\n"
+      "[Input2]\nName='b'\nRange=[0 1]\nNumMFs=1\nMF1='up':'trimf',[0 1 1]\n\n"
+      "[Input3]\nName='c'\nRange=[0 1]\nNumMFs=1\nMF1='up':'trimf',[0 1 1]\n\n"
+      "[Output1]\nName='y'\nRange=[0 10]\nNumMFs=1\nMF1='eight':'constant',[8]\n\n[Rules]\n1 1 1, 1 (1) : 1\n");
+  // (1, 0.5, 0.5): drastic(drastic(1, 0.5), 0.5) = drastic(0.5, 0.5) = 0, so no
+  // rule fires and y is the middle of its range; Octave's vector form (the
+  // minimum when one is 1) would fire at 0.5 and give 4.
+  CHECK(run(system, {1.0, 0.5, 0.5})[0] == 5.0);
+  // (1, 1, 0.5): 0.5 either way, y = 0.5 · 8.
+  CHECK_THAT(run(system, {1.0, 1.0, 0.5})[0], WithinAbs(4.0, 1e-15));
+}
