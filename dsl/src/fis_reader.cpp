@@ -384,7 +384,8 @@ class Reader {
       if (!x) return std::nullopt;
       p.push_back(*x);
     }
-    if (!valid(*entry, p, mf)) return std::nullopt;
+    if (const std::string problem = fis_parameter_problem(*entry, p); !problem.empty())
+      return error(mf.list_byte, fmt::format("'{}' {}", entry->fis, problem)), std::nullopt;
     Term t;
     t.name = std::string(mf.name.text);
     t.spec = *find_spec(term_specs(), entry->term);
@@ -394,21 +395,6 @@ class Reader {
       for (std::size_t k = 0; k < p.size(); ++k) t.parameters.push_back(p[entry->order[k]]);
     }
     return t;
-  }
-
-  /// What MATLAB's membership functions refuse, and the degenerate shapes where
-  /// MATLAB's step is not the term class's.
-  bool valid(const FisTerm& entry, const std::vector<double>& p, const MfLine& mf) {
-    const auto fail = [&](std::string message) { return error(mf.list_byte, fmt::format("'{}' {}", entry.fis, message)), false; };
-    const std::string_view f = entry.fis;
-    if (f == "trimf" && !(p[0] <= p[1] && p[1] <= p[2])) return fail("needs a <= b <= c");
-    if (f == "trapmf" && !(p[0] <= p[1] && p[1] <= p[2] && p[2] <= p[3])) return fail("needs a <= b <= c <= d");
-    if (f == "gaussmf" && p[0] == 0) return fail("needs sigma != 0");
-    if (f == "gauss2mf" && (p[0] == 0 || p[2] == 0)) return fail("needs sigma1 != 0 and sigma2 != 0");
-    if (f == "gbellmf" && p[0] == 0) return fail("needs a != 0");
-    if ((f == "smf" || f == "zmf") && !(p[0] < p[1])) return fail("needs a < b (MATLAB's step at (a + b) / 2 otherwise has no term in fuzzc)");
-    if (f == "pimf" && !(p[0] < p[1] && p[2] < p[3])) return fail("needs a < b and c < d (MATLAB's steps otherwise have no term in fuzzc)");
-    return true;
   }
 
   // ---- rules ---------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/spec_list.hpp"
 #include "matlab_checks.hpp"
 #include "system_syntax.hpp"
@@ -293,6 +294,12 @@ class SystemLowering {
           error(shaped->breakpoints[2 * k].position, "a discrete term's points must be in increasing x");
     }
     if (s.arity == TermArity::coefficients) linear_at_.push_back({output, variable, terms.size(), shaped->shape.position.byte});
+    // What a FIS refuses in a membership function (matlab_checks refused the term classes it has none for).
+    if (matlab_ && std::any_of(t.parameters.begin(), t.parameters.end(), [](double p) { return std::isinf(p); }))
+      error(shaped->shape.position, "a FIS term's parameters are finite");
+    if (const FisTerm* fis = matlab_ ? fis_term_of(s.keyword) : nullptr; fis != nullptr && fis->count == t.parameters.size())
+      if (const std::string problem = fis_parameter_problem(*fis, fis_parameters(*fis, t.parameters)); !problem.empty())
+        error(shaped->shape.position, fmt::format("'{}' is MATLAB's '{}', which {}", keyword, fis->fis, problem));
     terms.push_back(std::move(t));
   }
 

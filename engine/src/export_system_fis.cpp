@@ -22,17 +22,10 @@ std::string norm_name(std::span<const FisNorm> names, std::span<const NormSpec> 
 }
 
 std::string term_line(std::size_t k, const Term& t) {
-  const auto names = fis_terms();
-  const auto entry = std::find_if(names.begin(), names.end(), [&](const FisTerm& f) { return f.term == term_specs()[t.spec].keyword; });
-  if (entry == names.end()) throw ExportError(fmt::format("term '{}' is a {}, which has no MATLAB membership function", t.name, term_specs()[t.spec].keyword));
-  std::vector<double> p(t.parameters.size());
-  if (entry->count == 0) {
-    p = t.parameters;  // one per input and a constant, as semantics matlab and the FIS reader require
-  } else {
-    for (std::size_t i = 0; i < p.size(); ++i) p[entry->order[i]] = t.parameters[i];
-  }
+  const FisTerm* entry = fis_term_of(term_specs()[t.spec].keyword);
+  if (entry == nullptr) throw ExportError(fmt::format("term '{}' is a {}, which has no MATLAB membership function", t.name, term_specs()[t.spec].keyword));
   std::vector<std::string> numbers;
-  for (const double x : p) numbers.push_back(number_text(x));
+  for (const double x : fis_parameters(*entry, t.parameters)) numbers.push_back(number_text(x));
   return fmt::format("MF{}='{}':'{}',[{}]\n", k + 1, t.name, entry->fis, fmt::join(numbers, " "));
 }
 

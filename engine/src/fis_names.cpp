@@ -43,6 +43,31 @@ constexpr std::array snorms{
 }  // namespace
 
 std::span<const FisTerm> fis_terms() noexcept { return terms; }
+
+const FisTerm* fis_term_of(std::string_view term_class) noexcept {
+  for (const FisTerm& t : terms)
+    if (t.term == term_class) return &t;
+  return nullptr;
+}
+
+std::vector<double> fis_parameters(const FisTerm& entry, const std::vector<double>& parameters) {
+  if (entry.count == 0) return parameters;  // Linear: the same order
+  std::vector<double> p(parameters.size());
+  for (std::size_t k = 0; k < p.size(); ++k) p[entry.order[k]] = parameters[k];
+  return p;
+}
+
+std::string fis_parameter_problem(const FisTerm& entry, std::span<const double> p) {
+  const std::string_view f = entry.fis;
+  if (f == "trimf" && !(p[0] <= p[1] && p[1] <= p[2])) return "needs a <= b <= c";
+  if (f == "trapmf" && !(p[0] <= p[1] && p[1] <= p[2] && p[2] <= p[3])) return "needs a <= b <= c <= d";
+  if (f == "gaussmf" && p[0] == 0) return "needs sigma != 0";
+  if (f == "gauss2mf" && (p[0] == 0 || p[2] == 0)) return "needs sigma1 != 0 and sigma2 != 0";
+  if (f == "gbellmf" && p[0] == 0) return "needs a != 0";
+  if ((f == "smf" || f == "zmf") && !(p[0] < p[1])) return "needs a < b (MATLAB's step at (a + b) / 2 otherwise has no term in fuzzc)";
+  if (f == "pimf" && !(p[0] < p[1] && p[2] < p[3])) return "needs a < b and c < d (MATLAB's steps otherwise have no term in fuzzc)";
+  return {};
+}
 std::span<const FisNorm> fis_tnorms() noexcept { return tnorms; }
 std::span<const FisNorm> fis_snorms() noexcept { return snorms; }
 

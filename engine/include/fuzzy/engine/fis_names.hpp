@@ -10,7 +10,9 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace fuzzy {
 
@@ -22,6 +24,17 @@ struct FisTerm {
   std::string_view parameters;       ///< MATLAB's names, for messages
 };
 [[nodiscard]] std::span<const FisTerm> fis_terms() noexcept;
+
+/// The entry of a term class (`Triangle`), or nullptr when MATLAB has no such membership function.
+[[nodiscard]] const FisTerm* fis_term_of(std::string_view term_class) noexcept;
+
+/// A term's parameters (fuzzylite's order) in MATLAB's order.
+[[nodiscard]] std::vector<double> fis_parameters(const FisTerm& entry, const std::vector<double>& parameters);
+
+/// What MATLAB refuses in a membership function's parameters (MATLAB's order,
+/// as many as it takes), and the degenerate shapes whose MATLAB step is not
+/// the term class's: a message ("needs a <= b <= c"), or empty.
+[[nodiscard]] std::string fis_parameter_problem(const FisTerm& entry, std::span<const double> parameters);
 
 struct FisNorm {
   std::string_view fis;
