@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "fuzzy/dsl/spelling.hpp"
+#include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/engine/shortest.hpp"
@@ -41,7 +42,18 @@ int explain_system(const std::string& path, const CommandLine& line) {
   // Names as the file spells them: fuzzylite's class names in FLL, snake case in .fuzzy.
   const auto spelling = path.ends_with(".fuzzy") ? fuzzy::dsl::Spelling::fuzzy : fuzzy::dsl::Spelling::fll;
   const auto word = [&](std::string_view keyword) { return fuzzy::dsl::spelled(keyword, spelling); };
-  const auto norm_name = [&](const auto& specs, std::size_t index) { return index == fuzzy::no_operator ? std::string("none") : word(specs[index].keyword); };
+  // A FIS names its norms as MATLAB (and Octave) do: the first FIS name of the class.
+  const bool fis_file = path.ends_with(".fis");
+  const auto norm_name = [&](std::span<const fuzzy::NormSpec> specs, std::span<const fuzzy::FisNorm> fis_names, std::size_t index) {
+    if (index == fuzzy::no_operator) return std::string("none");
+    if (fis_file)
+      for (const fuzzy::FisNorm& n : fis_names)
+        if (n.norm == specs[index].keyword) return std::string(n.fis);
+    return word(specs[index].keyword);
+  };
+  const auto tnorm_name = [&](std::size_t index) { return norm_name(fuzzy::tnorm_specs(), fuzzy::fis_tnorms(), index); };
+  const auto snorm_name = [&](std::size_t index) { return norm_name(fuzzy::snorm_specs(), fuzzy::fis_snorms(), index); };
+
   std::vector<std::string> names;
   for (const auto& in : system.inputs) names.push_back(in.name);
   const std::vector<double> x = every_input(names, system.name, line, "explain");
@@ -68,8 +80,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
       continue;
     }
     fmt::print("\n{} (conjunction {}, disjunction {}, implication {}, activation {}): {} of {} rules fired\n", title,
-               norm_name(fuzzy::tnorm_specs(), block.conjunction), norm_name(fuzzy::snorm_specs(), block.disjunction),
-               norm_name(fuzzy::tnorm_specs(), block.implication), word(fuzzy::activation_specs()[block.activation].keyword),
+               tnorm_name(block.conjunction), snorm_name(block.disjunction), tnorm_name(block.implication), word(fuzzy::activation_specs()[block.activation].keyword),
                trace.fired[b].size(), block.rules.size());
     for (const auto& f : trace.fired[b]) {
       const auto& rule = block.rules[f.rule];
@@ -102,7 +113,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
                                  : std::string(fuzzy::fis_defuzzifier_specs()[d.spec].keyword);
         break;
     }
-    fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, norm_name(fuzzy::snorm_specs(), out.aggregation), defuzzifier,
+    fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, snorm_name(out.aggregation), defuzzifier,
                out.enabled ? "" : ": disabled");
     if (!out.enabled) continue;
     const auto& activated = trace.activated[o];

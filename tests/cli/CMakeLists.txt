@@ -99,6 +99,10 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
   # It still counts in the divisor: at x = 0.5, y = 0.5 · 4 / (0.5 + 0.5).
   fuzzc_cli_test(eval_fis_rule_without_conclusion EXIT 0 STDOUT "^x,y\n0.5,2\n$"
     COMMAND $<TARGET_FILE:fuzzc> eval ${data}/rule_without_conclusion.fis --csv ${data}/x_half.csv)
+  # A FIS explained with MATLAB's (Octave's) names, Octave's hedge codes as ^p.
+  fuzzc_cli_test(explain_fis EXIT 0
+    STDOUT "block 1 \\(conjunction einstein_product, disjunction einstein_sum, implication einstein_product, activation General\\): 4 of 4 rules fired\n.*Age is not Old\\^3 = 0.999829.*Percentage-In-Stocks \\(aggregation einstein_sum, defuzzifier centroid over 101 points\\)"
+    COMMAND $<TARGET_FILE:fuzzc> explain ${octave_examples}/investment_portfolio.fis --set Age=40 --set Risk-Tolerance=6)
   fuzzc_cli_test(export_fis_from_fis EXIT 0
     STDOUT "Type='sugeno'.*AggMethod='sum'.*\\[Rules\\]\n1.30 1.30, 1.30 1.20 1 \\(1\\) : 1\n"
     COMMAND $<TARGET_FILE:fuzzc> export ${octave_examples}/sugeno_tip_calculator.fis --to fis -o -)
