@@ -11,6 +11,8 @@ add_library(fuzzc_engine
   src/system_specs.cpp
   src/inference.cpp
   src/system_checks.cpp
+  src/system_program.cpp
+  src/system_program_eval.cpp
   src/fis_names.cpp
 )
 add_library(fuzzc::engine ALIAS fuzzc_engine)

@@ -108,7 +108,8 @@ class Run {
     const Defuzzifier& d = out.defuzzifier;
     if (d.family == Defuzzifier::Family::integral) {
       const AggregatedSet set{activated, out.aggregation, &context_};
-      return integral_defuzzifier_specs()[d.spec].defuzzify(set, out.low, out.high, d.resolution, context_.tolerance);
+      const AggregatedSamples samples(set, out.low, out.high, d.resolution, false);
+      return integral_defuzzifier_specs()[d.spec].defuzzify(samples, out.low, out.high, d.resolution, context_.tolerance);
     }
     if (d.family == Defuzzifier::Family::fis) return defuzzify_fis(o);
     // Automatic means Tsukamoto: fuzzylite infers the type from the first
@@ -132,7 +133,11 @@ class Run {
     const SystemOutput& out = system_.outputs[o];
     const auto& activated = trace_.activated[o];
     const FisDefuzzifierSpec& spec = fis_defuzzifier_specs()[out.defuzzifier.spec];
-    if (spec.defuzzify) return spec.defuzzify({activated, out.aggregation, &context_}, out.low, out.high, out.defuzzifier.resolution);
+    if (spec.defuzzify) {
+      const AggregatedSet set{activated, out.aggregation, &context_};
+      const int points = out.defuzzifier.resolution;
+      return spec.defuzzify(AggregatedSamples(set, out.low, out.high, points, true), out.low, out.high, points);
+    }
     double sum = 0.0, weights = 0.0;
     for (const Activated& a : activated) {
       sum += a.degree * a.term->membership(a.degree, context_);
@@ -155,12 +160,6 @@ class Run {
   const TermContext& context_;
 };
 
-double clamp_to(double value, double low, double high) {
-  if (value > high) return high;
-  if (value < low) return low;
-  return value;  // NaN too
-}
-
 }  // namespace
 
 SystemState initial_state(const System& system) {
@@ -177,7 +176,7 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
   trace.inputs.resize(inputs.size());
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const SystemInput& in = system.inputs[i];
-    trace.inputs[i] = in.lock_range ? clamp_to(inputs[i], in.low, in.high) : inputs[i];
+    trace.inputs[i] = in.lock_range ? lock_to_range(inputs[i], in.low, in.high) : inputs[i];
   }
   trace.activated.resize(system.outputs.size());
   for (auto& a : trace.activated) a.clear();
@@ -206,7 +205,7 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
       value = run.defuzzify(o);  // NaN from a fired rule stays NaN: no default
     else
       value = out.lock_previous && !std::isnan(state.previous[o]) ? state.previous[o] : out.default_value;
-    state.values[o] = out.lock_range ? clamp_to(value, out.low, out.high) : value;
+    state.values[o] = out.lock_range ? lock_to_range(value, out.low, out.high) : value;
   }
   trace.outputs.assign(state.values.begin(), state.values.end());
 }

@@ -387,18 +387,13 @@ constexpr std::array activations{
 };
 
 
-/// fuzzylite's grid for the integral defuzzifiers: `resolution` samples at the
-/// middles of equal steps across [low, high], visited in order with the set's membership.
+/// fuzzylite's grid for the integral defuzzifiers, visited in order with the set's membership.
 template <class Visit>
-void for_each_sample(const AggregatedSet& set, double low, double high, int resolution, Visit visit) {
-  const double dx = (high - low) / resolution;
-  for (int i = 0; i < resolution; ++i) {
-    const double x = low + (i + 0.5) * dx;
-    visit(x, set.membership(x));
-  }
+void for_each_sample(const SetSamples& set, double low, double high, int resolution, Visit visit) {
+  for (int i = 0; i < resolution; ++i) visit(fuzzylite_sample(low, high, resolution, i), set.at(i));
 }
 
-double centroid(const AggregatedSet& set, double low, double high, int resolution, Tol) {
+double centroid(const SetSamples& set, double low, double high, int resolution, Tol) {
   if (!std::isfinite(low + high)) return nan;
   double area = 0, moment = 0;
   for_each_sample(set, low, high, resolution, [&](double x, double y) {
@@ -409,26 +404,25 @@ double centroid(const AggregatedSet& set, double low, double high, int resolutio
 }
 
 /// Fills from both ends towards the middle, one sample at a time on the side with less area.
-double bisector(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+double bisector(const SetSamples& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
-  const double dx = (high - low) / resolution;
   int counter = resolution, left = 0, right = 0;
   double left_area = 0, right_area = 0, x_left = low, x_right = high;
   while (counter-- > 0) {
     if (q.le(left_area, right_area)) {
-      x_left = low + (left + 0.5) * dx;
-      left_area += set.membership(x_left);
+      x_left = fuzzylite_sample(low, high, resolution, left);
+      left_area += set.at(left);
       ++left;
     } else {
-      x_right = high - (right + 0.5) * dx;
-      right_area += set.membership(x_right);
+      x_right = fuzzylite_sample_from_high(low, high, resolution, right);
+      right_area += set.from_high(right);
       ++right;
     }
   }
   return (left_area * x_right + right_area * x_left) / (left_area + right_area);
 }
 
-double smallest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+double smallest_of_maximum(const SetSamples& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
   double y_max = -1.0, x_smallest = low;
   for_each_sample(set, low, high, resolution, [&](double x, double y) {
@@ -442,7 +436,7 @@ double smallest_of_maximum(const AggregatedSet& set, double low, double high, in
 
 /// fuzzylite raises its maximum to every sample not below it by the tolerance,
 /// so on a slope shallower than the tolerance per sample the result drifts right.
-double largest_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+double largest_of_maximum(const SetSamples& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
   double y_max = -1.0, x_largest = high;
   for_each_sample(set, low, high, resolution, [&](double x, double y) {
@@ -455,7 +449,7 @@ double largest_of_maximum(const AggregatedSet& set, double low, double high, int
 }
 
 /// The middle of the first plateau at the maximum.
-double mean_of_maximum(const AggregatedSet& set, double low, double high, int resolution, Tol q) {
+double mean_of_maximum(const SetSamples& set, double low, double high, int resolution, Tol q) {
   if (!std::isfinite(low + high)) return nan;
   double y_max = -1.0, x_smallest = low, x_largest = high;
   bool same_plateau = false;
@@ -484,15 +478,11 @@ constexpr std::array integral_defuzzifiers{
 
 /// MATLAB's grid: `points` samples from low to high, both included.
 template <class Visit>
-void for_each_point(const AggregatedSet& set, double low, double high, int points, Visit visit) {
-  const double step = (high - low) / (points - 1);
-  for (int i = 0; i < points; ++i) {
-    const double x = low + step * i;
-    visit(i, x, set.membership(x));
-  }
+void for_each_point(const SetSamples& set, double low, double high, int points, Visit visit) {
+  for (int i = 0; i < points; ++i) visit(i, matlab_sample(low, high, points, i), set.at(i));
 }
 
-double fis_centroid(const AggregatedSet& set, double low, double high, int points) {
+double fis_centroid(const SetSamples& set, double low, double high, int points) {
   double area = 0, moment = 0;
   for_each_point(set, low, high, points, [&](int, double x, double y) {
     area += y;
@@ -502,29 +492,27 @@ double fis_centroid(const AggregatedSet& set, double low, double high, int point
 }
 
 /// The first sample at which the running sum reaches half the total.
-double fis_bisector(const AggregatedSet& set, double low, double high, int points) {
-  std::vector<double> y(static_cast<std::size_t>(points));
+double fis_bisector(const SetSamples& set, double low, double high, int points) {
   double area = 0;
-  for_each_point(set, low, high, points, [&](int i, double, double mu) { area += y[static_cast<std::size_t>(i)] = mu; });
+  for_each_point(set, low, high, points, [&](int, double, double mu) { area += mu; });
   if (area == 0) return (low + high) / 2;
-  const double step = (high - low) / (points - 1);
   double running = 0;
   int i = 0;
   for (; i < points; ++i) {
-    running += y[static_cast<std::size_t>(i)];
+    running += set.at(i);
     if (running >= area / 2) break;
   }
-  return low + step * i;
+  return matlab_sample(low, high, points, i);
 }
 
-double largest_sample(const AggregatedSet& set, double low, double high, int points) {
+double largest_sample(const SetSamples& set, double low, double high, int points) {
   double y_max = -inf;
   for_each_point(set, low, high, points, [&](int, double, double y) { y_max = std::max(y_max, y); });
   return y_max;
 }
 
 /// The mean index of every sample at the maximum, wherever they are.
-double fis_mean_of_maximum(const AggregatedSet& set, double low, double high, int points) {
+double fis_mean_of_maximum(const SetSamples& set, double low, double high, int points) {
   const double y_max = largest_sample(set, low, high, points);
   double sum = 0;
   int count = 0;
@@ -537,7 +525,7 @@ double fis_mean_of_maximum(const AggregatedSet& set, double low, double high, in
 /// smallest and largest "in magnitude": MATLAB picks among the maxima by |x|,
 /// the first in order on a tie, starting from ±(2^31 - 1) as its code does.
 template <bool Smallest>
-double fis_extreme_of_maximum(const AggregatedSet& set, double low, double high, int points) {
+double fis_extreme_of_maximum(const SetSamples& set, double low, double high, int points) {
   const double y_max = largest_sample(set, low, high, points);
   double best = Smallest ? 2147483647.0 : -2147483647.0;
   int index = 0;
@@ -650,6 +638,24 @@ bool same_meaning(const System& a, const System& b) {
   };
   return plain(a) == plain(b);
 }
+
+double fuzzylite_sample(double low, double high, int resolution, int i) noexcept {
+  const double dx = (high - low) / resolution;
+  return low + (i + 0.5) * dx;
+}
+double fuzzylite_sample_from_high(double low, double high, int resolution, int j) noexcept {
+  const double dx = (high - low) / resolution;
+  return high - (j + 0.5) * dx;
+}
+double matlab_sample(double low, double high, int points, int i) noexcept {
+  const double step = (high - low) / (points - 1);
+  return low + step * i;
+}
+
+double AggregatedSamples::at(int i) const {
+  return set_.membership(matlab_ ? matlab_sample(low_, high_, resolution_, i) : fuzzylite_sample(low_, high_, resolution_, i));
+}
+double AggregatedSamples::from_high(int j) const { return set_.membership(fuzzylite_sample_from_high(low_, high_, resolution_, j)); }
 
 double AggregatedSet::membership(double x) const {
   if (std::isnan(x)) return nan;

@@ -14,6 +14,7 @@
 #include <memory>
 #include <random>
 
+#include "engines.hpp"
 #include "examples.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
@@ -71,264 +72,6 @@ std::size_t disagreements(const std::string& fll, const std::string& name, const
   return count;
 }
 
-/// Inside, beyond, exactly at and within the tolerance of every input term's
-/// numbers, and NaN; the inputs drawn independently.
-std::vector<std::vector<double>> probe_points(const fuzzy::System& system, std::size_t count, std::mt19937& rng) {
-  std::vector<std::vector<double>> candidates(system.inputs.size());
-  for (std::size_t i = 0; i < system.inputs.size(); ++i) {
-    const auto& in = system.inputs[i];
-    auto& c = candidates[i];
-    for (const auto& t : in.terms)
-      for (const double p : t.parameters)
-        if (std::isfinite(p)) c.insert(c.end(), {p, p - 5e-7, p + 5e-7, p - 1e-3, p + 1e-3});
-    const double low = std::isfinite(in.low) ? in.low : -10, high = std::isfinite(in.high) ? in.high : 10;
-    c.insert(c.end(), {low, high, low - (high - low), high + (high - low), std::nan("")});
-    std::uniform_real_distribution<double> inside(low, high);
-    for (int k = 0; k < 40; ++k) c.push_back(inside(rng));
-  }
-  std::vector<std::vector<double>> points(count, std::vector<double>(system.inputs.size()));
-  for (auto& x : points)
-    for (std::size_t i = 0; i < x.size(); ++i)
-      x[i] = candidates[i][std::uniform_int_distribution<std::size_t>(0, candidates[i].size() - 1)(rng)];
-  return points;
-}
-
-/// Made-up FLL engines: every term class, hedge, norm, activation method and
-/// defuzzifier, chained rules, weights, disabled parts, lock-range and
-/// lock-previous. Names are fuzzc's only: none collides with a keyword.
-class EngineMaker {
- public:
-  explicit EngineMaker(unsigned seed) : rng_(seed) {}
-
-  std::string make() {
-    out_.clear();
-    const int inputs = between(1, 3), outputs = between(1, 3);
-    out_ += fmt::format("Engine: made{}\n", between(0, 9999));
-    ranges_.clear();
-    for (int i = 0; i < inputs; ++i) input(i);
-    families_.clear();
-    for (int o = 0; o < outputs; ++o) output(o, inputs);
-    const int blocks = between(1, 2);
-    for (int b = 0; b < blocks; ++b) block(b, inputs, outputs);
-    return out_;
-  }
-
- private:
-  enum class Family { mamdani, takagi_sugeno, tsukamoto };
-
-  int between(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng_); }
-  double real(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
-  bool chance(double p) { return std::bernoulli_distribution(p)(rng_); }
-  template <class T>
-  const T& one_of(const std::vector<T>& items) { return items[std::uniform_int_distribution<std::size_t>(0, items.size() - 1)(rng_)]; }
-  static std::string num(double x) { return fmt::format("{:.4f}", x); }
-
-  std::vector<double> sorted(int n, double low, double high) {
-    std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(std::round(real(low, high) * 1e4) / 1e4);
-    std::sort(v.begin(), v.end());
-    for (std::size_t i = 1; i < v.size(); ++i)
-      if (v[i] <= v[i - 1]) v[i] = v[i - 1] + 0.01;
-    return v;
-  }
-
-  /// A fuzzy set over [low, high] of a random class (not Constant, Linear, Function).
-  std::string shape(double low, double high) {
-    const double w = high - low, a = low - 0.1 * w, b = high + 0.1 * w;
-    const std::string height = chance(0.2) ? " " + num(real(0.3, 1.0)) : "";
-    const auto join = [&](const std::vector<double>& v) {
-      std::string s;
-      for (const double x : v) s += fmt::format(" {:.4f}", x);
-      return s;
-    };
-    switch (between(0, 17)) {
-      case 0: {
-        auto v = join(sorted(3, a, b));
-        if (chance(0.1)) v = " -inf" + join(sorted(2, a, b));
-        if (chance(0.1)) v = join(sorted(2, a, b)) + " inf";
-        return "Triangle" + v + height;
-      }
-      case 1: {
-        auto v = join(sorted(4, a, b));
-        if (chance(0.1)) v = " -inf" + join(sorted(3, a, b));
-        if (chance(0.1)) v = join(sorted(3, a, b)) + " inf";
-        return "Trapezoid" + v + height;
-      }
-      case 2: return "Rectangle" + join(sorted(2, a, b)) + height;
-      case 3: {
-        auto v = sorted(2, a, b);
-        if (chance(0.5)) std::swap(v[0], v[1]);
-        return "Ramp" + join(v) + height;
-      }
-      case 4: {
-        const auto x = sorted(between(2, 5), a, b);
-        std::string s = "Discrete";
-        for (const double xi : x) s += " " + num(xi) + " " + num(real(0, 1));
-        return s + height;
-      }
-      case 5: return fmt::format("Bell {} {} {}{}", num(real(low, high)), num(real(0.05, 0.5) * w), num(real(0.5, 4)), height);
-      case 6: return fmt::format("Binary {} {}{}", num(real(low, high)), chance(0.5) ? "inf" : "-inf", height);
-      case 7: {
-        auto v = sorted(2, a, b);
-        if (chance(0.5)) std::swap(v[0], v[1]);
-        return "Concave" + join(v) + height;
-      }
-      case 8: return fmt::format("Cosine {} {}{}", num(real(low, high)), num(real(0.1, 0.8) * w), height);
-      case 9: return fmt::format("Gaussian {} {}{}", num(real(low, high)), num(real(0.05, 0.4) * w), height);
-      case 10: {
-        const auto m = sorted(2, low, high);
-        return fmt::format("GaussianProduct {} {} {} {}{}", num(m[0]), num(real(0.05, 0.3) * w), num(m[1]), num(real(0.05, 0.3) * w), height);
-      }
-      case 11: return "PiShape" + join(sorted(4, a, b)) + height;
-      case 12: return "SShape" + join(sorted(2, a, b)) + height;
-      case 13: return "ZShape" + join(sorted(2, a, b)) + height;
-      case 14: return fmt::format("Sigmoid {} {}{}", num(real(low, high)), num((chance(0.5) ? 1 : -1) * real(2, 30) / w), height);
-      case 15: {
-        const auto m = sorted(2, low, high);
-        return fmt::format("SigmoidDifference {} {} {} {}{}", num(m[0]), num(real(2, 30) / w), num(real(2, 30) / w), num(m[1]), height);
-      }
-      case 16: {
-        const auto m = sorted(2, low, high);
-        return fmt::format("SigmoidProduct {} {} {} {}{}", num(m[0]), num(real(2, 30) / w), num(-real(2, 30) / w), num(m[1]), height);
-      }
-      default: return fmt::format("Spike {} {}{}", num(real(low, high)), num(real(0.1, 1) * w), height);
-    }
-  }
-
-  /// A monotonic set, for Tsukamoto.
-  std::string monotonic(double low, double high) {
-    const double w = high - low;
-    auto v = sorted(2, low, high);
-    switch (between(0, 4)) {
-      case 0:
-        if (chance(0.5)) std::swap(v[0], v[1]);
-        return fmt::format("Ramp {} {}", num(v[0]), num(v[1]));
-      case 1: return fmt::format("Sigmoid {} {}", num(real(low, high)), num((chance(0.5) ? 1 : -1) * real(5, 30) / w));
-      case 2: return fmt::format("SShape {} {}", num(v[0]), num(v[1]));
-      case 3: return fmt::format("ZShape {} {}", num(v[0]), num(v[1]));
-      default:
-        if (chance(0.5)) std::swap(v[0], v[1]);
-        return fmt::format("Concave {} {}", num(v[0]), num(v[1]));
-    }
-  }
-
-  void input(int i) {
-    const double low = std::round(real(-5, 0) * 100) / 100, high = low + std::round(real(1, 10) * 100) / 100;
-    ranges_.push_back({low, high});
-    out_ += fmt::format("InputVariable: in{}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n", i, chance(0.9) ? "true" : "false",
-                        num(low), num(high), chance(0.3) ? "true" : "false");
-    const int terms = between(2, 5);
-    for (int t = 0; t < terms; ++t) out_ += fmt::format("  term: t{} {}\n", t, shape(low, high));
-  }
-
-  std::string formula(int inputs, int output) {
-    const std::string a = fmt::format("in{}", between(0, inputs - 1)), b = fmt::format("in{}", between(0, inputs - 1));
-    std::vector<std::string> forms{
-        fmt::format("x * 0.5 + {}", a),
-        fmt::format("sin({}) + cos(x)", a),
-        fmt::format("max({}, {}) - 0.25 * x", a, b),
-        fmt::format("{} ^ 2 / (1 + fabs({}))", a, b),
-        fmt::format("~{} + 3 * x", a),
-        fmt::format("sqrt(fabs({})) * x - {} % 2", a, b),
-        fmt::format("gt({}, 0.5) + le(x, 0.2) * exp({} / 10)", a, b),
-        fmt::format("2 ^ 3 ^ 0.5 - {} - {} - x", a, b),
-    };
-    if (output > 0) forms.push_back(fmt::format("out{} * 0.5 + x", between(0, output - 1)));
-    return one_of(forms);
-  }
-
-  void output(int o, int inputs) {
-    const Family family = one_of(std::vector{Family::mamdani, Family::takagi_sugeno, Family::tsukamoto});
-    families_.push_back(family);
-    const double low = std::round(real(-3, 2) * 100) / 100, high = low + std::round(real(1, 6) * 100) / 100;
-    std::string aggregation = "none", defuzzifier;
-    if (family == Family::mamdani) {
-      aggregation = one_of(std::vector<std::string>{"Maximum", "AlgebraicSum", "BoundedSum", "DrasticSum", "EinsteinSum", "HamacherSum",
-                                                    "NilpotentMaximum", "NormalizedSum", "UnboundedSum"});
-      defuzzifier = fmt::format("{} {}", one_of(std::vector<std::string>{"Centroid", "Bisector", "SmallestOfMaximum", "LargestOfMaximum", "MeanOfMaximum"}),
-                                between(20, 300));
-    } else {
-      if (chance(0.3)) aggregation = one_of(std::vector<std::string>{"Maximum", "AlgebraicSum", "UnboundedSum"});
-      const std::string type = family == Family::tsukamoto ? one_of(std::vector<std::string>{"Tsukamoto", "Automatic"})
-                                                           : one_of(std::vector<std::string>{"TakagiSugeno", "Automatic"});
-      defuzzifier = fmt::format("{} {}", chance(0.7) ? "WeightedAverage" : "WeightedSum", type);
-    }
-    out_ += fmt::format("OutputVariable: out{}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n  aggregation: {}\n  defuzzifier: {}\n"
-                        "  default: {}\n  lock-previous: {}\n",
-                        o, chance(0.9) ? "true" : "false", num(low), num(high), chance(0.3) ? "true" : "false", aggregation, defuzzifier,
-                        chance(0.5) ? "nan" : num(real(low, high)), chance(0.3) ? "true" : "false");
-    const int terms = between(2, 4);
-    for (int t = 0; t < terms; ++t) {
-      std::string term;
-      if (family == Family::mamdani) term = shape(low, high);
-      else if (family == Family::tsukamoto) term = monotonic(low, high);
-      else {
-        switch (between(0, 2)) {
-          case 0: term = "Constant " + num(real(low, high)); break;
-          case 1: {
-            term = "Linear";
-            const int n = inputs + between(-1, 1);
-            for (int k = 0; k < std::max(n, 0); ++k) term += fmt::format(" {:.4f}", real(-2, 2));
-            break;
-          }
-          default: term = "Function " + formula(inputs, o);
-        }
-      }
-      out_ += fmt::format("  term: t{} {}\n", t, term);
-    }
-  }
-
-  std::string proposition(int inputs, int outputs, bool chained) {
-    std::string p;
-    if (chained && chance(0.2)) p = fmt::format("out{} is ", between(0, outputs - 1));
-    else p = fmt::format("in{} is ", between(0, inputs - 1));
-    const int hedges = chance(0.4) ? between(1, 2) : 0;
-    for (int h = 0; h < hedges; ++h) p += one_of(std::vector<std::string>{"not", "very", "somewhat", "extremely", "seldom"}) + " ";
-    // every variable here has t0 and t1
-    return p + (chance(0.05) ? "any" : fmt::format("t{}", between(0, 1)));
-  }
-
-  std::string condition(int inputs, int outputs, bool chained, int depth) {
-    if (depth == 0 || chance(0.3)) return proposition(inputs, outputs, chained);
-    if (chance(0.4)) {  // a flat run: and binds tighter than or, both group to the left
-      std::string s = proposition(inputs, outputs, chained);
-      for (int k = between(1, 3); k > 0; --k) s += (chance(0.5) ? " and " : " or ") + proposition(inputs, outputs, chained);
-      return s;
-    }
-    return fmt::format("({}) {} ({})", condition(inputs, outputs, chained, depth - 1), chance(0.5) ? "and" : "or",
-                       condition(inputs, outputs, chained, depth - 1));
-  }
-
-  void block(int b, int inputs, int outputs) {
-    const std::vector<std::string> tnorms{"Minimum", "AlgebraicProduct", "BoundedDifference", "DrasticProduct", "EinsteinProduct",
-                                          "HamacherProduct", "NilpotentMinimum"};
-    const std::vector<std::string> snorms{"Maximum", "AlgebraicSum", "BoundedSum", "DrasticSum", "EinsteinSum", "HamacherSum",
-                                          "NilpotentMaximum", "NormalizedSum", "UnboundedSum"};
-    const std::vector<std::string> activations{"General", fmt::format("First {} {}", between(1, 3), num(real(0, 0.5))),
-                                               fmt::format("Last {} {}", between(1, 3), num(real(0, 0.5))),
-                                               fmt::format("Highest {}", between(1, 3)), fmt::format("Lowest {}", between(1, 3)),
-                                               "Proportional",
-                                               fmt::format("Threshold {} {}", one_of(std::vector<std::string>{"<", "<=", "==", "!=", ">=", ">"}),
-                                                           num(real(0, 0.6)))};
-    out_ += fmt::format("RuleBlock: block{}\n  enabled: {}\n  conjunction: {}\n  disjunction: {}\n  implication: {}\n  activation: {}\n", b,
-                        b == 0 || chance(0.9) ? "true" : "false", one_of(tnorms), one_of(snorms), one_of(tnorms), one_of(activations));
-    const int rules = between(2, 8);
-    for (int r = 0; r < rules; ++r) {
-      std::string rule = "if " + condition(inputs, outputs, true, 2) + " then ";
-      const int first = between(0, outputs - 1);
-      rule += fmt::format("out{} is {}t{}", first, chance(0.2) ? one_of(std::vector<std::string>{"very ", "somewhat ", "not "}) : "", between(0, 1));
-      if (outputs > 1 && chance(0.4)) rule += fmt::format(" and out{} is t{}", (first + 1) % outputs, between(0, 1));
-      if (chance(0.3)) rule += " with " + num(real(0.1, 1.0));
-      out_ += "  rule: " + rule + "\n";
-    }
-  }
-
-  std::mt19937 rng_;
-  std::string out_;
-  std::vector<std::pair<double, double>> ranges_;
-  std::vector<Family> families_;
-};
-
 }  // namespace
 
 TEST_CASE("fuzzylite itself agrees with fuzzc on its shipped examples, bit for bit, off their tables", "[conformance][fuzzylite]") {
@@ -337,7 +80,7 @@ TEST_CASE("fuzzylite itself agrees with fuzzc on its shipped examples, bit for b
     const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
     SECTION(name) {
       const std::string text = conformance::text_of(fll);
-      const auto points = probe_points(conformance::read_system(fll), 2000, rng);
+      const auto points = conformance::probe_points(conformance::read_system(fll), 2000, rng);
       std::string first;
       std::size_t finite = 0, total = 0;
       const std::size_t n = disagreements(text, name, points, first, finite, total);
@@ -349,13 +92,13 @@ TEST_CASE("fuzzylite itself agrees with fuzzc on its shipped examples, bit for b
 }
 
 TEST_CASE("fuzzylite itself agrees with fuzzc on made-up engines with every FLL feature, bit for bit", "[conformance][fuzzylite]") {
-  EngineMaker maker(20261215);
+  conformance::EngineMaker maker(20261215);
   std::mt19937 rng(7);
   std::size_t engines = 0, outputs_differing = 0, finite = 0, total = 0;
   std::string first;
   for (int e = 0; e < 1000; ++e) {
     const std::string text = maker.make();
-    const auto points = probe_points(conformance::read_system_text(text, fmt::format("made{}.fll", e)), 200, rng);
+    const auto points = conformance::probe_points(conformance::read_system_text(text, fmt::format("made{}.fll", e)), 200, rng);
     std::string where;
     const std::size_t n = disagreements(text, fmt::format("made{}.fll", e), points, where, finite, total);
     if (n > 0 && first.empty()) first = where + "\n" + text;
@@ -382,7 +125,7 @@ TEST_CASE("fuzzylite itself agrees with fuzzc on .fuzzy files under semantics fu
       const auto system = fuzzy::dsl::load_system(source, diagnostics);
       INFO(fuzzy::dsl::format(source, diagnostics));
       REQUIRE(system.has_value());
-      const auto points = probe_points(*system, 500, rng);
+      const auto points = conformance::probe_points(*system, 500, rng);
       std::string first;
       std::size_t finite = 0, total = 0;
       const std::size_t n = disagreements(fuzzy::export_fll(*system), source.name, points, first, finite, total);

@@ -160,10 +160,44 @@ struct AggregatedSet {
   [[nodiscard]] double membership(double x) const;
 };
 
+/// Where the integral defuzzifiers sample an output's set. fuzzylite: the
+/// middles of `resolution` equal steps, x_i = low + (i + 0.5)·dx with
+/// dx = (high - low) / resolution, and for the bisector also from the high
+/// end, x'_j = high - (j + 0.5)·dx (not always the same double as x_(n-1-j)).
+/// MATLAB: `points` samples x_i = low + i·(high - low)/(points - 1), both ends included.
+[[nodiscard]] double fuzzylite_sample(double low, double high, int resolution, int i) noexcept;
+[[nodiscard]] double fuzzylite_sample_from_high(double low, double high, int resolution, int j) noexcept;
+[[nodiscard]] double matlab_sample(double low, double high, int points, int i) noexcept;
+
+/// The aggregated set's membership at those samples, as a defuzzifier reads
+/// it: the interpreter computes each from the activated terms, compiled forms
+/// read it from their tables of the output terms. Either way the same doubles.
+class SetSamples {
+ public:
+  [[nodiscard]] virtual double at(int i) const = 0;         ///< at x_i
+  [[nodiscard]] virtual double from_high(int j) const = 0;  ///< at x'_j (fuzzylite's bisector only)
+  virtual ~SetSamples() = default;
+};
+
+/// `set` sampled where `family`'s defuzzifiers sample it.
+class AggregatedSamples final : public SetSamples {
+ public:
+  AggregatedSamples(const AggregatedSet& set, double low, double high, int resolution, bool matlab)
+      : set_(set), low_(low), high_(high), resolution_(resolution), matlab_(matlab) {}
+  [[nodiscard]] double at(int i) const override;
+  [[nodiscard]] double from_high(int j) const override;
+
+ private:
+  const AggregatedSet& set_;
+  double low_, high_;
+  int resolution_;
+  bool matlab_;
+};
+
 /// Defuzzifiers over the aggregated set sampled at `resolution` points.
 struct IntegralDefuzzifierSpec {
   std::string_view keyword;
-  double (*defuzzify)(const AggregatedSet& set, double low, double high, int resolution, const Tolerance& tolerance);
+  double (*defuzzify)(const SetSamples& set, double low, double high, int resolution, const Tolerance& tolerance);
 };
 [[nodiscard]] std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept;
 
@@ -183,7 +217,7 @@ struct WeightedDefuzzifierSpec {
 struct FisDefuzzifierSpec {
   std::string_view keyword;
   /// Mamdani; nullptr for Sugeno's weighted forms.
-  double (*defuzzify)(const AggregatedSet& set, double low, double high, int points);
+  double (*defuzzify)(const SetSamples& set, double low, double high, int points);
   /// Sugeno: Σ w·z / Σ w, where a rule that does not conclude the output still
   /// counts in Σ w (evalfis divides by every rule's firing strength); else Σ w·z.
   bool averages;
@@ -301,6 +335,13 @@ struct System {
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
   bool operator==(const System&) const = default;
 };
+
+/// Lock-range: `value` clamped to [low, high] (NaN stays NaN), as fuzzylite clamps.
+[[nodiscard]] inline double lock_to_range(double value, double low, double high) noexcept {
+  if (value > high) return high;
+  if (value < low) return low;
+  return value;
+}
 
 /// Whether two systems compute the same: equal but for where they came from
 /// and what they say of themselves (the system's and the blocks' names, source,

@@ -1,0 +1,325 @@
+// Lowers a System into the flat IR (fuzzy/engine/system_program.hpp): the
+// interpreter's evaluation unrolled, in its order, with every `if` of it a mask.
+
+#include "fuzzy/engine/system_program.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace fuzzy {
+namespace {
+
+using Slot = SystemProgram::Slot;
+using Op = SystemProgram::Op;
+using Instruction = SystemProgram::Instruction;
+
+/// Whether a term's value depends on more than its argument.
+bool reads_variables(const Term& term) {
+  const TermSpec& spec = term_specs()[term.spec];
+  if (spec.arity == TermArity::coefficients) return true;
+  if (spec.arity != TermArity::formula) return false;
+  for (const FormulaStep& step : term.formula.steps)
+    if (step.kind == FormulaStep::Kind::input || step.kind == FormulaStep::Kind::output) return true;
+  return false;
+}
+
+bool reads_outputs(const Term& term) {
+  for (const FormulaStep& step : term.formula.steps)
+    if (step.kind == FormulaStep::Kind::output) return true;
+  return false;
+}
+
+class Lowering {
+ public:
+  explicit Lowering(const System& system) : s_(system) {
+    p_.system = system.name;
+    p_.source = system.source;
+    p_.semantics = system.semantics;
+    p_.tolerance = system.tolerance;
+    for (const SystemInput& in : system.inputs) p_.inputs.push_back({in.name, in.low, in.high, in.lock_range});
+    for (const SystemOutput& out : system.outputs) {
+      SystemProgram::Output o;
+      o.name = out.name;
+      o.enabled = out.enabled;
+      o.low = out.low;
+      o.high = out.high;
+      o.lock_range = out.lock_range;
+      o.lock_previous = out.lock_previous;
+      o.default_value = out.default_value;
+      o.defuzzifier = out.defuzzifier;
+      o.aggregation = out.aggregation;
+      p_.outputs.push_back(std::move(o));
+      if (!out.enabled || out.lock_previous) p_.stateful = true;
+      for (const Term& t : out.terms)
+        if (term_specs()[t.spec].arity == TermArity::formula && reads_outputs(t)) p_.stateful = true;
+    }
+    for (const SystemInput& in : system.inputs)
+      for (const Term& t : in.terms)
+        if (term_specs()[t.spec].arity == TermArity::formula && reads_outputs(t)) p_.stateful = true;
+  }
+
+  SystemProgram run() {
+    zero_ = number(0.0);
+    never_ = emit({Op::fires, 0, zero_});
+    for (std::size_t i = 0; i < s_.inputs.size(); ++i) inputs_.push_back(emit({Op::input, index(i)}));
+    for (std::size_t o = 0; o < s_.outputs.size(); ++o) {
+      accumulated_.emplace_back(s_.outputs[o].terms.size(), zero_);
+      p_.outputs[o].any_fired = never_;
+    }
+    p_.any_rule_fired = never_;
+    rule_degrees_.resize(s_.blocks.size());
+    for (std::size_t b = 0; b < s_.blocks.size(); ++b)
+      if (s_.blocks[b].enabled) block(b);
+    for (std::size_t o = 0; o < s_.outputs.size(); ++o) {
+      if (!s_.outputs[o].enabled) {
+        p_.outputs[o].value = emit({Op::output, index(o)});  // it keeps its value
+        continue;
+      }
+      const Slot defuzzified = defuzzify(o);
+      p_.outputs[o].value = emit({Op::finish, index(o), defuzzified});
+    }
+    return std::move(p_);
+  }
+
+ private:
+  static std::uint32_t index(std::size_t i) { return static_cast<std::uint32_t>(i); }
+
+  /// The instruction's slot; an equal pure instruction before it is reused.
+  Slot emit(const Instruction& instruction) {
+    const bool pure = instruction.op != Op::defuzzify && instruction.op != Op::finish && instruction.op != Op::output &&
+                      !((instruction.op == Op::membership || instruction.op == Op::inverse) &&
+                        term_specs()[p_.terms[instruction.index].spec].arity == TermArity::formula);
+    const auto key = std::tuple(instruction.op, instruction.index, instruction.a, instruction.b, instruction.c,
+                                std::bit_cast<std::uint64_t>(instruction.value));
+    if (pure) {
+      if (const auto found = seen_.find(key); found != seen_.end()) return found->second;
+    }
+    const Slot slot = static_cast<Slot>(p_.code.size());
+    p_.code.push_back(instruction);
+    if (pure) seen_.emplace(key, slot);
+    return slot;
+  }
+  Slot number(double v) { return emit({Op::number, 0, 0, 0, 0, v}); }
+  Slot op(Op kind, Slot a, Slot b, std::uint32_t spec = 0) { return emit({kind, spec, a, b}); }
+  Slot pick(Slot mask, Slot yes, Slot no) { return yes == no ? yes : emit({Op::pick, 0, mask, yes, no}); }
+
+  std::uint32_t term(bool on_output, std::size_t variable, std::size_t t) {
+    const auto key = std::tuple(on_output, variable, t);
+    if (const auto found = terms_.find(key); found != terms_.end()) return found->second;
+    const Term& source = on_output ? s_.outputs[variable].terms[t] : s_.inputs[variable].terms[t];
+    const auto i = index(p_.terms.size());
+    p_.terms.push_back(source);
+    terms_.emplace(key, i);
+    return i;
+  }
+
+  Slot proposition(const Proposition& prop) {
+    const bool enabled = prop.on_output ? s_.outputs[prop.variable].enabled : s_.inputs[prop.variable].enabled;
+    if (!enabled) return zero_;  // before any hedge, `not` included
+    Slot mu = 0;
+    if (prop.term == no_term)
+      mu = number(1.0);
+    else if (prop.on_output)
+      mu = accumulated_[prop.variable][prop.term];
+    else
+      mu = emit({Op::membership, term(false, prop.variable, prop.term), inputs_[prop.variable]});
+    for (std::size_t h = prop.hedges.size(); h-- > 0;) {
+      const Hedge& hedge = prop.hedges[h];
+      if (!hedge_specs()[hedge.spec].replaces_term) mu = emit({Op::hedge, index(hedge.spec), mu, 0, 0, hedge.exponent});
+    }
+    return mu;
+  }
+
+  Slot condition(const RuleBlock& block, const SystemRule& rule, std::size_t node) {
+    const Condition& c = rule.nodes[node];
+    switch (c.kind) {
+      case Condition::Kind::proposition: return proposition(c.proposition);
+      case Condition::Kind::conjunction: {
+        const Slot left = condition(block, rule, c.left);
+        return op(Op::tnorm, left, condition(block, rule, c.right), index(block.conjunction));
+      }
+      case Condition::Kind::disjunction: {
+        const Slot left = condition(block, rule, c.left);
+        return op(Op::snorm, left, condition(block, rule, c.right), index(block.disjunction));
+      }
+    }
+    return zero_;
+  }
+
+  Slot degree(const RuleBlock& block, std::size_t r) {
+    const SystemRule& rule = block.rules[r];
+    const Slot c = condition(block, rule, rule.nodes.size() - 1);
+    return rule.weight == 1.0 ? c : op(Op::multiply, number(rule.weight), c);
+  }
+
+  /// The activation method as masks, in its order of triggering.
+  void block(std::size_t b) {
+    const RuleBlock& rules = s_.blocks[b];
+    const std::size_t n = rules.rules.size();
+    const ActivationSpec& method = activation_specs()[rules.activation];
+    const ActivationParameters& parameters = rules.activation_parameters;
+    rule_degrees_[b].assign(n, zero_);
+    const std::string_view name = method.keyword;
+    if (name == "General" || name == "Threshold") {
+      for (std::size_t r = 0; r < n; ++r) {
+        const Slot d = degree(rules, r);
+        Slot fired = emit({Op::fires, 0, d});
+        if (name == "Threshold")
+          fired = op(Op::both, emit({Op::compare, index(parameters.comparison), d, 0, 0, parameters.threshold}), fired);
+        trigger(b, r, d, fired);
+      }
+    } else if (name == "First" || name == "Last") {
+      // fuzzylite counts the triggered rules in an int: `activated < count`.
+      const double most = static_cast<double>(static_cast<int>(parameters.count));
+      const std::size_t less = threshold_index("<"), at_least = threshold_index(">=");
+      Slot count = zero_;
+      const Slot one = number(1.0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t r = name == "First" ? k : n - 1 - k;
+        const Slot d = degree(rules, r);
+        const Slot eligible = op(Op::both, emit({Op::fires, 0, d}), emit({Op::compare, index(at_least), d, 0, 0, parameters.threshold}));
+        const Slot fired = op(Op::both, eligible, emit({Op::compare, index(less), count, 0, 0, most}));
+        trigger(b, r, d, fired);
+        count = pick(fired, op(Op::add, count, one), count);
+      }
+    } else if (name == "Proportional") {
+      std::vector<Slot> degrees;
+      Slot sum = zero_;
+      for (std::size_t r = 0; r < n; ++r) {
+        degrees.push_back(degree(rules, r));
+        sum = op(Op::add, sum, degrees.back());
+      }
+      for (std::size_t r = 0; r < n; ++r) {
+        const Slot d = op(Op::divide, degrees[r], sum);
+        trigger(b, r, d, emit({Op::fires, 0, d}));
+      }
+    } else {
+      throw SystemCompileError(fmt::format("{}: error: activation {} is not compiled: which rules it triggers, and in which "
+                                           "order, needs a sort of the degrees; evaluate this system with the interpreter",
+                                           rules.origin, name));
+    }
+  }
+
+  static std::size_t threshold_index(std::string_view keyword) {
+    const auto list = threshold_comparisons();
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i].keyword == keyword) return i;
+    return 0;
+  }
+
+  void trigger(std::size_t b, std::size_t r, Slot degree, Slot fired) {
+    const RuleBlock& block = s_.blocks[b];
+    rule_degrees_[b][r] = degree;
+    p_.any_rule_fired = p_.any_rule_fired == never_ ? fired : op(Op::either, p_.any_rule_fired, fired);
+    ++p_.rule_count;
+    Slot running = degree;
+    for (const Conclusion& c : block.rules[r].conclusions) {
+      const SystemOutput& out = s_.outputs[c.output];
+      if (!out.enabled) continue;
+      if (s_.semantics == Semantics::matlab) running = degree;
+      for (std::size_t h = c.hedges.size(); h-- > 0;)
+        running = emit({Op::hedge, index(c.hedges[h].spec), running, 0, 0, c.hedges[h].exponent});
+      SystemProgram::Output& o = p_.outputs[c.output];
+      o.activations.push_back({term(true, c.output, c.term), running, fired, block.implication, 0});
+      o.any_fired = o.any_fired == never_ ? fired : op(Op::either, o.any_fired, fired);
+      Slot& acc = accumulated_[c.output][c.term];
+      const Slot more = out.aggregation == no_operator ? op(Op::add, acc, running) : op(Op::snorm, acc, running, index(out.aggregation));
+      acc = pick(fired, more, acc);
+    }
+  }
+
+  Slot defuzzify(std::size_t o) {
+    const SystemOutput& out = s_.outputs[o];
+    SystemProgram::Output& program_output = p_.outputs[o];
+    const Defuzzifier& d = out.defuzzifier;
+    const bool integral = d.family == Defuzzifier::Family::integral ||
+                          (d.family == Defuzzifier::Family::fis && fis_defuzzifier_specs()[d.spec].defuzzify != nullptr);
+    if (integral) {
+      tabulate(o);
+      return emit({Op::defuzzify, index(o)});
+    }
+    if (d.family != Defuzzifier::Family::weighted && d.family != Defuzzifier::Family::fis)
+      throw SystemCompileError(fmt::format("{}: error: output '{}' has no defuzzifier", out.origin, out.name));
+    const bool fis = d.family == Defuzzifier::Family::fis;
+    const bool takagi_sugeno = fis || d.type == WeightedType::takagi_sugeno;
+    Slot sum = zero_, weights = zero_;
+    for (const SystemProgram::Activation& a : program_output.activations) {
+      const Term& t = p_.terms[a.term];
+      const bool inverse = !takagi_sugeno && term_specs()[t.spec].tsukamoto != nullptr;
+      const Slot z = emit({inverse ? Op::inverse : Op::membership, a.term, a.degree, index(o)});
+      sum = pick(a.fired, op(Op::add, sum, op(Op::multiply, a.degree, z)), sum);
+      weights = pick(a.fired, op(Op::add, weights, a.degree), weights);
+    }
+    const bool averages = fis ? fis_defuzzifier_specs()[d.spec].averages : weighted_defuzzifier_specs()[d.spec].averages;
+    if (!averages) return sum;
+    if (fis) {
+      // evalfis divides by every rule's degree: those that do not conclude this output too.
+      for (std::size_t b = 0; b < s_.blocks.size(); ++b) {
+        if (!s_.blocks[b].enabled) continue;
+        for (std::size_t r = 0; r < s_.blocks[b].rules.size(); ++r) {
+          const auto& c = s_.blocks[b].rules[r].conclusions;
+          if (std::none_of(c.begin(), c.end(), [&](const Conclusion& k) { return k.output == o; }))
+            weights = op(Op::add, weights, rule_degrees_[b][r]);
+        }
+      }
+    }
+    return op(Op::divide, sum, weights);
+  }
+
+  /// The output terms' memberships where the defuzzifier samples them.
+  void tabulate(std::size_t o) {
+    const SystemOutput& out = s_.outputs[o];
+    SystemProgram::Output& program_output = p_.outputs[o];
+    const int n = SystemProgram::samples(program_output);
+    const bool fis = out.defuzzifier.family == Defuzzifier::Family::fis;
+    const bool bisector = !fis && integral_defuzzifier_specs()[out.defuzzifier.spec].keyword == "Bisector";
+    const TermContext context{s_.tolerance, {}, {}};
+    std::map<std::uint32_t, std::uint32_t> tables;
+    for (SystemProgram::Activation& a : program_output.activations) {
+      if (const auto found = tables.find(a.term); found != tables.end()) {
+        a.table = found->second;
+        continue;
+      }
+      const Term& t = p_.terms[a.term];
+      if (reads_variables(t))
+        throw SystemCompileError(fmt::format("{}: error: output '{}' integrates term '{}', which reads the variables: its "
+                                             "samples are not constants, so they cannot be tabulated",
+                                             out.origin, out.name, t.name));
+      std::vector<double> table;
+      if (std::isfinite(out.low + out.high)) {  // else the defuzzifier gives NaN without sampling
+        for (int i = 0; i < n; ++i)
+          table.push_back(t.membership(fis ? matlab_sample(out.low, out.high, n, i) : fuzzylite_sample(out.low, out.high, n, i), context));
+        for (int j = 0; bisector && j < n; ++j) table.push_back(t.membership(fuzzylite_sample_from_high(out.low, out.high, n, j), context));
+      }
+      a.table = index(program_output.tables.size());
+      tables.emplace(a.term, a.table);
+      program_output.tables.push_back(std::move(table));
+    }
+  }
+
+  const System& s_;
+  SystemProgram p_;
+  Slot zero_ = 0, never_ = 0;
+  std::vector<Slot> inputs_;
+  std::vector<std::vector<Slot>> accumulated_;   ///< per output term: its activation so far (chained rules read it)
+  std::vector<std::vector<Slot>> rule_degrees_;  ///< [block][rule]
+  std::map<std::tuple<bool, std::size_t, std::size_t>, std::uint32_t> terms_;
+  std::map<std::tuple<Op, std::uint32_t, Slot, Slot, Slot, std::uint64_t>, Slot> seen_;
+};
+
+}  // namespace
+
+int SystemProgram::samples(const Output& output) noexcept { return output.defuzzifier.resolution; }
+
+SystemProgram compile(const System& system) { return Lowering(system).run(); }
+
+ProgramState initial_state(const SystemProgram& program) {
+  return {std::vector<double>(program.outputs.size(), std::nan("")), std::vector<double>(program.outputs.size(), std::nan(""))};
+}
+
+}  // namespace fuzzy
