@@ -7,6 +7,7 @@
 #include "cli.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzc {
 
@@ -65,8 +66,22 @@ int run_compile(Args args) {
     throw UsageError(fmt::format("compile: --scalar is double or float (or, with --lang c, q15 or q31), not '{}'", options.scalar));
   }
 
-  const fuzzy::Model model = load_model(rules);
   std::string header;
+  if (is_system_file(rules)) {
+    if (language != "c++") throw UsageError("compile: a fuzzylite or MATLAB system is written as C++ only (drop --lang c)");
+    const fuzzy::System system = load_system(rules);
+    try {
+      header = fuzzy::generate_header(fuzzy::compile(system), options);
+    } catch (const fuzzy::SystemCompileError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return exit_bad_input;
+    } catch (const fuzzy::CodegenError& e) {
+      fmt::print(stderr, "{}: error: {}\n", rules, e.what());
+      return exit_bad_input;
+    }
+    return write_or_report(out_path, header);
+  }
+  const fuzzy::Model model = load_model(rules);
   try {
     const fuzzy::Program program = fuzzy::compile(model);
     header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
@@ -78,7 +93,18 @@ int run_compile(Args args) {
 }
 
 int run_ir(Args args) {
-  const std::string text = fuzzy::dump(fuzzy::compile(load_model(CommandLine("ir", args, {}).file())));
+  const std::string file = CommandLine("ir", args, {}).file();
+  std::string text;
+  if (is_system_file(file)) {
+    try {
+      text = fuzzy::dump(fuzzy::compile(load_system(file)));
+    } catch (const fuzzy::SystemCompileError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return exit_bad_input;
+    }
+  } else {
+    text = fuzzy::dump(fuzzy::compile(load_model(file)));
+  }
   std::fwrite(text.data(), 1, text.size(), stdout);
   return exit_ok;
 }

@@ -67,6 +67,11 @@ class Lowering {
     zero_ = number(0.0);
     never_ = emit({Op::fires, 0, zero_});
     for (std::size_t i = 0; i < s_.inputs.size(); ++i) inputs_.push_back(emit({Op::input, index(i)}));
+    tested_.assign(s_.outputs.size(), false);
+    for (const RuleBlock& block : s_.blocks)
+      for (const SystemRule& rule : block.rules)
+        for (const Condition& c : rule.nodes)
+          if (c.kind == Condition::Kind::proposition && c.proposition.on_output) tested_[c.proposition.variable] = true;
     for (std::size_t o = 0; o < s_.outputs.size(); ++o) {
       accumulated_.emplace_back(s_.outputs[o].terms.size(), zero_);
       p_.outputs[o].any_fired = never_;
@@ -227,6 +232,7 @@ class Lowering {
       SystemProgram::Output& o = p_.outputs[c.output];
       o.activations.push_back({term(true, c.output, c.term), running, fired, block.implication, 0});
       o.any_fired = o.any_fired == never_ ? fired : op(Op::either, o.any_fired, fired);
+      if (!tested_[c.output]) continue;
       Slot& acc = accumulated_[c.output][c.term];
       const Slot more = out.aggregation == no_operator ? op(Op::add, acc, running) : op(Op::snorm, acc, running, index(out.aggregation));
       acc = pick(fired, more, acc);
@@ -306,6 +312,7 @@ class Lowering {
   SystemProgram p_;
   Slot zero_ = 0, never_ = 0;
   std::vector<Slot> inputs_;
+  std::vector<bool> tested_;                     ///< per output: whether a rule tests it (a chained system)
   std::vector<std::vector<Slot>> accumulated_;   ///< per output term: its activation so far (chained rules read it)
   std::vector<std::vector<Slot>> rule_degrees_;  ///< [block][rule]
   std::map<std::tuple<bool, std::size_t, std::size_t>, std::uint32_t> terms_;

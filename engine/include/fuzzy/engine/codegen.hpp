@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzy {
 
@@ -24,6 +25,13 @@ struct CodegenError : std::runtime_error {
 /// The header's text. Deterministic: the same program and options give the
 /// same bytes. Throws CodegenError.
 [[nodiscard]] std::string generate_header(const Program& program, const CodegenOptions& options);
+
+/// The header of a System's program (any inference family fuzzylite or MATLAB
+/// has): `Inputs`, `Outputs`, `evaluate(const Inputs&)` (and a `State` it
+/// advances, `evaluate(const Inputs&, State&)`, when an output locks its
+/// previous value or a formula reads an output) and the structure-of-arrays
+/// batch form. Double only; needs GCC or clang. Throws CodegenError.
+[[nodiscard]] std::string generate_header(const SystemProgram& program, const CodegenOptions& options);
 
 /// The C99 header: PREFIX_inputs, PREFIX_outputs, PREFIX_evaluate(const
 /// PREFIX_inputs*) and the batch forms, bit for bit what generate_header's

@@ -1,0 +1,291 @@
+#include "system_code.hpp"
+
+#include <array>
+
+namespace fuzzy::system_code {
+namespace {
+
+// The helpers take x (a value of the arithmetic O: one lane or a vector of
+// states) and the term's numbers as scalars; branches on those numbers are on
+// constants and fold away once inlined. O::lt and the like are fuzzylite's
+// comparisons through the tolerance; c_lt and the like the same on scalars.
+constexpr std::array terms{
+    TermCode{"Bell", R"(template <class O, class T>
+FUZZC_INLINE T bell(T x, scalar center, scalar width, scalar slope, scalar h) noexcept {
+  const T r = h * (1.0 / (1.0 + O::pow(O::fabs((x - center) / width), O::splat(2.0 * slope))));
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", "pow fabs"},
+    TermCode{"Binary", R"(template <class O, class T>
+FUZZC_INLINE T binary(T x, scalar start, scalar direction, scalar h) noexcept {
+  typename O::mask one = O::never();
+  if (direction > start) one = O::either(one, O::ge(x, O::splat(start)));
+  if (direction < start) one = O::either(one, O::le(x, O::splat(start)));
+  return O::pick(O::isnan(x), O::splat(nan), O::pick(one, O::splat(h * 1.0), O::splat(h * 0.0)));
+})", ""},
+    TermCode{"Concave", R"(template <class O, class T>
+FUZZC_INLINE T concave(T x, scalar i, scalar e, scalar h) noexcept {
+  T r = O::splat(h * 1.0);
+  if (c_le(i, e)) r = O::pick(O::lt(x, O::splat(e)), h * (e - i) / (2.0 * e - i - x), r);
+  else r = O::pick(O::gt(x, O::splat(e)), h * (i - e) / (i - 2.0 * e + x), r);
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", ""},
+    TermCode{"Constant", "", ""},
+    TermCode{"Cosine", R"(template <class O, class T>
+FUZZC_INLINE T cosine(T x, scalar center, scalar width, scalar h) noexcept {
+  const T r = h * (0.5 * (1.0 + O::cos(2.0 / width * pi * (x - center))));
+  const auto outside = O::either(O::lt(x, O::splat(center - 0.5 * width)), O::gt(x, O::splat(center + 0.5 * width)));
+  return O::pick(O::isnan(x), O::splat(nan), O::pick(outside, O::splat(h * 0.0), r));
+})", "cos"},
+    TermCode{"Discrete", R"(/// The pairs are in ascending x (the generator checks): then std::lower_bound
+/// and upper_bound, as fuzzylite searches, are counts of the xs below x.
+template <class O, std::size_t N, class T>
+FUZZC_INLINE T discrete(T x, const scalar (&xs)[N], const scalar (&ys)[N], scalar h) noexcept {
+  T lower = O::splat(0), upper = O::splat(0);
+  for (std::size_t i = 0; i < N; ++i) {
+    lower = O::pick(O::splat(xs[i]) < x, lower + 1.0, lower);
+    upper = O::pick(O::negate(x < O::splat(xs[i])), upper + 1.0, upper);
+  }
+  // Where they are read (strictly inside) both lie in 1 .. N - 1; elsewhere keep the loads in bounds.
+  lower = O::pick(lower < O::splat(1.0), O::splat(1.0), O::pick(lower > O::splat(N - 1.0), O::splat(N - 1.0), lower));
+  upper = O::pick(upper < O::splat(1.0), O::splat(1.0), O::pick(upper > O::splat(N - 1.0), O::splat(N - 1.0), upper));
+  const T at_lower = h * O::gather(ys, lower);
+  const T below = lower - 1.0;
+  const T x0 = O::gather(xs, below), x1 = O::gather(xs, upper), y0 = O::gather(ys, below), y1 = O::gather(ys, upper);
+  T r = h * ((y1 - y0) / (x1 - x0) * (x - x0) + y0);
+  r = O::pick(O::eq(x, O::gather(xs, lower)), at_lower, r);
+  r = O::pick(O::ge(x, O::splat(xs[N - 1])), O::splat(h * ys[N - 1]), r);
+  r = O::pick(O::le(x, O::splat(xs[0])), O::splat(h * ys[0]), r);
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", ""},
+    TermCode{"Function", "", ""},
+    TermCode{"Gaussian", R"(template <class O, class T>
+FUZZC_INLINE T gaussian(T x, scalar mean, scalar sd, scalar h) noexcept {
+  const T r = h * O::exp((-(x - mean) * (x - mean)) / (2.0 * sd * sd));
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", "exp"},
+    TermCode{"GaussianProduct", R"(template <class O, class T>
+FUZZC_INLINE T gaussianproduct(T x, scalar mean_a, scalar sd_a, scalar mean_b, scalar sd_b, scalar h) noexcept {
+  const T a = O::pick(O::lt(x, O::splat(mean_a)), O::exp((-(x - mean_a) * (x - mean_a)) / (2.0 * sd_a * sd_a)), O::splat(1.0));
+  const T b = O::pick(O::gt(x, O::splat(mean_b)), O::exp((-(x - mean_b) * (x - mean_b)) / (2.0 * sd_b * sd_b)), O::splat(1.0));
+  return O::pick(O::isnan(x), O::splat(nan), h * a * b);
+})", "exp"},
+    TermCode{"Linear", "", ""},
+    TermCode{"PiShape", R"(template <class O, class T>
+FUZZC_INLINE T pishape(T x, scalar bottom_left, scalar top_left, scalar top_right, scalar bottom_right, scalar h) noexcept {
+  const T r = h * s_curve<O>(x, bottom_left, top_left) * z_curve<O>(x, top_right, bottom_right);
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", "pow"},
+    TermCode{"Ramp", R"(template <class O, class T>
+FUZZC_INLINE T ramp(T x, scalar start, scalar end, scalar h) noexcept {
+  T r = O::splat(h * 0.0);
+  if (c_lt(start, end))
+    r = O::pick(O::le(x, O::splat(start)), O::splat(h * 0.0), O::pick(O::ge(x, O::splat(end)), O::splat(h * 1.0), h * (x - start) / (end - start)));
+  else if (!c_eq(start, end))
+    r = O::pick(O::ge(x, O::splat(start)), O::splat(h * 0.0), O::pick(O::le(x, O::splat(end)), O::splat(h * 1.0), h * (start - x) / (start - end)));
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", ""},
+    TermCode{"Rectangle", R"(template <class O, class T>
+FUZZC_INLINE T rectangle(T x, scalar start, scalar end, scalar h) noexcept {
+  const auto in = O::both(O::ge(x, O::splat(start)), O::le(x, O::splat(end)));
+  return O::pick(O::isnan(x), O::splat(nan), O::pick(in, O::splat(h * 1.0), O::splat(h * 0.0)));
+})", ""},
+    TermCode{"SShape", R"(template <class O, class T>
+FUZZC_INLINE T sshape(T x, scalar start, scalar end, scalar h) noexcept {
+  return O::pick(O::isnan(x), O::splat(nan), h * s_curve<O>(x, start, end));
+})", "pow"},
+    TermCode{"Sigmoid", R"(template <class O, class T>
+FUZZC_INLINE T sigmoid(T x, scalar inflection, scalar slope, scalar h) noexcept {
+  const T r = h * 1.0 / (1.0 + O::exp(-slope * (x - inflection)));
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", "exp"},
+    TermCode{"SigmoidDifference", R"(template <class O, class T>
+FUZZC_INLINE T sigmoiddifference(T x, scalar left, scalar rising, scalar falling, scalar right, scalar h) noexcept {
+  const T a = 1.0 / (1.0 + O::exp(-rising * (x - left)));
+  const T b = 1.0 / (1.0 + O::exp(-falling * (x - right)));
+  return O::pick(O::isnan(x), O::splat(nan), h * O::fabs(a - b));
+})", "exp fabs"},
+    TermCode{"SigmoidProduct", R"(template <class O, class T>
+FUZZC_INLINE T sigmoidproduct(T x, scalar left, scalar rising, scalar falling, scalar right, scalar h) noexcept {
+  const T a = 1.0 + O::exp(-rising * (x - left));
+  const T b = 1.0 + O::exp(-falling * (x - right));
+  return O::pick(O::isnan(x), O::splat(nan), h * 1.0 / (a * b));
+})", "exp"},
+    TermCode{"Spike", R"(template <class O, class T>
+FUZZC_INLINE T spike(T x, scalar center, scalar width, scalar h) noexcept {
+  return O::pick(O::isnan(x), O::splat(nan), h * O::exp(-O::fabs(10.0 / width * (x - center))));
+})", "exp fabs"},
+    TermCode{"Trapezoid", R"(template <class O, class T>
+FUZZC_INLINE T trapezoid(T x, scalar a, scalar b, scalar c, scalar d, scalar h) noexcept {
+  const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), (x - a) / (b - a));
+  const T fall = d == inf ? O::splat(h * 1.0) : h * (d - x) / (d - c);
+  T r = O::splat(d == inf ? h * 1.0 : h * 0.0);
+  r = O::pick(O::lt(x, O::splat(d)), fall, r);
+  r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
+  r = O::pick(O::lt(x, O::splat(b)), rise, r);
+  r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(d))), O::splat(h * 0.0), r);
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", ""},
+    TermCode{"Triangle", R"(template <class O, class T>
+FUZZC_INLINE T triangle(T x, scalar a, scalar b, scalar c, scalar h) noexcept {
+  const T rise = a == -inf ? O::splat(h * 1.0) : h * (x - a) / (b - a);
+  const T fall = c == inf ? O::splat(h * 1.0) : h * (c - x) / (c - b);
+  T r = O::pick(O::lt(x, O::splat(b)), rise, fall);
+  r = O::pick(O::eq(x, O::splat(b)), O::splat(h * 1.0), r);
+  r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(c))), O::splat(h * 0.0), r);
+  return O::pick(O::isnan(x), O::splat(nan), r);
+})", ""},
+    TermCode{"ZShape", R"(template <class O, class T>
+FUZZC_INLINE T zshape(T x, scalar start, scalar end, scalar h) noexcept {
+  return O::pick(O::isnan(x), O::splat(nan), h * z_curve<O>(x, start, end));
+})", "pow"},
+};
+
+constexpr std::array inverses{
+    TermCode{"Concave", R"(template <class O, class T>
+FUZZC_INLINE T concave_tsukamoto(T w, scalar i, scalar e, scalar h, scalar, scalar) noexcept {
+  return (i - e) / concave<O>(w, i, e, h) + 2 * e - i;
+})", ""},
+    TermCode{"Ramp", R"(template <class O, class T>
+FUZZC_INLINE T ramp_tsukamoto(T w, scalar start, scalar end, scalar, scalar, scalar) noexcept {
+  return (end - start) / (1.0 - 0.0) * (w - 0.0) + start;
+})", ""},
+    TermCode{"SShape", R"(template <class O, class T>
+FUZZC_INLINE T sshape_tsukamoto(T w, scalar start, scalar end, scalar h, scalar, scalar) noexcept {
+  const scalar difference = end - start;
+  const T a = start + O::sqrt(0.5 * w * difference * difference);
+  const T b = end + O::sqrt(-0.5 * (w - 1.0) * difference * difference);
+  return O::pick(O::fabs(w - sshape<O>(a, start, end, h)) < O::fabs(w - sshape<O>(b, start, end, h)), a, b);
+})", "sqrt fabs"},
+    TermCode{"Sigmoid", R"(template <class O, class T>
+FUZZC_INLINE T sigmoid_tsukamoto(T w, scalar inflection, scalar slope, scalar, scalar low, scalar high) noexcept {
+  const T r = inflection + (O::log(1.0 / w - 1.0) / -slope);
+  const bool rising = c_ge(slope, 0.0);
+  return O::pick(O::eq(w, O::splat(1.0)), O::splat(rising ? high : low), O::pick(O::eq(w, O::splat(0.0)), O::splat(rising ? low : high), r));
+})", "log"},
+    TermCode{"ZShape", R"(template <class O, class T>
+FUZZC_INLINE T zshape_tsukamoto(T w, scalar start, scalar end, scalar h, scalar, scalar) noexcept {
+  const scalar difference = end - start;
+  const T a = start + O::sqrt(-0.5 * (w - 1.0) * difference * difference);
+  const T b = end + O::sqrt(0.5 * w * difference * difference);
+  return O::pick(O::fabs(w - zshape<O>(a, start, end, h)) < O::fabs(w - zshape<O>(b, start, end, h)), a, b);
+})", "sqrt fabs"},
+};
+
+constexpr std::array hedges{
+    ExpressionCode{"any", "O::splat(1.0)", ""},
+    ExpressionCode{"extremely", "O::pick(O::le({a}, O::splat(0.5)), 2.0 * {a} * {a}, (1.0 - 2.0 * (1.0 - {a}) * (1.0 - {a})))", ""},
+    ExpressionCode{"not", "1.0 - {a}", ""},
+    ExpressionCode{"power", "O::pow({a}, O::splat({e}))", "pow"},
+    ExpressionCode{"seldom", "O::pick(O::le({a}, O::splat(0.5)), O::sqrt(0.5 * {a}), (1.0 - O::sqrt(0.5 * (1.0 - {a}))))", "sqrt"},
+    ExpressionCode{"somewhat", "O::sqrt({a})", "sqrt"},
+    ExpressionCode{"very", "{a} * {a}", ""},
+};
+
+constexpr std::array tnorms{
+    ExpressionCode{"AlgebraicProduct", "{a} * {b}", ""},
+    ExpressionCode{"BoundedDifference", "O::max_skip_nan(O::splat(0.0), {a} + {b} - 1.0)", ""},
+    ExpressionCode{"DrasticProduct", "O::pick(O::eq(O::max_skip_nan({a}, {b}), O::splat(1.0)), O::min_skip_nan({a}, {b}), O::splat(0.0))", ""},
+    ExpressionCode{"EinsteinProduct", "({a} * {b}) / (2.0 - ({a} + {b} - {a} * {b}))", ""},
+    ExpressionCode{"HamacherProduct", "O::pick(O::eq({a} + {b}, O::splat(0.0)), O::splat(0.0), ({a} * {b}) / ({a} + {b} - {a} * {b}))", ""},
+    ExpressionCode{"Minimum", "O::min_skip_nan({a}, {b})", ""},
+    ExpressionCode{"NilpotentMinimum", "O::pick(O::gt({a} + {b}, O::splat(1.0)), O::min_skip_nan({a}, {b}), O::splat(0.0))", ""},
+};
+
+constexpr std::array snorms{
+    ExpressionCode{"AlgebraicSum", "{a} + {b} - ({a} * {b})", ""},
+    ExpressionCode{"BoundedSum", "O::min_skip_nan(O::splat(1.0), {a} + {b})", ""},
+    ExpressionCode{"DrasticSum", "O::pick(O::eq(O::min_skip_nan({a}, {b}), O::splat(0.0)), O::max_skip_nan({a}, {b}), O::splat(1.0))", ""},
+    ExpressionCode{"EinsteinSum", "({a} + {b}) / (1.0 + {a} * {b})", ""},
+    ExpressionCode{"HamacherSum", "O::pick(O::eq({a} * {b}, O::splat(1.0)), O::splat(1.0), ({a} + {b} - 2.0 * {a} * {b}) / (1.0 - {a} * {b}))", ""},
+    ExpressionCode{"Maximum", "O::max_skip_nan({a}, {b})", ""},
+    ExpressionCode{"NilpotentMaximum", "O::pick(O::lt({a} + {b}, O::splat(1.0)), O::max_skip_nan({a}, {b}), O::splat(1.0))", ""},
+    ExpressionCode{"NormalizedSum", "({a} + {b}) / O::max_skip_nan(O::splat(1.0), {a} + {b})", ""},
+    ExpressionCode{"UnboundedSum", "{a} + {b}", ""},
+};
+
+constexpr std::array comparisons{
+    ExpressionCode{"<", "O::lt({a}, {b})", ""},  ExpressionCode{"<=", "O::le({a}, {b})", ""},
+    ExpressionCode{"==", "O::eq({a}, {b})", ""}, ExpressionCode{"!=", "O::negate(O::eq({a}, {b}))", ""},
+    ExpressionCode{">=", "O::ge({a}, {b})", ""}, ExpressionCode{">", "O::gt({a}, {b})", ""},
+};
+
+constexpr std::array formulas{
+    ExpressionCode{"!", "O::pick(O::eq({a}, O::splat(1.0)), O::splat(0.0), O::splat(1.0))", ""},
+    ExpressionCode{"~", "(-{a})", ""},
+    ExpressionCode{"^", "O::pow({a}, {b})", "pow"},
+    ExpressionCode{"*", "({a} * {b})", ""},
+    ExpressionCode{"/", "({a} / {b})", ""},
+    ExpressionCode{"%", "O::fmod({a}, {b})", "fmod"},
+    ExpressionCode{"+", "({a} + {b})", ""},
+    ExpressionCode{"-", "({a} - {b})", ""},
+    ExpressionCode{"and", "O::pick(O::both(O::eq({a}, O::splat(1.0)), O::eq({b}, O::splat(1.0))), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"or", "O::pick(O::either(O::eq({a}, O::splat(1.0)), O::eq({b}, O::splat(1.0))), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"gt", "O::pick(O::gt({a}, {b}), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"ge", "O::pick(O::ge({a}, {b}), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"eq", "O::pick(O::eq({a}, {b}), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"neq", "O::pick(O::eq({a}, {b}), O::splat(0.0), O::splat(1.0))", ""},
+    ExpressionCode{"le", "O::pick(O::le({a}, {b}), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"lt", "O::pick(O::lt({a}, {b}), O::splat(1.0), O::splat(0.0))", ""},
+    ExpressionCode{"min", "O::min_skip_nan({a}, {b})", ""},
+    ExpressionCode{"max", "O::max_skip_nan({a}, {b})", ""},
+    ExpressionCode{"acos", "O::acos({a})", "acos"},
+    ExpressionCode{"asin", "O::asin({a})", "asin"},
+    ExpressionCode{"atan", "O::atan({a})", "atan"},
+    ExpressionCode{"ceil", "O::ceil({a})", "ceil"},
+    ExpressionCode{"cos", "O::cos({a})", "cos"},
+    ExpressionCode{"cosh", "O::cosh({a})", "cosh"},
+    ExpressionCode{"exp", "O::exp({a})", "exp"},
+    ExpressionCode{"abs", "O::fabs({a})", "fabs"},
+    ExpressionCode{"fabs", "O::fabs({a})", "fabs"},
+    ExpressionCode{"floor", "O::floor({a})", "floor"},
+    ExpressionCode{"log", "O::log({a})", "log"},
+    ExpressionCode{"log10", "O::log10({a})", "log10"},
+    ExpressionCode{"round", "O::pick({a} > O::splat(0.0), O::floor({a} + 0.5), O::ceil({a} - 0.5))", "floor ceil"},
+    ExpressionCode{"sin", "O::sin({a})", "sin"},
+    ExpressionCode{"sinh", "O::sinh({a})", "sinh"},
+    ExpressionCode{"sqrt", "O::sqrt({a})", "sqrt"},
+    ExpressionCode{"tan", "O::tan({a})", "tan"},
+    ExpressionCode{"tanh", "O::tanh({a})", "tanh"},
+    ExpressionCode{"log1p", "O::log1p({a})", "log1p"},
+    ExpressionCode{"acosh", "O::acosh({a})", "acosh"},
+    ExpressionCode{"asinh", "O::asinh({a})", "asinh"},
+    ExpressionCode{"atanh", "O::atanh({a})", "atanh"},
+    ExpressionCode{"pow", "O::pow({a}, {b})", "pow"},
+    ExpressionCode{"atan2", "O::atan2({a}, {b})", "atan2"},
+    ExpressionCode{"fmod", "O::fmod({a}, {b})", "fmod"},
+};
+
+constexpr std::array libm{
+    LibmCode{"acos", "std::acos(v)", 1},   LibmCode{"acosh", "std::acosh(v)", 1}, LibmCode{"asin", "std::asin(v)", 1},
+    LibmCode{"asinh", "std::asinh(v)", 1}, LibmCode{"atan", "std::atan(v)", 1},   LibmCode{"atan2", "std::atan2(v, w)", 2},
+    LibmCode{"atanh", "std::atanh(v)", 1}, LibmCode{"ceil", "std::ceil(v)", 1},   LibmCode{"cos", "std::cos(v)", 1},
+    LibmCode{"cosh", "std::cosh(v)", 1},   LibmCode{"exp", "std::exp(v)", 1},     LibmCode{"fabs", "std::fabs(v)", 1},
+    LibmCode{"floor", "std::floor(v)", 1}, LibmCode{"fmod", "std::fmod(v, w)", 2}, LibmCode{"log", "std::log(v)", 1},
+    LibmCode{"log10", "std::log10(v)", 1}, LibmCode{"log1p", "std::log1p(v)", 1}, LibmCode{"pow", "std::pow(v, w)", 2},
+    LibmCode{"sin", "std::sin(v)", 1},     LibmCode{"sinh", "std::sinh(v)", 1},   LibmCode{"sqrt", "std::sqrt(v)", 1},
+    LibmCode{"tan", "std::tan(v)", 1},     LibmCode{"tanh", "std::tanh(v)", 1},
+};
+
+template <class List>
+auto find(const List& list, std::string_view keyword) -> std::optional<typename List::value_type> {
+  for (const auto& entry : list)
+    if (entry.keyword == keyword) return entry;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<TermCode> term_code(std::string_view keyword) { return find(terms, keyword); }
+std::optional<TermCode> tsukamoto_code(std::string_view keyword) { return find(inverses, keyword); }
+std::optional<ExpressionCode> hedge_code(std::string_view keyword) { return find(hedges, keyword); }
+std::optional<ExpressionCode> tnorm_code(std::string_view keyword) { return find(tnorms, keyword); }
+std::optional<ExpressionCode> snorm_code(std::string_view keyword) { return find(snorms, keyword); }
+std::optional<ExpressionCode> comparison_code(std::string_view keyword) { return find(comparisons, keyword); }
+std::optional<ExpressionCode> formula_code(std::string_view keyword) { return find(formulas, keyword); }
+std::optional<LibmCode> libm_code(std::string_view name) {
+  for (const auto& entry : libm)
+    if (entry.name == name) return entry;
+  return std::nullopt;
+}
+
+}  // namespace fuzzy::system_code

@@ -1,0 +1,48 @@
+#pragma once
+// How the System header generator spells each list entry of
+// fuzzy/engine/system.hpp in C++: one table per list, keyed by the entry's
+// keyword, each written in the operation order of the entry's function in
+// system_specs.cpp so that the header computes the same bits, with every `if`
+// of it a select (O::pick). tests/codegen/system_code_test.cpp checks that
+// every entry of every list has its spelling here.
+
+#include <optional>
+#include <string_view>
+
+namespace fuzzy::system_code {
+
+/// A term class's helper: a function template `NAME<O>(x, parameters..., h)`
+/// (Discrete: `discrete<O, N>(x, xs, ys, h)`), and the libm functions it calls.
+struct TermCode {
+  std::string_view keyword;
+  std::string_view definition;  ///< empty: written inline by the generator (Constant, Linear, Function)
+  std::string_view calls;       ///< space-separated libm functions, as O::NAME
+};
+[[nodiscard]] std::optional<TermCode> term_code(std::string_view keyword);
+
+/// A term's Tsukamoto inverse, `NAME_tsukamoto<O>(w, parameters..., h, low, high)`.
+[[nodiscard]] std::optional<TermCode> tsukamoto_code(std::string_view keyword);
+
+/// An expression over {a} (and {b}; {e}: a hedge's exponent), with the libm functions it calls.
+struct ExpressionCode {
+  std::string_view keyword;
+  std::string_view expression;
+  std::string_view calls;
+};
+[[nodiscard]] std::optional<ExpressionCode> hedge_code(std::string_view keyword);
+[[nodiscard]] std::optional<ExpressionCode> tnorm_code(std::string_view keyword);
+[[nodiscard]] std::optional<ExpressionCode> snorm_code(std::string_view keyword);
+/// A mask: threshold comparison of {a} with {b}.
+[[nodiscard]] std::optional<ExpressionCode> comparison_code(std::string_view keyword);
+/// A formula's operator or function over {a} (and {b}).
+[[nodiscard]] std::optional<ExpressionCode> formula_code(std::string_view keyword);
+
+/// The libm functions the header may wrap per lane, and each one's C++ call on a scalar `v` (and `w`).
+struct LibmCode {
+  std::string_view name;
+  std::string_view call;
+  int arity;
+};
+[[nodiscard]] std::optional<LibmCode> libm_code(std::string_view name);
+
+}  // namespace fuzzy::system_code
