@@ -41,6 +41,7 @@ FUZZC_INLINE T cosine(T x, scalar center, scalar width, scalar h) noexcept {
 template <class O, std::size_t N, class T>
 FUZZC_INLINE T discrete(T x, const scalar (&xs)[N], const scalar (&ys)[N], scalar h) noexcept {
   T lower = O::splat(0), upper = O::splat(0);
+#pragma GCC unroll 256  // straight-line: the counts need no loop
   for (std::size_t i = 0; i < N; ++i) {
     lower = O::pick(O::splat(xs[i]) < x, lower + 1.0, lower);
     upper = O::pick(O::negate(x < O::splat(xs[i])), upper + 1.0, upper);
@@ -74,7 +75,7 @@ FUZZC_INLINE T gaussianproduct(T x, scalar mean_a, scalar sd_a, scalar mean_b, s
 FUZZC_INLINE T pishape(T x, scalar bottom_left, scalar top_left, scalar top_right, scalar bottom_right, scalar h) noexcept {
   const T r = h * s_curve<O>(x, bottom_left, top_left) * z_curve<O>(x, top_right, bottom_right);
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "pow"},
+})", ""},
     TermCode{"Ramp", R"(template <class O, class T>
 FUZZC_INLINE T ramp(T x, scalar start, scalar end, scalar h) noexcept {
   T r = O::splat(h * 0.0);
@@ -92,7 +93,7 @@ FUZZC_INLINE T rectangle(T x, scalar start, scalar end, scalar h) noexcept {
     TermCode{"SShape", R"(template <class O, class T>
 FUZZC_INLINE T sshape(T x, scalar start, scalar end, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * s_curve<O>(x, start, end));
-})", "pow"},
+})", ""},
     TermCode{"Sigmoid", R"(template <class O, class T>
 FUZZC_INLINE T sigmoid(T x, scalar inflection, scalar slope, scalar h) noexcept {
   const T r = h * 1.0 / (1.0 + O::exp(-slope * (x - inflection)));
@@ -137,7 +138,7 @@ FUZZC_INLINE T triangle(T x, scalar a, scalar b, scalar c, scalar h) noexcept {
     TermCode{"ZShape", R"(template <class O, class T>
 FUZZC_INLINE T zshape(T x, scalar start, scalar end, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * z_curve<O>(x, start, end));
-})", "pow"},
+})", ""},
 };
 
 constexpr std::array inverses{

@@ -74,7 +74,7 @@ class SystemWriter {
     line("// Standalone C++17 for GCC and clang (their vector extensions): standard headers only, no heap,");
     line("// no exceptions, no static state. evaluate() has no data-dependent branch in fuzzc's code: every");
     line("// choice is a select, and the loops over an output's samples run a fixed number of times.");
-    if (!libm_.empty()) line("// It calls the C library for {} (the terms' and hedges' own functions).", fmt::join(libm_, ", "));
+    if (!libm_.empty()) line("// It calls the C library for {} (what its terms, hedges and formulas compute with).", fmt::join(libm_, ", "));
     line("// Its outputs are fuzzc's interpreter's bit for bit (unless the compiler contracts a * b + c into");
     line("// a fused multiply-add, as GCC does by default where FMA is enabled: -ffp-contract=off keeps it exact).");
     line("");
@@ -186,9 +186,31 @@ class SystemWriter {
   std::string evaluate_body() {
     std::string body;
     body_line(body, "  using M = typename O::mask;");
+    // Slots nothing reads (the never-firing mask, MATLAB's any-rule mask under fuzzylite) are left
+    // out: marked from the outputs back through each slot's operands.
+    std::vector<bool> used(p_.code.size(), false);
+    for (const auto& out : p_.outputs) used[out.value] = true;
+    if (p_.semantics == Semantics::matlab) used[p_.any_rule_fired] = true;
+    for (std::size_t s = p_.code.size(); s-- > 0;) {
+      const auto& k = p_.code[s];
+      if (k.op == Op::finish || k.op == Op::defuzzify) used[s] = true;
+      if (!used[s]) continue;
+      const bool reads_b = k.op == Op::tnorm || k.op == Op::snorm || k.op == Op::add || k.op == Op::multiply || k.op == Op::divide ||
+                           k.op == Op::both || k.op == Op::either || k.op == Op::pick;
+      if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) used[k.a] = true;
+      if (reads_b) used[k.b] = true;
+      if (k.op == Op::pick) used[k.c] = true;
+      if ((k.op == Op::membership || k.op == Op::inverse) && term_specs()[p_.terms[k.index].spec].arity != TermArity::fixed &&
+          term_specs()[p_.terms[k.index].spec].arity != TermArity::pairs)
+        for (const Slot in : input_slots_) used[in] = true;
+      if (k.op == Op::finish) used[p_.outputs[k.index].any_fired] = true;
+      if (k.op == Op::defuzzify)
+        for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
+    }
     for (std::size_t s = 0; s < p_.code.size(); ++s) {
       const auto& k = p_.code[s];
       const Slot slot = static_cast<Slot>(s);
+      if (!used[s] && k.op != Op::defuzzify && k.op != Op::finish) continue;
       if (k.op == Op::defuzzify) {
         integral(body, slot, k.index);
         continue;
@@ -398,17 +420,17 @@ class SystemWriter {
       body_line(body, "    {} = x_at;", r);
     } else if (keyword == "MeanOfMaximum") {
       body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
-      body_line(body, "    M same_plateau = O::never();");
+      body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
       loop("i");
       fold(body, out, o, "y", false, "i", false);
       body_line(body, "      const T x = O::splat({}[i]);", xs);
       body_line(body, "      const M higher = O::gt(y, y_max);");
-      body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau, O::eq(y, y_max)));");
+      body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
       body_line(body, "      const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
       body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
       body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
       body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "      same_plateau = O::pick(higher, O::negate(O::never()), O::pick(lower, O::never(), same_plateau));");
+      body_line(body, "      same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
       body_line(body, "    }}");
       body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
     } else if (keyword == "centroid") {
@@ -539,7 +561,10 @@ class SystemWriter {
     line("#define FUZZC_BATCH_BYTES 16");
     line("#endif");
     line("#endif");
-    line("typedef scalar lane __attribute__((vector_size(sizeof(scalar))));");
+    line("// One evaluation runs in a vector of two lanes, the second idle: compilers scalarise one-lane");
+    line("// vectors and may then turn their selects into jumps, never those of two. The C library is");
+    line("// called for the first lane only.");
+    line("typedef scalar lane __attribute__((vector_size(2 * sizeof(scalar))));");
     line("typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));");
     line("");
     line("// fuzzylite's comparisons on the terms' numbers, folded at compile time.");
@@ -551,11 +576,11 @@ class SystemWriter {
     line("");
     line("/// The arithmetic on V, one lane or a vector of them: a mask per lane, and selects");
     line("/// (pick) that the compilers turn into blends, never into jumps.");
-    line("template <class V>");
+    line("template <class V, std::size_t Live = sizeof(V) / sizeof(scalar)>");
     line("struct vector_ops {{");
     line("  using value = V;");
     line("  using mask = decltype(V{{}} < V{{}});");
-    line("  static constexpr std::size_t width = sizeof(V) / sizeof(scalar);");
+    line("  static constexpr std::size_t width = Live;  // the lanes that hold states");
     line("  static FUZZC_INLINE V splat(scalar x) noexcept {{ return V{{}} + x; }}");
     line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
     line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{ return m ? a : b; }}");
@@ -603,7 +628,7 @@ class SystemWriter {
     line("  /// table[index] in each lane (an index computed without branches, always within the table).");
     line("  static FUZZC_INLINE V gather(const scalar* table, V index) noexcept {{");
     line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < width; ++k) r[k] = table[static_cast<std::size_t>(index[k])];");
+    line("    for (std::size_t k = 0; k < width; ++k) r[k] = table[static_cast<long long>(index[k])];");
     line("    return r;");
     line("  }}");
     line("}};");
@@ -675,7 +700,7 @@ class SystemWriter {
         line("  memory.last_finite.{0}[0] = state.last_finite.{0};", v.name);
       }
     }
-    line("  const detail::Out<detail::lane> y = detail::evaluate<detail::vector_ops<detail::lane>>(x{});", state ? ", memory" : "");
+    line("  const detail::Out<detail::lane> y = detail::evaluate<detail::vector_ops<detail::lane, 1>>(x{});", state ? ", memory" : "");
     if (state)
       for (const auto& v : p_.outputs) {
         line("  state.value.{0} = memory.value.{0}[0];", v.name);

@@ -26,6 +26,8 @@ foreach(fll IN LISTS example_flls)
   configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
   list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp)
   list(APPEND header_targets header_${NAMESPACE})
+  list(APPEND header_namespaces ${NAMESPACE})
+  set(header_of_${NAMESPACE} ${HEADER})
 endforeach()
 
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp examples.cpp ${header_cases})
@@ -36,3 +38,17 @@ target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::eng
 target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
                                                    FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good")
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
+
+# Each example's header, compiled strictly at -O2 by GCC and by clang: its
+# evaluate() holds no conditional jump but loop latches and the guards of the
+# C library calls it names (header_branch_free.cmake).
+find_program(CLANGXX NAMES clang++ clang++-14)
+foreach(NAMESPACE IN LISTS header_namespaces)
+  foreach(compiler IN ITEMS ${CMAKE_CXX_COMPILER} ${CLANGXX})
+    get_filename_component(compiler_name ${compiler} NAME)
+    add_test(NAME conformance.header_branch_free.${compiler_name}.${NAMESPACE}
+             COMMAND ${CMAKE_COMMAND} -DCXX=${compiler} -DHEADER=${header_of_${NAMESPACE}} -DNS=${NAMESPACE}
+                     -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/branch_free/${compiler_name}_${NAMESPACE}.o
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_branch_free.cmake)
+  endforeach()
+endforeach()
