@@ -30,13 +30,44 @@ foreach(fll IN LISTS example_flls)
   set(header_of_${NAMESPACE} ${HEADER})
 endforeach()
 
+# Made-up engines with every FLL feature fuzzc compiles, written at build time
+# (make_engines.cpp) and compiled into headers the same way.
+set(made_count 16)
+set(made_dir ${CMAKE_CURRENT_BINARY_DIR}/made)
+add_executable(make_engines make_engines.cpp)
+target_link_libraries(make_engines PRIVATE fuzzc::engine fmt::fmt)
+math(EXPR made_last "${made_count} - 1")
+set(made_files "")
+foreach(i RANGE ${made_last})
+  list(APPEND made_files ${made_dir}/made_${i}.fll)
+endforeach()
+add_custom_command(OUTPUT ${made_files}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${made_dir}
+                   COMMAND make_engines ${made_dir} ${made_count} 20261215
+                   DEPENDS make_engines
+                   COMMENT "make_engines: ${made_count} made-up FLL engines"
+                   VERBATIM)
+foreach(i RANGE ${made_last})
+  set(EXAMPLE made/made_${i}.fll)
+  set(NAMESPACE made_${i})
+  add_library(header_${NAMESPACE} INTERFACE)
+  fuzzc_generate(TARGET header_${NAMESPACE} RULES ${made_dir}/made_${i}.fll NAMESPACE ${NAMESPACE})
+  set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/made_${i}.hpp)
+  configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
+  list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp)
+  list(APPEND header_targets header_${NAMESPACE})
+  list(APPEND header_namespaces ${NAMESPACE})
+  set(header_of_${NAMESPACE} ${HEADER})
+endforeach()
+
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp examples.cpp ${header_cases})
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
 target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen ${FUZZYLITE_LIBRARY} fmt::fmt)
 target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
-                                                   FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good")
+                                                   FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good"
+                                                   FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its

@@ -1,14 +1,17 @@
-// The headers `fuzzc compile` writes for fuzzylite's 18 shipped examples
-// (generated at build time, tests/conformance/CMakeLists.txt) give the
-// interpreter's outputs bit for bit, one evaluation at a time in a stream and
-// in the batch form, on each example's .fld grid and on probe points around
-// every number of its terms.
+// The headers `fuzzc compile` writes for fuzzylite's 18 shipped examples and
+// for made-up engines with every feature it compiles (both generated at build
+// time, tests/conformance/CMakeLists.txt) give the interpreter's outputs and
+// fuzzylite 6's own bit for bit: one evaluation at a time in a stream, and in
+// the batch form on independent streams; on each example's .fld grid and on
+// probe points at and around every number of its terms.
 
 #include <catch2/catch.hpp>
+#include <fl/Headers.h>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "engines.hpp"
 #include "examples.hpp"
@@ -43,64 +46,105 @@ std::vector<std::vector<double>> fld_grid(const fuzzy::System& system) {
   return out;
 }
 
+/// The header against the interpreter and against fuzzylite, on `points` in
+/// order. Returns how many of its outputs were numbers, and how many outputs in all.
+std::pair<std::size_t, std::size_t> check_header(const fuzzy::System& system, const std::string& fll, conformance::HeaderRunner& header,
+                  const std::vector<std::vector<double>>& points) {
+  REQUIRE(header.inputs() == system.inputs.size());
+  REQUIRE(header.outputs() == system.outputs.size());
+  const std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
+
+  // One stream through all three, in order: lock-previous carries the same state.
+  fuzzy::SystemState state = fuzzy::initial_state(system);
+  std::vector<double> y(system.outputs.size());
+  std::size_t outputs = 0, finite = 0, differing = 0, from_fuzzylite = 0;
+  std::string first, first_fuzzylite;
+  std::vector<std::vector<double>> fresh(system.outputs.size());  // each point from a new state: what the batch computes
+  for (const auto& x : points) {
+    const auto expected = fuzzy::evaluate(system, x, state);
+    header.evaluate(x.data(), y.data());
+    for (std::size_t i = 0; i < x.size(); ++i) engine->getInputVariable(i)->setValue(x[i]);
+    engine->process();
+    fuzzy::SystemState new_state = fuzzy::initial_state(system);
+    const auto alone = fuzzy::evaluate(system, x, new_state);
+    for (std::size_t o = 0; o < y.size(); ++o) {
+      fresh[o].push_back(alone[o]);
+      ++outputs;
+      if (std::isfinite(expected[o])) ++finite;
+      if (!same(expected[o], y[o]) && differing++ == 0)
+        first = fmt::format("at ({}): {} = {:.17g}, header {:.17g}", fmt::join(x, ", "), system.outputs[o].name, expected[o], y[o]);
+      const double theirs = engine->getOutputVariable(o)->getValue();
+      if (!same(theirs, y[o]) && from_fuzzylite++ == 0)
+        first_fuzzylite = fmt::format("at ({}): {}: fuzzylite {:.17g}, header {:.17g}", fmt::join(x, ", "), system.outputs[o].name, theirs, y[o]);
+    }
+  }
+  INFO(first);
+  CHECK(differing == 0);
+  INFO(first_fuzzylite);
+  CHECK(from_fuzzylite == 0);
+
+  // The batch, on every point at once (a length no vector width divides).
+  const std::size_t n = points.size() - (points.size() % 8 == 0 ? 1 : 0);
+  std::vector<std::vector<double>> in(system.inputs.size(), std::vector<double>(n)), out(system.outputs.size(), std::vector<double>(n));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t i = 0; i < in.size(); ++i) in[i][p] = points[p][i];
+  std::vector<const double*> in_arrays;
+  std::vector<double*> out_arrays;
+  for (auto& v : in) in_arrays.push_back(v.data());
+  for (auto& v : out) out_arrays.push_back(v.data());
+  header.batch(in_arrays.data(), out_arrays.data(), n);
+  std::size_t batch_differing = 0;
+  for (std::size_t o = 0; o < out.size(); ++o)
+    for (std::size_t p = 0; p < n; ++p)
+      if (!same(out[o][p], fresh[o][p])) ++batch_differing;
+  CHECK(batch_differing == 0);
+  return {finite, outputs};
+}
+
+conformance::HeaderRunner& runner(const std::string& name, std::unique_ptr<conformance::HeaderRunner>& holder) {
+  const auto found = conformance::header_runners().find(name);
+  REQUIRE(found != conformance::header_runners().end());
+  holder = found->second();
+  return *holder;
+}
+
 }  // namespace
 
-TEST_CASE("the header fuzzc compiles from each of fuzzylite's examples gives the interpreter's outputs bit for bit", "[conformance][header]") {
+TEST_CASE("the header fuzzc compiles from each of fuzzylite's examples gives the interpreter's and fuzzylite's outputs bit for bit",
+          "[conformance][header]") {
   std::mt19937 rng(4);
-  const auto examples = conformance::shipped_examples();
-  CHECK(conformance::header_runners().size() == examples.size());
-  for (const auto& fll : examples) {
+  for (const auto& fll : conformance::shipped_examples()) {
     const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
     SECTION(name) {
       const fuzzy::System system = conformance::read_system(fll);
-      const auto found = conformance::header_runners().find(name);
-      REQUIRE(found != conformance::header_runners().end());
-      const auto header = found->second();
-      REQUIRE(header->inputs() == system.inputs.size());
-      REQUIRE(header->outputs() == system.outputs.size());
+      std::unique_ptr<conformance::HeaderRunner> holder;
       auto points = fld_grid(system);
       const auto probes = conformance::probe_points(system, 2000, rng);
       points.insert(points.end(), probes.begin(), probes.end());
-
-      // One stream through both, in order: lock-previous carries the same state.
-      fuzzy::SystemState state = fuzzy::initial_state(system);
-      std::vector<double> y(system.outputs.size());
-      std::size_t outputs = 0, finite = 0, differing = 0;
-      std::string first;
-      std::vector<std::vector<double>> fresh(system.outputs.size());  // each point from a new state: what the batch computes
-      for (const auto& x : points) {
-        const auto expected = fuzzy::evaluate(system, x, state);
-        header->evaluate(x.data(), y.data());
-        fuzzy::SystemState new_state = fuzzy::initial_state(system);
-        const auto alone = fuzzy::evaluate(system, x, new_state);
-        for (std::size_t o = 0; o < y.size(); ++o) {
-          fresh[o].push_back(alone[o]);
-          ++outputs;
-          if (std::isfinite(expected[o])) ++finite;
-          if (same(expected[o], y[o])) continue;
-          if (differing++ == 0)
-            first = fmt::format("at ({}): {} = {:.17g}, header {:.17g}", fmt::join(x, ", "), system.outputs[o].name, expected[o], y[o]);
-        }
-      }
-      INFO(first);
-      CHECK(differing == 0);
+      const auto [finite, outputs] = check_header(system, conformance::text_of(fll), runner(name, holder), points);
       CHECK(finite > outputs / 2);
-
-      // The batch, on every point at once (a length no vector width divides).
-      const std::size_t n = points.size() - (points.size() % 8 == 0 ? 1 : 0);
-      std::vector<std::vector<double>> in(system.inputs.size(), std::vector<double>(n)), out(system.outputs.size(), std::vector<double>(n));
-      for (std::size_t p = 0; p < n; ++p)
-        for (std::size_t i = 0; i < in.size(); ++i) in[i][p] = points[p][i];
-      std::vector<const double*> in_arrays;
-      std::vector<double*> out_arrays;
-      for (auto& v : in) in_arrays.push_back(v.data());
-      for (auto& v : out) out_arrays.push_back(v.data());
-      header->batch(in_arrays.data(), out_arrays.data(), n);
-      std::size_t batch_differing = 0;
-      for (std::size_t o = 0; o < out.size(); ++o)
-        for (std::size_t p = 0; p < n; ++p)
-          if (!same(out[o][p], fresh[o][p])) ++batch_differing;
-      CHECK(batch_differing == 0);
     }
   }
+}
+
+TEST_CASE("the header fuzzc compiles from made-up engines with every feature it compiles agrees with the interpreter and fuzzylite",
+          "[conformance][header]") {
+  std::mt19937 rng(5);
+  std::size_t finite = 0, outputs = 0;
+  for (int e = 0; e < FUZZC_MADE_ENGINES; ++e) {
+    const std::string name = fmt::format("made/made_{}.fll", e);
+    INFO(name);  // one loop, no sections: the count below is over all of them
+    const std::filesystem::path fll = std::filesystem::path(FUZZC_MADE_ENGINES_DIR) / fmt::format("made_{}.fll", e);
+    const fuzzy::System system = conformance::read_system(fll);
+    std::unique_ptr<conformance::HeaderRunner> holder;
+    const auto counts = check_header(system, conformance::text_of(fll), runner(name, holder), conformance::probe_points(system, 3000, rng));
+    finite += counts.first;
+    outputs += counts.second;
+  }
+  INFO(finite << " of " << outputs << " outputs are numbers");
+  CHECK(finite > outputs / 2);
+}
+
+TEST_CASE("every generated header is registered", "[conformance][header]") {
+  CHECK(conformance::header_runners().size() == conformance::shipped_examples().size() + FUZZC_MADE_ENGINES);
 }
