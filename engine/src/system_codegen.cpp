@@ -41,17 +41,32 @@ std::string list(const std::vector<double>& values) {
   return out;
 }
 
+/// `name` as a C++ identifier: what is neither a letter, a digit nor _ becomes _ (a FIS's
+/// 'Food-Quality' is Food_Quality), a leading digit gets a v before it, a keyword a _ after it.
+std::string identifier(const std::string& name) {
+  std::string out;
+  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), 'v');
+  try {
+    codegen_detail::check_name(out, "name", "C++");
+  } catch (const CodegenError&) {
+    out += '_';
+  }
+  codegen_detail::check_name(out, "name", "C++");  // still reserved (a __ inside): say so
+  return out;
+}
+
 class SystemWriter {
  public:
   SystemWriter(const SystemProgram& p, const CodegenOptions& o) : p_(p), o_(o) {
+    rename(p_.inputs, "input");
+    rename(p_.outputs, "output");
     if (o.scalar != "double")
       throw CodegenError(fmt::format("a {} system is compiled in double only (its terms and comparisons are fuzzylite's, in double); "
                                      "--scalar {} is for fuzzc's own rule maps",
                                      p.semantics == Semantics::matlab ? "MATLAB" : "fuzzylite", o.scalar));
-    ns_ = o.name_space.empty() ? p.system : o.name_space;
+    ns_ = o.name_space.empty() ? identifier(p.system) : o.name_space;
     codegen_detail::check_name(ns_, "namespace", "C++");
-    for (const auto& in : p.inputs) codegen_detail::check_name(in.name, "input", "C++");
-    for (const auto& out : p.outputs) codegen_detail::check_name(out.name, "output", "C++");
     masks_.assign(p.code.size(), false);
     for (std::size_t s = 0; s < p.code.size(); ++s) {
       const auto& k = p.code[s];
@@ -71,6 +86,7 @@ class SystemWriter {
          p_.semantics == Semantics::matlab ? "MATLAB's evalfis" : "fuzzylite 6's", p_.inputs.size(), p_.outputs.size(), rules,
          p_.code.size());
     for (const auto& out : p_.outputs) line("//   {}: {}", out.name, describe(out));
+    if (!renamed_.empty()) line("// Named for C++: {}.", fmt::join(renamed_, ", "));
     line("// Standalone C++17 for GCC and clang (their vector extensions): standard headers only, no heap,");
     line("// no exceptions, no static state. evaluate() has no data-dependent branch in fuzzc's code: every");
     line("// choice is a select, and the loops over an output's samples run a fixed number of times.");
@@ -145,6 +161,19 @@ class SystemWriter {
   static std::string upper(std::string s) {
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return s;
+  }
+
+  /// C++ names for the variables; each one changed is noted in the header's first comment.
+  template <class Variables>
+  void rename(Variables& variables, std::string_view what) {
+    std::set<std::string> taken;
+    for (auto& v : variables) {
+      const std::string name = identifier(v.name);
+      if (!taken.insert(name).second)
+        throw CodegenError(fmt::format("{} '{}' would be '{}' in C++, which another {} already is", what, v.name, name, what));
+      if (name != v.name) renamed_.push_back(fmt::format("{} '{}' is {}", what, v.name, name));
+      v.name = name;
+    }
   }
 
   std::string describe(const SystemProgram::Output& out) const {
@@ -761,8 +790,9 @@ class SystemWriter {
     }
   }
 
-  const SystemProgram& p_;
+  SystemProgram p_;  ///< a copy, its variables named for C++
   const CodegenOptions& o_;
+  std::vector<std::string> renamed_;
   std::string ns_;
   std::string out_;
   std::vector<bool> masks_;

@@ -60,6 +60,30 @@ foreach(i RANGE ${made_last})
   set(header_of_${NAMESPACE} ${HEADER})
 endforeach()
 
+# Octave's toolkit examples (.fis, MATLAB's semantics), when Octave's
+# fuzzy-logic-toolkit is installed, compiled the same way.
+file(GLOB toolkit_dirs /usr/share/octave/packages/fuzzy-logic-toolkit-*)
+set(FUZZC_OCTAVE_TOOLKIT_DIR "${toolkit_dirs}" CACHE PATH "Octave's fuzzy-logic-toolkit (Debian package octave-fuzzy-logic-toolkit)")
+set(fis_count 0)
+if(FUZZC_OCTAVE_TOOLKIT_DIR)
+  file(GLOB toolkit_fis ${FUZZC_OCTAVE_TOOLKIT_DIR}/*.fis)
+  list(SORT toolkit_fis)
+  foreach(fis IN LISTS toolkit_fis)
+    get_filename_component(stem ${fis} NAME_WE)
+    set(EXAMPLE fis/${stem}.fis)
+    set(NAMESPACE fis_${stem})
+    add_library(header_${NAMESPACE} INTERFACE)
+    fuzzc_generate(TARGET header_${NAMESPACE} RULES ${fis} NAMESPACE ${NAMESPACE})
+    set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}.hpp)
+    configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
+    list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp)
+    list(APPEND header_targets header_${NAMESPACE})
+    list(APPEND header_namespaces ${NAMESPACE})
+    set(header_of_${NAMESPACE} ${HEADER})
+    math(EXPR fis_count "${fis_count} + 1")
+  endforeach()
+endif()
+
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp examples.cpp ${header_cases})
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
@@ -67,7 +91,8 @@ target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen ${FUZZYLITE_LIBRARY} fmt::fmt)
 target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
                                                    FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good"
-                                                   FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count})
+                                                   FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count}
+                                                   FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its

@@ -16,6 +16,7 @@
 #include "engines.hpp"
 #include "examples.hpp"
 #include "fuzzy/engine/inference.hpp"
+#include "fuzzy/dsl/fis.hpp"
 #include "header_cases.hpp"
 
 namespace conformance {
@@ -48,11 +49,12 @@ std::vector<std::vector<double>> fld_grid(const fuzzy::System& system) {
 
 /// The header against the interpreter and against fuzzylite, on `points` in
 /// order. Returns how many of its outputs were numbers, and how many outputs in all.
+/// `fll` empty: a MATLAB system, held to the interpreter alone (which [octave] holds to Octave's evalfis).
 std::pair<std::size_t, std::size_t> check_header(const fuzzy::System& system, const std::string& fll, conformance::HeaderRunner& header,
                   const std::vector<std::vector<double>>& points) {
   REQUIRE(header.inputs() == system.inputs.size());
   REQUIRE(header.outputs() == system.outputs.size());
-  const std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
+  const std::unique_ptr<fl::Engine> engine(fll.empty() ? nullptr : fl::FllImporter().fromString(fll));
 
   // One stream through all three, in order: lock-previous carries the same state.
   fuzzy::SystemState state = fuzzy::initial_state(system);
@@ -63,8 +65,10 @@ std::pair<std::size_t, std::size_t> check_header(const fuzzy::System& system, co
   for (const auto& x : points) {
     const auto expected = fuzzy::evaluate(system, x, state);
     header.evaluate(x.data(), y.data());
-    for (std::size_t i = 0; i < x.size(); ++i) engine->getInputVariable(i)->setValue(x[i]);
-    engine->process();
+    if (engine) {
+      for (std::size_t i = 0; i < x.size(); ++i) engine->getInputVariable(i)->setValue(x[i]);
+      engine->process();
+    }
     fuzzy::SystemState new_state = fuzzy::initial_state(system);
     const auto alone = fuzzy::evaluate(system, x, new_state);
     for (std::size_t o = 0; o < y.size(); ++o) {
@@ -73,6 +77,7 @@ std::pair<std::size_t, std::size_t> check_header(const fuzzy::System& system, co
       if (std::isfinite(expected[o])) ++finite;
       if (!same(expected[o], y[o]) && differing++ == 0)
         first = fmt::format("at ({}): {} = {:.17g}, header {:.17g}", fmt::join(x, ", "), system.outputs[o].name, expected[o], y[o]);
+      if (!engine) continue;
       const double theirs = engine->getOutputVariable(o)->getValue();
       if (!same(theirs, y[o]) && from_fuzzylite++ == 0)
         first_fuzzylite = fmt::format("at ({}): {}: fuzzylite {:.17g}, header {:.17g}", fmt::join(x, ", "), system.outputs[o].name, theirs, y[o]);
@@ -145,6 +150,28 @@ TEST_CASE("the header fuzzc compiles from made-up engines with every feature it 
   CHECK(finite > outputs / 2);
 }
 
+TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fis) gives the interpreter's outputs bit for bit",
+          "[conformance][header][fis]") {
+  if (FUZZC_TOOLKIT_EXAMPLES == 0) {
+    WARN("Octave's fuzzy-logic-toolkit was not installed when this was built: no .fis headers checked");
+    return;
+  }
+  std::mt19937 rng(6);
+  for (const auto& entry : std::filesystem::directory_iterator(FUZZC_OCTAVE_TOOLKIT_DIR)) {
+    if (entry.path().extension() != ".fis") continue;
+    const std::string name = "fis/" + entry.path().filename().string();
+    SECTION(name) {
+      const fuzzy::dsl::Source source{entry.path().string(), conformance::text_of(entry.path())};
+      fuzzy::dsl::Diagnostics diagnostics;
+      const auto system = fuzzy::dsl::read_fis(source, diagnostics);
+      REQUIRE(system.has_value());
+      std::unique_ptr<conformance::HeaderRunner> holder;
+      const auto [finite, outputs] = check_header(*system, "", runner(name, holder), conformance::probe_points(*system, 3000, rng));
+      CHECK(finite > outputs / 2);
+    }
+  }
+}
+
 TEST_CASE("every generated header is registered", "[conformance][header]") {
-  CHECK(conformance::header_runners().size() == conformance::shipped_examples().size() + FUZZC_MADE_ENGINES);
+  CHECK(conformance::header_runners().size() == conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_TOOLKIT_EXAMPLES);
 }
