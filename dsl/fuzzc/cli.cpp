@@ -131,6 +131,35 @@ fuzzy::System load_system(const std::string& path) {
   return std::move(*system);
 }
 
+void report_at_origin(const std::string& origin, const std::string& fallback_file, const std::string& message) {
+  const auto colon = origin.rfind(':');
+  const std::string file = colon == std::string::npos ? (origin.empty() ? fallback_file : origin) : origin.substr(0, colon);
+  std::size_t line = 0;
+  if (colon != std::string::npos) {
+    const std::string number = origin.substr(colon + 1);
+    if (!number.empty() && std::all_of(number.begin(), number.end(), [](unsigned char c) { return std::isdigit(c); })) line = std::stoul(number);
+  }
+  fuzzy::dsl::Source source;
+  try {
+    source = fuzzy::dsl::read_source(file);
+  } catch (const std::exception&) {
+    line = 0;  // the file is gone: say where without quoting it
+  }
+  if (line == 0) {
+    fmt::print(stderr, "{}: error: {}\n", file, message);
+    return;
+  }
+  source.name = file;
+  std::size_t begin = 0;  // of the line
+  for (std::size_t l = 1; l < line && begin < source.text.size(); ++l) {
+    const std::size_t end = source.text.find('\n', begin);
+    begin = end == std::string::npos ? source.text.size() : end + 1;
+  }
+  const std::size_t word = std::min(source.text.find_first_not_of(" \t", begin), source.text.size());
+  const fuzzy::dsl::Diagnostic error{fuzzy::dsl::Severity::error, fuzzy::dsl::position_at(source.text, word), message};
+  fmt::print(stderr, "{}", fuzzy::dsl::format(source, error, colour_stderr()));
+}
+
 void write_output(const std::string& path, const std::string& text) {
   if (path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);

@@ -73,7 +73,7 @@ int run_compile(Args args) {
     try {
       header = fuzzy::generate_header(fuzzy::compile(system), options);
     } catch (const fuzzy::SystemCompileError& e) {
-      fmt::print(stderr, "{}\n", e.what());
+      report_at_origin(e.origin, rules, e.what());
       return exit_bad_input;
     } catch (const fuzzy::CodegenError& e) {
       fmt::print(stderr, "{}: error: {}\n", rules, e.what());
@@ -99,7 +99,7 @@ int run_ir(Args args) {
     try {
       text = fuzzy::dump(fuzzy::compile(load_system(file)));
     } catch (const fuzzy::SystemCompileError& e) {
-      fmt::print(stderr, "{}\n", e.what());
+      report_at_origin(e.origin, file, e.what());
       return exit_bad_input;
     }
   } else {

@@ -35,7 +35,7 @@ int run_import(Args args) {
   try {
     text = fuzzy::dsl::to_fuzzy(system);
   } catch (const fuzzy::dsl::ImportError& e) {
-    fmt::print(stderr, "{}: error: {}\n", e.origin.empty() ? path : e.origin, e.what());
+    report_at_origin(e.origin, path, e.what());
     return exit_bad_input;
   }
   return write_or_report(out, text);

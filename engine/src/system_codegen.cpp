@@ -248,7 +248,8 @@ class SystemWriter {
         finish(body, slot, k);
         continue;
       }
-      body_line(body, "  const {} {} = {};", masks_[s] ? "M" : "T", name(slot), expression(k));
+      const std::string& note = p_.notes[s];
+      body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), expression(k), note.empty() ? "" : "  // " + note);
     }
     std::string values;
     for (const auto& out : p_.outputs) values += fmt::format("{}{}", values.empty() ? "" : ", ", name(out.value));
@@ -387,12 +388,15 @@ class SystemWriter {
             bool high) {
     body_line(body, "      T {} = O::splat(0.0);", y);
     const auto aggregate = system_code::snorm_code(snorm_specs()[out.aggregation].keyword);
-    for (const auto& a : out.activations) {
+    for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      const auto& a = out.activations[k];
       const auto implication = system_code::tnorm_code(tnorm_specs()[a.implication].keyword);
-      const std::string table = fmt::format("table{}_{}{}", o, a.table, high ? " + samples" : "");
-      const std::string sample = gather ? fmt::format("O::gather({}, {})", table, index) : fmt::format("O::splat(({})[{}])", table, index);
-      const std::string implied = expand(implication->expression, sample, name(a.degree));
-      body_line(body, "      {} = O::pick({}, {}, {});", y, name(a.fired), expand(aggregate->expression, y, fmt::format("({})", implied)), y);
+      const std::string table = fmt::format("table{}_{}", o, a.table);
+      const std::string sample = gather ? fmt::format("O::gather({}{}, {})", table, high ? " + samples" : "", index)
+                                        : fmt::format("O::splat({}[{}])", table, index);
+      const std::string implied = fmt::format("{}_{}", y, k);
+      body_line(body, "      const T {} = {};  // {}", implied, expand(implication->expression, sample, name(a.degree)), p_.terms[a.term].name);
+      body_line(body, "      {} = O::pick({}, {}, {});", y, name(a.fired), expand(aggregate->expression, y, implied), y);
     }
   }
 

@@ -86,7 +86,7 @@ class Lowering {
         continue;
       }
       const Slot defuzzified = defuzzify(o);
-      p_.outputs[o].value = emit({Op::finish, index(o), defuzzified});
+      p_.outputs[o].value = note(emit({Op::finish, index(o), defuzzified}), fmt::format("{}'s value", s_.outputs[o].name));
     }
     return std::move(p_);
   }
@@ -106,10 +106,16 @@ class Lowering {
     }
     const Slot slot = static_cast<Slot>(p_.code.size());
     p_.code.push_back(instruction);
+    p_.notes.emplace_back();
     if (pure) seen_.emplace(key, slot);
     return slot;
   }
   Slot number(double v) { return emit({Op::number, 0, 0, 0, 0, v}); }
+  /// `slot`, with `text` as its note unless it has one (a shared slot keeps its first).
+  Slot note(Slot slot, std::string text) {
+    if (p_.notes[slot].empty()) p_.notes[slot] = std::move(text);
+    return slot;
+  }
   Slot op(Op kind, Slot a, Slot b, std::uint32_t spec = 0) { return emit({kind, spec, a, b}); }
   Slot pick(Slot mask, Slot yes, Slot no) { return yes == no ? yes : emit({Op::pick, 0, mask, yes, no}); }
 
@@ -132,7 +138,8 @@ class Lowering {
     else if (prop.on_output)
       mu = accumulated_[prop.variable][prop.term];
     else
-      mu = emit({Op::membership, term(false, prop.variable, prop.term), inputs_[prop.variable]});
+      mu = note(emit({Op::membership, term(false, prop.variable, prop.term), inputs_[prop.variable]}),
+                fmt::format("{} is {}", s_.inputs[prop.variable].name, s_.inputs[prop.variable].terms[prop.term].name));
     for (std::size_t h = prop.hedges.size(); h-- > 0;) {
       const Hedge& hedge = prop.hedges[h];
       if (!hedge_specs()[hedge.spec].replaces_term) mu = emit({Op::hedge, index(hedge.spec), mu, 0, 0, hedge.exponent});
@@ -204,9 +211,9 @@ class Lowering {
         trigger(b, r, d, emit({Op::fires, 0, d}));
       }
     } else {
-      throw SystemCompileError(fmt::format("{}: error: activation {} is not compiled: which rules it triggers, and in which "
-                                           "order, needs a sort of the degrees; evaluate this system with the interpreter",
-                                           rules.origin, name));
+      throw SystemCompileError(rules.origin, fmt::format("activation {} is not compiled: which rules it triggers, and in which "
+                                                         "order, needs a sort of the degrees; evaluate this system with the interpreter",
+                                                         name));
     }
   }
 
@@ -219,6 +226,10 @@ class Lowering {
 
   void trigger(std::size_t b, std::size_t r, Slot degree, Slot fired) {
     const RuleBlock& block = s_.blocks[b];
+    const SystemRule& rule = block.rules[r];
+    // The file's name without its folder: generated code must not depend on where it was built.
+    const std::string origin = rule.origin.substr(rule.origin.find_last_of('/') == std::string::npos ? 0 : rule.origin.find_last_of('/') + 1);
+    note(fired, fmt::format("{} fires: {}", origin.empty() ? fmt::format("rule {}", r + 1) : origin, rule_text(s_, rule, Grouping::needed)));
     rule_degrees_[b][r] = degree;
     p_.any_rule_fired = p_.any_rule_fired == never_ ? fired : op(Op::either, p_.any_rule_fired, fired);
     ++p_.rule_count;
@@ -250,7 +261,7 @@ class Lowering {
       return emit({Op::defuzzify, index(o)});
     }
     if (d.family != Defuzzifier::Family::weighted && d.family != Defuzzifier::Family::fis)
-      throw SystemCompileError(fmt::format("{}: error: output '{}' has no defuzzifier", out.origin, out.name));
+      throw SystemCompileError(out.origin, fmt::format("output '{}' has no defuzzifier", out.name));
     const bool fis = d.family == Defuzzifier::Family::fis;
     const bool takagi_sugeno = fis || d.type == WeightedType::takagi_sugeno;
     Slot sum = zero_, weights = zero_;
@@ -293,9 +304,9 @@ class Lowering {
       }
       const Term& t = p_.terms[a.term];
       if (reads_variables(t))
-        throw SystemCompileError(fmt::format("{}: error: output '{}' integrates term '{}', which reads the variables: its "
-                                             "samples are not constants, so they cannot be tabulated",
-                                             out.origin, out.name, t.name));
+        throw SystemCompileError(out.origin, fmt::format("output '{}' integrates term '{}', which reads the variables: its "
+                                                         "samples are not constants, so they cannot be tabulated",
+                                                         out.name, t.name));
       std::vector<double> table;
       if (std::isfinite(out.low + out.high)) {  // else the defuzzifier gives NaN without sampling
         for (int i = 0; i < n; ++i)

@@ -121,7 +121,7 @@ std::string dump(const SystemProgram& p) {
       case Op::pick: detail = fmt::format("s{} s{} s{}", k.a, k.b, k.c); break;
       default: detail = fmt::format("s{} s{}", k.a, k.b); break;
     }
-    out += fmt::format("s{} = {} {}\n", s, names[static_cast<std::size_t>(k.op)], detail);
+    out += fmt::format("s{} = {} {}{}\n", s, names[static_cast<std::size_t>(k.op)], detail, p.notes[s].empty() ? "" : "  # " + p.notes[s]);
   }
   for (const auto& o : p.outputs) {
     out += fmt::format("output {} = s{}:", o.name, o.value);

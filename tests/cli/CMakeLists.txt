@@ -94,7 +94,7 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
     STDOUT "^Food-Quality,Service,Cheap-Tip,Average-Tip,Generous-Tip\n5,5,10.868108506072003,13.680879449403408,19.138418304699996\n$"
     COMMAND $<TARGET_FILE:fuzzc> eval ${octave_examples}/sugeno_tip_calculator.fis --csv ${data}/tips.csv)
   fuzzc_cli_test(import_fis_rule_without_conclusion EXIT 1
-    STDERR "rule_without_conclusion.fis:30: error: this rule concludes no output, which a .fuzzy rule cannot say"
+    STDERR "rule_without_conclusion.fis:30:1: error: this rule concludes no output, which a .fuzzy rule cannot say\n +30 [|] 2, 0 [(]1[)] : 1"
     COMMAND $<TARGET_FILE:fuzzc> import ${data}/rule_without_conclusion.fis -o -)
   # It still counts in the divisor: at x = 0.5, y = 0.5 · 4 / (0.5 + 0.5).
   fuzzc_cli_test(eval_fis_rule_without_conclusion EXIT 0 STDOUT "^x,y\n0.5,2\n$"
@@ -182,6 +182,31 @@ fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float \\(
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.hpp --scalar half)
 fuzzc_cli_test(compile_keyword_namespace EXIT 1 STDERR "namespace 'class' cannot be a C\\+\\+ name"
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --namespace class)
+
+# fuzzc compile on fuzzylite's and MATLAB's systems: two goldens (reviewed; the
+# [header] conformance tests hold every example's header to the interpreter and
+# to fuzzylite bit for bit), and the refusals.
+set(fuzzylite_examples /usr/share/doc/fuzzylite/examples)
+fuzzc_cli_test(golden_header_mamdani EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/mamdani_tip_calculator.hpp
+  REFRESH "build/dsl/fuzzc/fuzzc compile ${fuzzylite_examples}/mamdani/octave/mamdani_tip_calculator.fll -o tests/golden/mamdani_tip_calculator.hpp"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/octave/mamdani_tip_calculator.fll -o -)
+fuzzc_cli_test(golden_header_sugeno EXIT 0
+  STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/linear_tip_calculator.hpp
+  REFRESH "build/dsl/fuzzc/fuzzc compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o tests/golden/linear_tip_calculator.hpp"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o -)
+fuzzc_cli_test(compile_system_not_c EXIT 2 STDERR "a fuzzylite or MATLAB system is written as C\\+\\+ only"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c)
+fuzzc_cli_test(compile_system_float EXIT 1 STDERR "is compiled in double only"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --scalar float)
+fuzzc_cli_test(compile_system_highest EXIT 1 STDERR "highest.fll:18:1: error: activation Highest is not compiled.*\n +18 [|] RuleBlock: rules\n +[|] \\^"
+  COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/highest.fll -o -)
+fuzzc_cli_test(ir_system EXIT 0 STDOUT "system SimpleDimmer .*SimpleDimmer.fll.: [0-9]+ slots.*s[0-9]+ = membership DARK s[0-9]+.*output Power = s[0-9]+: HIGH"
+  COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/mamdani/SimpleDimmer.fll)
+add_test(NAME cli.compile_system_keeps_output_on_error
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/cli/data/highest.fll
+                 -DGOOD=${fuzzylite_examples}/mamdani/SimpleDimmer.fll -DWORK=${CMAKE_CURRENT_BINARY_DIR}/keeps_system_output
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)
 
 # A failed compile leaves an existing output as it was and no temporary file beside it.
 add_test(NAME cli.compile_keeps_output_on_error

@@ -97,6 +97,9 @@ struct SystemProgram {
   std::vector<Output> outputs;
   std::vector<Term> terms;  ///< every term an instruction or an activation names
   std::vector<Instruction> code;  ///< slot s is code[s]
+  /// What a slot means to a reader ("Ambient is DARK", "rule 2 fires: if ..."), for the
+  /// header's comments and the dump; empty where nothing needs saying. One per slot.
+  std::vector<std::string> notes;
   Slot any_rule_fired = 0;        ///< mask: some rule of the system fired (MATLAB's default)
   /// Whether an evaluation reads the state: lock-previous, a Function term
   /// reading an output, or a disabled output (which keeps its value).
@@ -106,10 +109,11 @@ struct SystemProgram {
   [[nodiscard]] static int samples(const Output& output) noexcept;
 };
 
-/// A system the compiler cannot turn into straight-line code; the message
-/// names the place ("file:line: ...").
+/// A system the compiler cannot turn into straight-line code, and where:
+/// `origin` is the part's "file:line" (empty if unknown).
 struct SystemCompileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  SystemCompileError(std::string where, const std::string& message) : std::runtime_error(message), origin(std::move(where)) {}
+  std::string origin;
 };
 
 /// Compiles a system into the flat IR. Throws SystemCompileError.
