@@ -1,7 +1,9 @@
-# fuzzc_generate(TARGET <target> RULES <file.fuzzy>... [NAMESPACE <ns>] [SCALAR double|float|q15|q31] [LANG c++|c])
+# fuzzc_generate(TARGET <target> RULES <file.fuzzy|file.fll|file.fis>... [NAMESPACE <ns>] [SCALAR double|float|q15|q31] [LANG c++|c])
 #
 # Compiles each rule file into a standalone header at build time and lets
-# <target> include it: for rules/segway.fuzzy, `#include "segway.hpp"` (or
+# <target> include it: for rules/segway.fuzzy, `#include "segway.hpp"`; for
+# fuzzylite's Laundry.fll, "Laundry.hpp" (fuzzylite's and MATLAB's systems are
+# written as C++ in double only); or
 # "<stem>_float.hpp" with SCALAR float); with LANG c the C99 header,
 # "segway.h" (or "<stem>_float.h"); SCALAR q15 or q31 (fixed point, LANG c
 # only) gives "<stem>_q15.h" or "<stem>_q31.h". The header is rebuilt when the rule
@@ -68,7 +70,7 @@ function(fuzzc_generate)
       COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
       COMMAND ${fuzzc_command} compile ${rules} -o ${header} ${options}
       DEPENDS ${rules} ${fuzzc_dependency}
-      COMMENT "fuzzc: compiling ${stem}.fuzzy"
+      COMMENT "fuzzc: compiling ${rules}"
       VERBATIM)
     list(APPEND headers ${header})
   endforeach()

@@ -29,6 +29,14 @@ foreach(project consumer embedding consumer_c)
   set_tests_properties(install.${project}_project PROPERTIES FIXTURES_REQUIRED installed)
 endforeach()
 
+# tests/consumer_fll: fuzzc_generate() on one of fuzzylite's examples (.fll); the
+# header's outputs are the installed fuzzc's interpreter's, byte for byte.
+add_test(NAME install.consumer_fll_project
+         COMMAND ${CMAKE_COMMAND} -DPROJECT=${PROJECT_SOURCE_DIR}/tests/consumer_fll -DPREFIX=${prefix} -DWORK=${work}/consumer_fll
+                 -DRULES=/usr/share/doc/fuzzylite/examples/mamdani/Laundry.fll -DPOINTS=${PROJECT_SOURCE_DIR}/tests/consumer_fll/laundry.csv
+                 -DGOLDEN=eval "-DFLAGS=${sanitize_flags}" -P ${scripts}/outside_project.cmake)
+set_tests_properties(install.consumer_fll_project PROPERTIES FIXTURES_REQUIRED installed)
+
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)
 if(PKG_CONFIG_EXECUTABLE)
   add_test(NAME install.pkg_config

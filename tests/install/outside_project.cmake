@@ -1,7 +1,8 @@
 # Configures PROJECT as a separate project that sees only the installed PREFIX
 # (CMAKE_PREFIX_PATH, nothing from the source tree: the rule file is copied
 # into WORK first), builds it, runs it on POINTS (after the rule file, with
-# RULES_ARGUMENT) and requires GOLDEN byte for byte.
+# RULES_ARGUMENT) and requires GOLDEN byte for byte (GOLDEN=eval: what the
+# installed `fuzzc eval` prints for the rule file on the same rows).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(COPY ${RULES} DESTINATION ${WORK})
@@ -29,7 +30,14 @@ if(RULES_ARGUMENT)
   set(arguments ${rules} ${POINTS})
 endif()
 run("running ${name}" ${WORK}/build/${name} ${arguments})
-file(READ ${GOLDEN} golden)
+if(GOLDEN STREQUAL "eval")  # what the installed fuzzc's interpreter gives on the same rows
+  set(header_out "${out}")
+  run("fuzzc eval" ${PREFIX}/bin/fuzzc eval ${rules} --csv ${POINTS})
+  set(golden "${out}")
+  set(out "${header_out}")
+else()
+  file(READ ${GOLDEN} golden)
+endif()
 if(NOT out STREQUAL golden)
   file(WRITE ${WORK}/output.csv "${out}")
   message(FATAL_ERROR "${name}'s outputs differ from ${GOLDEN}; see ${WORK}/output.csv")
