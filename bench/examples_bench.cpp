@@ -1,6 +1,8 @@
 // fuzzylite's 18 shipped examples, side by side in one run: fuzzylite 6's
-// Engine::process against fuzzc's reference interpreter for FLL systems, on
-// the inputs of each example's .fld (its 1024-row grid), fed in order.
+// Engine::process, fuzzc's reference interpreter, its in-process evaluator of
+// the flat IR, and the header fuzzc compiled from the .fll at build time, one
+// evaluation at a time and in its batch form (time per state), all on the
+// inputs of each example's .fld (its 1024-row grid), fed in order.
 //
 //   build/bench/examples_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //       --benchmark_out=examples.json --benchmark_out_format=json
@@ -17,8 +19,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "examples_bench.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/engine/inference.hpp"
+#include "fuzzy/engine/system_program.hpp"
 
 namespace {
 
@@ -28,7 +32,8 @@ struct Example {
   std::string name;
   std::string text;
   fuzzy::System system;
-  std::vector<std::vector<double>> points;  ///< the .fld's input grid, as fuzzylite computed it
+  fuzzy::SystemProgram program;
+  bench::Points points;  ///< the .fld's input grid, as fuzzylite computed it
 };
 
 std::string read(const fs::path& path) {
@@ -79,7 +84,8 @@ std::vector<Example> examples() {
     std::string name = fs::relative(p, root).replace_extension().string();
     std::replace(name.begin(), name.end(), '/', '.');
     auto points = grid(*system);
-    out.push_back({name, text, std::move(*system), std::move(points)});
+    fuzzy::SystemProgram program = fuzzy::compile(*system);
+    out.push_back({name, text, std::move(*system), std::move(program), {std::move(points)}});
   }
   return out;
 }
@@ -90,11 +96,11 @@ void fuzzylite_process(benchmark::State& state, const Example* example) {
   double sink = 0;
   std::size_t row = 0;
   for (auto _ : state) {
-    const auto& x = example->points[row];
+    const auto& x = example->points.rows[row];
     for (std::size_t i = 0; i < x.size(); ++i) inputs[i]->setValue(x[i]);
     engine->process();
     sink += engine->getOutputVariable(0)->getValue();
-    row = row + 1 == example->points.size() ? 0 : row + 1;
+    row = row + 1 == example->points.rows.size() ? 0 : row + 1;
   }
   benchmark::DoNotOptimize(sink);
   state.SetItemsProcessed(state.iterations());
@@ -106,9 +112,23 @@ void fuzzc_interpreter(benchmark::State& state, const Example* example) {
   double sink = 0;
   std::size_t row = 0;
   for (auto _ : state) {
-    fuzzy::evaluate(example->system, example->points[row], memory, trace);
+    fuzzy::evaluate(example->system, example->points.rows[row], memory, trace);
     sink += trace.outputs[0];
-    row = row + 1 == example->points.size() ? 0 : row + 1;
+    row = row + 1 == example->points.rows.size() ? 0 : row + 1;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+
+void fuzzc_evaluator(benchmark::State& state, const Example* example) {
+  fuzzy::ProgramState memory = fuzzy::initial_state(example->program);
+  std::vector<double> slots;
+  double sink = 0;
+  std::size_t row = 0;
+  for (auto _ : state) {
+    fuzzy::evaluate(example->program, example->points.rows[row], memory, slots);
+    sink += memory.values[0];
+    row = row + 1 == example->points.rows.size() ? 0 : row + 1;
   }
   benchmark::DoNotOptimize(sink);
   state.SetItemsProcessed(state.iterations());
@@ -116,11 +136,23 @@ void fuzzc_interpreter(benchmark::State& state, const Example* example) {
 
 }  // namespace
 
+namespace bench {
+std::map<std::string, HeaderBenchmarks>& header_benchmarks() {
+  static std::map<std::string, HeaderBenchmarks> all;
+  return all;
+}
+}  // namespace bench
+
 int main(int argc, char** argv) {
   static const std::vector<Example> all = examples();
   for (const Example& e : all) {
+    const auto header = bench::header_benchmarks().find(e.name);
+    if (header == bench::header_benchmarks().end()) throw std::runtime_error("no generated header for " + e.name);
     benchmark::RegisterBenchmark(("example/" + e.name + "/fuzzylite").c_str(), fuzzylite_process, &e);
     benchmark::RegisterBenchmark(("example/" + e.name + "/interpreter").c_str(), fuzzc_interpreter, &e);
+    benchmark::RegisterBenchmark(("example/" + e.name + "/evaluator").c_str(), fuzzc_evaluator, &e);
+    benchmark::RegisterBenchmark(("example/" + e.name + "/header").c_str(), header->second.scalar, &e.points);
+    benchmark::RegisterBenchmark(("example/" + e.name + "/batch").c_str(), header->second.batch, &e.points);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

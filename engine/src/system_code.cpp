@@ -37,25 +37,25 @@ FUZZC_INLINE T cosine(T x, scalar center, scalar width, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), O::pick(outside, O::splat(h * 0.0), r));
 })", "cos"},
     TermCode{"Discrete", R"(/// The pairs are in ascending x (the generator checks): then std::lower_bound
-/// and upper_bound, as fuzzylite searches, are counts of the xs below x.
+/// and upper_bound, as fuzzylite searches, are counts of the xs below x. The
+/// arrays hold one copy more of the first and of the last pair, so that every
+/// count from 0 to N reads within them without a clamp.
 template <class O, std::size_t N, class T>
-FUZZC_INLINE T discrete(T x, const scalar (&xs)[N], const scalar (&ys)[N], scalar h) noexcept {
-  T lower = O::splat(0), upper = O::splat(0);
+FUZZC_INLINE T discrete(T x, const scalar (&xs)[N + 2], const scalar (&ys)[N + 2], scalar h) noexcept {
+  // Counts, plus 1 (indices into the padded arrays), as integers: a true mask lane is -1.
+  typename O::mask lower = O::never() + 1, upper = O::never() + 1;
 #pragma GCC unroll 256  // straight-line: the counts need no loop
-  for (std::size_t i = 0; i < N; ++i) {
-    lower = O::pick(O::splat(xs[i]) < x, lower + 1.0, lower);
-    upper = O::pick(O::negate(x < O::splat(xs[i])), upper + 1.0, upper);
+  for (std::size_t i = 1; i <= N; ++i) {
+    lower -= O::splat(xs[i]) < x;
+    upper -= O::negate(x < O::splat(xs[i]));
   }
-  // Where they are read (strictly inside) both lie in 1 .. N - 1; elsewhere keep the loads in bounds.
-  lower = O::pick(lower < O::splat(1.0), O::splat(1.0), O::pick(lower > O::splat(N - 1.0), O::splat(N - 1.0), lower));
-  upper = O::pick(upper < O::splat(1.0), O::splat(1.0), O::pick(upper > O::splat(N - 1.0), O::splat(N - 1.0), upper));
   const T at_lower = h * O::gather(ys, lower);
-  const T below = lower - 1.0;
+  const typename O::mask below = lower - 1;
   const T x0 = O::gather(xs, below), x1 = O::gather(xs, upper), y0 = O::gather(ys, below), y1 = O::gather(ys, upper);
   T r = h * ((y1 - y0) / (x1 - x0) * (x - x0) + y0);
   r = O::pick(O::eq(x, O::gather(xs, lower)), at_lower, r);
-  r = O::pick(O::ge(x, O::splat(xs[N - 1])), O::splat(h * ys[N - 1]), r);
-  r = O::pick(O::le(x, O::splat(xs[0])), O::splat(h * ys[0]), r);
+  r = O::pick(O::ge(x, O::splat(xs[N])), O::splat(h * ys[N]), r);
+  r = O::pick(O::le(x, O::splat(xs[1])), O::splat(h * ys[1]), r);
   return O::pick(O::isnan(x), O::splat(nan), r);
 })", ""},
     TermCode{"Function", "", ""},

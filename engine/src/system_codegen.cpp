@@ -101,6 +101,9 @@ class SystemWriter {
     line("#include <cmath>");
     line("#include <cstddef>");
     line("#include <limits>");
+    line("#if defined(__SSE2__)");
+    line("#include <immintrin.h>");
+    line("#endif");
     line("");
     line("#if !defined(__GNUC__)");
     line("#error \"this header needs GCC or clang: their vector selects keep evaluate() free of branches\"");
@@ -342,7 +345,7 @@ class SystemWriter {
         const std::size_t id = discretes_.size();
         discretes_.push_back({xs, ys});
         helpers_.insert(std::string(spec.keyword));
-        return fmt::format("discrete<O>({}, discrete{}_x, discrete{}_y, {})", x, id, id, literal(t.height));
+        return fmt::format("discrete<O, {}>({}, discrete{}_x, discrete{}_y, {})", xs.size(), x, id, id, literal(t.height));
       }
       case TermArity::fixed: break;
     }
@@ -383,21 +386,121 @@ class SystemWriter {
     return stack.size() == 1 ? stack[0] : "O::splat(nan)";
   }
 
-  /// The aggregated set at sample `index` (an expression of `table` and the index) into `y`.
-  void fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, bool gather, const std::string& index,
-            bool high) {
-    body_line(body, "      T {} = O::splat(0.0);", y);
+  /// How an output's set is folded at a sample. fuzzylite folds the activated terms only:
+  /// y = S(y, T(table, degree)) for each that fired. Where the tables are finite and
+  /// not below +0, T is Minimum or AlgebraicProduct and S Maximum or AlgebraicSum, an
+  /// activation that did not fire may enter with degree +0 instead, which leaves y as
+  /// it is (T(t, +0) = +0 and S(y, +0) = y for every y the fold reaches), so no select
+  /// is needed; with Minimum and Maximum on numbers, fuzzylite's NaN-skipping min and max
+  /// are the plain instructions.
+  struct FoldPlan {
+    bool zero_degree = false;  ///< non-fired activations enter with degree +0
+    bool plain_max = false;    ///< S is Maximum of two numbers
+    std::vector<bool> plain_min;  ///< per activation: T is Minimum of two numbers
+  };
+
+  FoldPlan plan(const SystemProgram::Output& out) const {
+    FoldPlan plan;
+    bool tables_clean = true;
+    for (const auto& table : out.tables)
+      for (const double t : table) tables_clean = tables_clean && std::isfinite(t) && t >= 0 && !std::signbit(t);
+    const std::string_view s = snorm_specs()[out.aggregation].keyword;
+    plan.zero_degree = tables_clean && (s == "Maximum" || s == "AlgebraicSum");
+    bool all_min = true;
+    for (const auto& a : out.activations) {
+      const std::string_view t = tnorm_specs()[a.implication].keyword;
+      plan.zero_degree = plan.zero_degree && (t == "Minimum" || t == "AlgebraicProduct");
+      plan.plain_min.push_back(tables_clean && t == "Minimum");
+      all_min = all_min && plan.plain_min.back();
+    }
+    plan.plain_max = s == "Maximum" && all_min;  // y and each implied value are numbers
+    return plan;
+  }
+
+  /// The degree an activation enters the fold with (see FoldPlan), named once per output.
+  std::string degree_of(std::size_t o, std::size_t k) const { return fmt::format("degree{}_{}", o, k); }
+
+  /// Lines folding the set into `y` (already splat(0)) in arithmetic `ops` ("O" or "W"),
+  /// `sample(table)` the table's value at this sample, `degree(k)` and `fired(k)` the
+  /// activation's in that arithmetic; `indent` before each line.
+  template <class Sample, class Degree, class Fired>
+  void fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view ops,
+            std::string_view value, std::string_view indent, Sample sample, Degree degree, Fired fired) {
+    const FoldPlan fold_plan = plan(out);
+    const auto in = [&](std::string text) {  // the spec's code spelled for `ops`
+      for (std::size_t at = 0; (at = text.find("O::", at)) != std::string::npos; at += ops.size() + 2) text.replace(at, 1, ops);
+      return text;
+    };
     const auto aggregate = system_code::snorm_code(snorm_specs()[out.aggregation].keyword);
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
       const auto& a = out.activations[k];
-      const auto implication = system_code::tnorm_code(tnorm_specs()[a.implication].keyword);
-      const std::string table = fmt::format("table{}_{}", o, a.table);
-      const std::string sample = gather ? fmt::format("O::gather({}{}, {})", table, high ? " + samples" : "", index)
-                                        : fmt::format("O::splat({}[{}])", table, index);
+      const std::string t = sample(fmt::format("table{}_{}", o, a.table));
       const std::string implied = fmt::format("{}_{}", y, k);
-      body_line(body, "      const T {} = {};  // {}", implied, expand(implication->expression, sample, name(a.degree)), p_.terms[a.term].name);
-      body_line(body, "      {} = O::pick({}, {}, {});", y, name(a.fired), expand(aggregate->expression, y, implied), y);
+      const std::string implication = fold_plan.plain_min[k] ? fmt::format("{}::min({}, {})", ops, t, degree(k))
+                                                             : in(expand(system_code::tnorm_code(tnorm_specs()[a.implication].keyword)->expression, t, degree(k)));
+      body_line(body, "{}const {} {} = {};  // {}", indent, value, implied, implication, p_.terms[a.term].name);
+      const std::string combined = fold_plan.plain_max ? fmt::format("{}::max({}, {})", ops, y, implied) : in(expand(aggregate->expression, y, implied));
+      if (fold_plan.zero_degree)
+        body_line(body, "{}{} = {};", indent, y, combined);
+      else
+        body_line(body, "{}{} = {}::pick({}, {}, {});", indent, y, ops, fired(k), combined, y);
     }
+  }
+
+  /// The first phase for one evaluation: the set at every sample, a vector of samples at a
+  /// time (the degrees broadcast), into set[] (and set_high[], the bisector's second grid).
+  /// The batch form folds per sample instead, its lanes being states.
+  void sample_set(std::string& body, const SystemProgram::Output& out, std::size_t o, bool high_grid) {
+    const FoldPlan fold_plan = plan(out);
+    for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      const auto& a = out.activations[k];
+      if (fold_plan.zero_degree)
+        body_line(body, "    const T {} = O::pick({}, {}, O::splat(0.0));", degree_of(o, k), name(a.fired), name(a.degree));
+    }
+    const std::size_t padded = (static_cast<std::size_t>(out.defuzzifier.resolution) + 7) / 8 * 8;
+    body_line(body, "    [[maybe_unused]] alignas(64) scalar set[{}];", padded);
+    if (high_grid) body_line(body, "    [[maybe_unused]] alignas(64) scalar set_high[{}];", padded);
+    body_line(body, "    if constexpr (O::width == 1) {{");
+    body_line(body, "      using W = vector_ops<wide>;");
+    for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      const auto& a = out.activations[k];
+      body_line(body, "      const typename W::value w_degree{} = W::splat({}[0]);", k, fold_plan.zero_degree ? degree_of(o, k) : name(a.degree));
+      if (!fold_plan.zero_degree) body_line(body, "      const typename W::mask w_fired{} = typename W::mask{{}} + {}[0];", k, name(a.fired));
+    }
+    const auto w_degree = [](std::size_t k) { return fmt::format("w_degree{}", k); };
+    const auto w_fired = [](std::size_t k) { return fmt::format("w_fired{}", k); };
+    for (const bool high : {false, true}) {
+      if (high && !high_grid) continue;
+      body_line(body, "      for (std::size_t i = 0; i < {}; i += W::width) {{", padded);
+      body_line(body, "        typename W::value y = W::splat(0.0);");
+      fold(body, out, o, "y", "W", "typename W::value", "        ",
+           [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, high ? " + samples" : ""); }, w_degree, w_fired);
+      body_line(body, "        W::store({} + i, y);", high ? "set_high" : "set");
+      body_line(body, "      }}");
+    }
+    body_line(body, "    }}");
+  }
+
+  /// `y`, the set at sample `index` (an integer mask-lane count when `gathered`), in O:
+  /// from set[] for one evaluation, folded here for the batch.
+  void set_at(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& index, bool gathered,
+              bool high) {
+    const FoldPlan fold_plan = plan(out);
+    const std::string array = high ? "set_high" : "set";
+    body_line(body, "      T {};", y);
+    body_line(body, "      if constexpr (O::width == 1) {{");
+    body_line(body, "        {} = {};", y, gathered ? fmt::format("O::gather({}, {})", array, index) : fmt::format("O::splat({}[{}])", array, index));
+    body_line(body, "      }} else {{");
+    body_line(body, "        {} = O::splat(0.0);", y);
+    const auto degree = [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); };
+    const auto fired = [&](std::size_t k) { return name(out.activations[k].fired); };
+    fold(body, out, o, y, "O", "T", "        ",
+         [&](const std::string& table) {
+           const std::string at = fmt::format("{}{}", table, high ? " + samples" : "");
+           return gathered ? fmt::format("O::gather({}, {})", at, index) : fmt::format("O::splat({}[{}])", at, index);
+         },
+         degree, fired);
+    body_line(body, "      }}");
   }
 
   void integral(std::string& body, Slot slot, std::size_t o) {
@@ -414,11 +517,12 @@ class SystemWriter {
       body_line(body, "  }}");
       return;
     }
+    sample_set(body, out, o, keyword == "Bisector");
     const auto loop = [&](const std::string& i) { body_line(body, "    for (std::size_t {0} = 0; {0} < samples; ++{0}) {{", i); };
     if (keyword == "Centroid") {
       body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      moment = moment + y * {}[i];", xs);
       body_line(body, "      area = area + y;");
       body_line(body, "    }}");
@@ -428,24 +532,24 @@ class SystemWriter {
       // side's next sample is a gather at its count.
       body_line(body, "    T left_area = O::splat(0.0), right_area = O::splat(0.0), x_left = O::splat({}), x_right = O::splat({});", literal(out.low),
                 literal(out.high));
-      body_line(body, "    T left = O::splat(0.0), right = O::splat(0.0);");
+      body_line(body, "    M left = O::never(), right = O::never();  // counts: a true mask lane is -1");
       loop("k");
       body_line(body, "      const M to_left = O::le(left_area, right_area);");
-      fold(body, out, o, "y_left", true, "left", false);
-      fold(body, out, o, "y_right", true, "right", true);
+      set_at(body, out, o, "y_left", "left", true, false);
+      set_at(body, out, o, "y_right", "right", true, true);
       body_line(body, "      x_left = O::pick(to_left, O::gather({}, left), x_left);", xs);
       body_line(body, "      x_right = O::pick(to_left, x_right, O::gather({} + samples, right));", xs);
       body_line(body, "      left_area = O::pick(to_left, left_area + y_left, left_area);");
       body_line(body, "      right_area = O::pick(to_left, right_area, right_area + y_right);");
-      body_line(body, "      left = O::pick(to_left, left + 1.0, left);");
-      body_line(body, "      right = O::pick(to_left, right, right + 1.0);");
+      body_line(body, "      left -= to_left;");
+      body_line(body, "      right -= O::negate(to_left);");
       body_line(body, "    }}");
       body_line(body, "    {} = (left_area * x_right + right_area * x_left) / (left_area + right_area);", r);
     } else if (keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum") {
       const bool smallest = keyword == "SmallestOfMaximum";
       body_line(body, "    T y_max = O::splat(-1.0), x_at = O::splat({});", literal(smallest ? out.low : out.high));
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      const M higher = O::{}(y, y_max);", smallest ? "gt" : "ge");
       body_line(body, "      x_at = O::pick(higher, O::splat({}[i]), x_at);", xs);
       body_line(body, "      y_max = O::pick(higher, y, y_max);");
@@ -455,7 +559,7 @@ class SystemWriter {
       body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
       body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      const T x = O::splat({}[i]);", xs);
       body_line(body, "      const M higher = O::gt(y, y_max);");
       body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
@@ -469,7 +573,7 @@ class SystemWriter {
     } else if (keyword == "centroid") {
       body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      area = area + y;");
       body_line(body, "      moment = moment + y * {}[i];", xs);
       body_line(body, "    }}");
@@ -477,13 +581,13 @@ class SystemWriter {
     } else if (keyword == "bisector") {
       body_line(body, "    T area = O::splat(0.0);");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      area = area + y;");
       body_line(body, "    }}");
       body_line(body, "    T running = O::splat(0.0), at = O::splat(samples);");
       body_line(body, "    M found = O::never();");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      running = running + y;");
       body_line(body, "      const M first = O::both(O::negate(found), running >= area / 2.0);");
       body_line(body, "      at = O::pick(first, O::splat(static_cast<scalar>(i)), at);");
@@ -494,13 +598,13 @@ class SystemWriter {
     } else if (keyword == "mom" || keyword == "som" || keyword == "lom") {
       body_line(body, "    T y_max = O::splat(-inf);");
       loop("i");
-      fold(body, out, o, "y", false, "i", false);
+      set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      y_max = O::pick(y_max < y, y, y_max);");
       body_line(body, "    }}");
       if (keyword == "mom") {
         body_line(body, "    T sum = O::splat(0.0), count = O::splat(0.0);");
         loop("i");
-        fold(body, out, o, "y", false, "i", false);
+        set_at(body, out, o, "y", "i", false, false);
         body_line(body, "      const M top = y == y_max;");
         body_line(body, "      sum = O::pick(top, sum + static_cast<scalar>(i), sum);");
         body_line(body, "      count = O::pick(top, count + 1.0, count);");
@@ -511,7 +615,7 @@ class SystemWriter {
         const bool smallest = keyword == "som";
         body_line(body, "    T best = O::splat({}), at = O::splat(0.0);", smallest ? "2147483647.0" : "-2147483647.0");
         loop("i");
-        fold(body, out, o, "y", false, "i", false);
+        set_at(body, out, o, "y", "i", false, false);
         body_line(body, "      const T magnitude = O::splat(std::fabs({}[i]));", xs);
         body_line(body, "      const M better = O::both(y == y_max, best {} magnitude);", smallest ? ">" : "<");
         body_line(body, "      best = O::pick(better, magnitude, best);");
@@ -616,8 +720,41 @@ class SystemWriter {
     line("  static constexpr std::size_t width = Live;  // the lanes that hold states");
     line("  static FUZZC_INLINE V splat(scalar x) noexcept {{ return V{{}} + x; }}");
     line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
-    line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{ return m ? a : b; }}");
+    line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{");
+    line("#if defined(__SSE2__)  // as and/andnot/or: GCC may lower a ?: over a computed mask lane by lane, with jumps");
+    line("    if constexpr (sizeof(V) == 16) return (V)_mm_or_pd(_mm_and_pd((__m128d)m, (__m128d)a), _mm_andnot_pd((__m128d)m, (__m128d)b));");
+    line("#endif");
+    line("#if defined(__AVX__)");
+    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, (__m256d)m);");
+    line("#endif");
+    line("    return m ? a : b;");
+    line("  }}");
     line("  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept {{ return (m & a) | (~m & b); }}");
+    line("  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.");
+    line("  static FUZZC_INLINE V min(V a, V b) noexcept {{");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);");
+    line("#endif");
+    line("#if defined(__AVX__)");
+    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_min_pd((__m256d)a, (__m256d)b);");
+    line("#endif");
+    line("    return a < b ? a : b;");
+    line("  }}");
+    line("  static FUZZC_INLINE V max(V a, V b) noexcept {{");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) return (V)_mm_max_pd((__m128d)a, (__m128d)b);");
+    line("#endif");
+    line("#if defined(__AVX__)");
+    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_max_pd((__m256d)a, (__m256d)b);");
+    line("#endif");
+    line("    return a > b ? a : b;");
+    line("  }}");
+    line("  static FUZZC_INLINE V load(const scalar* p) noexcept {{");
+    line("    V r;");
+    line("    __builtin_memcpy(&r, p, sizeof r);");
+    line("    return r;");
+    line("  }}");
+    line("  static FUZZC_INLINE void store(scalar* p, V v) noexcept {{ __builtin_memcpy(p, &v, sizeof v); }}");
     line("  static FUZZC_INLINE mask both(mask a, mask b) noexcept {{ return a & b; }}");
     line("  static FUZZC_INLINE mask either(mask a, mask b) noexcept {{ return a | b; }}");
     line("  static FUZZC_INLINE mask negate(mask a) noexcept {{ return ~a; }}");
@@ -645,23 +782,17 @@ class SystemWriter {
       else
         line("  static FUZZC_INLINE V {}(V a, V b) noexcept {{ return map(a, b, [](scalar v, scalar w) {{ return {}; }}); }}", f, code->call);
     }
-    line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{");
-    line("    return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));");
-    line("  }}");
-    line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return ~eq(a, b) & (a < b); }}");
-    line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return eq(a, b) | (a < b); }}");
-    line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return ~eq(a, b) & (a > b); }}");
-    line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return eq(a, b) | (a > b); }}");
-    line("  // fuzzylite's Op::min and Op::max: a NaN argument is skipped");
-    line("  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept {{ return pick(a != a, b, pick(b != b, a, pick(a < b, a, b))); }}");
-    line("  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept {{ return pick(a != a, b, pick(b != b, a, pick(a > b, a, b))); }}");
+    comparisons();
+    line("  // fuzzylite's Op::min and Op::max: a NaN argument is skipped (both NaN: NaN)");
+    line("  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept {{ return pick(b != b, a, pick(a < b, a, b)); }}");
+    line("  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept {{ return pick(b != b, a, pick(a > b, a, b)); }}");
     line("  static FUZZC_INLINE V lock(V v, scalar low, scalar high) noexcept {{");
     line("    return pick(v > splat(high), splat(high), pick(v < splat(low), splat(low), v));");
     line("  }}");
-    line("  /// table[index] in each lane (an index computed without branches, always within the table).");
-    line("  static FUZZC_INLINE V gather(const scalar* table, V index) noexcept {{");
+    line("  /// table[index] in each lane (an integer index counted from masks, always within the table).");
+    line("  static FUZZC_INLINE V gather(const scalar* table, mask index) noexcept {{");
     line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < width; ++k) r[k] = table[static_cast<long long>(index[k])];");
+    line("    for (std::size_t k = 0; k < width; ++k) r[k] = table[index[k]];");
     line("    return r;");
     line("  }}");
     line("}};");
@@ -695,10 +826,38 @@ class SystemWriter {
     }
   }
 
+  /// fuzzylite's comparisons through the tolerance, each in the fewest operations that give
+  /// the same answer as fuzzy::Tolerance for every pair of doubles. With a tolerance e > 0:
+  /// gt(a, b) = !eq(a, b) && a > b holds exactly when fl(a - b) >= e (a > b makes fl(a - b)
+  /// positive, and then eq is fl(a - b) < e; equal infinities give NaN, which is not >= e);
+  /// le is !gt where a and b are both numbers or both NaN.
+  void comparisons() {
+    if (p_.tolerance.epsilon > 0) {
+      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{");
+      line("    return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));");
+      line("  }}");
+      line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return (a - b) >= splat(tolerance); }}");
+      line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return (b - a) >= splat(tolerance); }}");
+      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return ~gt(a, b) & ~((a != a) ^ (b != b)); }}");
+      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return ~lt(a, b) & ~((a != a) ^ (b != b)); }}");
+    } else {  // MATLAB's: exact, NaN equal to NaN only
+      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{ return (a == b) | ((a != a) & (b != b)); }}");
+      line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return a > b; }}");
+      line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return a < b; }}");
+      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return (a <= b) | ((a != a) & (b != b)); }}");
+      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return (a >= b) | ((a != a) & (b != b)); }}");
+    }
+  }
+
   void tables() {
+    const auto padded = [](std::vector<double> v) {  // the first and the last once more (see discrete)
+      v.insert(v.begin(), v.front());
+      v.push_back(v.back());
+      return v;
+    };
     for (std::size_t d = 0; d < discretes_.size(); ++d) {
-      line("constexpr scalar discrete{}_x[] = {{{}}};", d, list(discretes_[d].first));
-      line("constexpr scalar discrete{}_y[] = {{{}}};", d, list(discretes_[d].second));
+      line("constexpr scalar discrete{}_x[] = {{{}}};", d, list(padded(discretes_[d].first)));
+      line("constexpr scalar discrete{}_y[] = {{{}}};", d, list(padded(discretes_[d].second)));
     }
     for (std::size_t o = 0; o < p_.outputs.size(); ++o) {
       const auto& out = p_.outputs[o];
@@ -713,7 +872,11 @@ class SystemWriter {
       line("constexpr scalar x{}[] = {{\n    {}}};", o, list(xs));
       std::vector<std::string> names(out.tables.size());
       for (const auto& a : out.activations) names[a.table] = p_.terms[a.term].name;
-      for (std::size_t t = 0; t < out.tables.size(); ++t) line("constexpr scalar table{}_{}[] = {{  // {}\n    {}}};", o, t, names[t], list(out.tables[t]));
+      for (std::size_t t = 0; t < out.tables.size(); ++t) {
+        std::vector<double> padded = out.tables[t];
+        padded.resize(padded.size() + 8, 0.0);  // the last vector of samples may read past the end
+        line("constexpr scalar table{}_{}[] = {{  // {}, then 8 zeros\n    {}}};", o, t, names[t], list(padded));
+      }
     }
     line("");
   }
