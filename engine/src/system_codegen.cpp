@@ -518,6 +518,8 @@ class SystemWriter {
       return;
     }
     sample_set(body, out, o, keyword == "Bisector");
+    // The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
+    const bool finite_set = plan(out).plain_max && p_.tolerance.epsilon > 0;
     const auto loop = [&](const std::string& i) { body_line(body, "    for (std::size_t {0} = 0; {0} < samples; ++{0}) {{", i); };
     if (keyword == "Centroid") {
       body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
@@ -547,14 +549,35 @@ class SystemWriter {
       body_line(body, "    {} = (left_area * x_right + right_area * x_left) / (left_area + right_area);", r);
     } else if (keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum") {
       const bool smallest = keyword == "SmallestOfMaximum";
+      // gt(y, y_max) and ge(y, y_max); on finite numbers d >= e and d > -e, d = y - y_max
+      const std::string higher = !finite_set ? fmt::format("O::{}(y, y_max)", smallest ? "gt" : "ge")
+                                             : (smallest ? "(y - y_max) >= O::splat(tolerance)" : "(y - y_max) > O::splat(-tolerance)");
       body_line(body, "    T y_max = O::splat(-1.0), x_at = O::splat({});", literal(smallest ? out.low : out.high));
       loop("i");
       set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const M higher = O::{}(y, y_max);", smallest ? "gt" : "ge");
+      body_line(body, "      const M higher = {};", higher);
       body_line(body, "      x_at = O::pick(higher, O::splat({}[i]), x_at);", xs);
       body_line(body, "      y_max = O::pick(higher, y, y_max);");
       body_line(body, "    }}");
       body_line(body, "    {} = x_at;", r);
+    } else if (keyword == "MeanOfMaximum" && finite_set) {
+      // The set is a finite number at every sample, so with d = y - y_max computed once
+      // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive.
+      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
+      body_line(body, "    M same_plateau = O::never();  // on the first plateau at the maximum");
+      loop("i");
+      set_at(body, out, o, "y", "i", false, false);
+      body_line(body, "      const T x = O::splat({}[i]);", xs);
+      body_line(body, "      const T d = y - y_max;");
+      body_line(body, "      const M higher = d >= O::splat(tolerance);");
+      body_line(body, "      const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
+      body_line(body, "      const M lower = d <= O::splat(-tolerance);");
+      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
+      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(body, "      y_max = O::pick(higher, y, y_max);");
+      body_line(body, "      same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
+      body_line(body, "    }}");
+      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
     } else if (keyword == "MeanOfMaximum") {
       body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
       body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
@@ -721,11 +744,22 @@ class SystemWriter {
     line("  static FUZZC_INLINE V splat(scalar x) noexcept {{ return V{{}} + x; }}");
     line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
     line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{");
-    line("#if defined(__SSE2__)  // as and/andnot/or: GCC may lower a ?: over a computed mask lane by lane, with jumps");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_or_pd(_mm_and_pd((__m128d)m, (__m128d)a), _mm_andnot_pd((__m128d)m, (__m128d)b));");
+    line("    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the");
+    line("    // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into");
+    line("    // a jump where an operand is a load).");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) {{");
+    line("      __m128d bits = (__m128d)m;");
+    line("      __asm__(\"\" : \"+x\"(bits));");
+    line("      return (V)_mm_or_pd(_mm_and_pd(bits, (__m128d)a), _mm_andnot_pd(bits, (__m128d)b));");
+    line("    }}");
     line("#endif");
     line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, (__m256d)m);");
+    line("    if constexpr (sizeof(V) == 32) {{");
+    line("      __m256d bits = (__m256d)m;");
+    line("      __asm__(\"\" : \"+x\"(bits));");
+    line("      return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, bits);");
+    line("    }}");
     line("#endif");
     line("    return m ? a : b;");
     line("  }}");
@@ -772,7 +806,7 @@ class SystemWriter {
     line("    for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k], b[k]);");
     line("    return r;");
     line("  }}");
-    line("  static FUZZC_INLINE V fabs(V a) noexcept {{ return map(a, [](scalar v) {{ return std::fabs(v); }}); }}");
+    line("  static FUZZC_INLINE V fabs(V a) noexcept {{ return (V)((mask)a & (mask{{}} + 0x7fffffffffffffff)); }}  // the sign bit cleared");
     for (const std::string& f : libm_) {
       if (f == "fabs") continue;
       const auto code = system_code::libm_code(f);
