@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Renders examples_bench's JSON (--benchmark_out) as the README's table: per
-fuzzylite example, the time of one evaluation by fuzzylite 6 and by fuzzc's
-interpreter, and their ratio. Every figure comes from the same run of the same
-binary; with repetitions (interleaved at random) each is the median.
+fuzzylite example, the time of one evaluation by fuzzylite 6, fuzzc's
+interpreter, its in-process evaluator of the flat IR, the generated header one
+evaluation at a time, and the header's batch form (time per state), with the
+header's and the batch's speed-ups over fuzzylite. Every figure comes from the
+same run of the same binary; with repetitions (interleaved at random) each is
+the median.
 
     build/bench/examples_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \\
         --benchmark_out=examples.json --benchmark_out_format=json
@@ -12,9 +15,11 @@ import json
 import statistics
 import sys
 
+COLUMNS = ["fuzzylite", "interpreter", "evaluator", "header", "batch"]
+
 
 def fmt_time(ns):
-    return f"{ns / 1e3:.2f} µs" if ns >= 1e3 else f"{ns:.0f} ns"
+    return f"{ns / 1e3:.2f} µs" if ns >= 1e3 else f"{ns:.1f} ns" if ns < 10 else f"{ns:.0f} ns"
 
 
 def main(path):
@@ -29,15 +34,17 @@ def main(path):
     ctx = run["context"]
     print(f"{ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
           f"{len(next(iter(times.values()))['fuzzylite'])} repetitions, medians\n")
-    print("| example | fuzzylite 6 | fuzzc interpreter | fuzzylite / interpreter |")
-    print("|---|---:|---:|---:|")
-    ratios = []
+    print("| example | fuzzylite 6 | interpreter | IR evaluator | header | batch (per state) | × fuzzylite: header | batch |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    header_ratios, batch_ratios = [], []
     for example in sorted(times):
-        fl = statistics.median(times[example]["fuzzylite"])
-        ours = statistics.median(times[example]["interpreter"])
-        ratios.append(fl / ours)
-        print(f"| {example} | {fmt_time(fl)} | {fmt_time(ours)} | {fl / ours:.2f}× |")
-    print(f"\nslowest ratio {min(ratios):.2f}×, median {statistics.median(ratios):.2f}×")
+        m = {who: statistics.median(times[example][who]) for who in COLUMNS}
+        header_ratios.append(m["fuzzylite"] / m["header"])
+        batch_ratios.append(m["fuzzylite"] / m["batch"])
+        cells = " | ".join(fmt_time(m[who]) for who in COLUMNS)
+        print(f"| {example} | {cells} | {header_ratios[-1]:.1f}× | {batch_ratios[-1]:.1f}× |")
+    print(f"\nheader: slowest {min(header_ratios):.1f}×, median {statistics.median(header_ratios):.1f}× fuzzylite; "
+          f"batch: slowest {min(batch_ratios):.1f}×, median {statistics.median(batch_ratios):.1f}×")
 
 
 if __name__ == "__main__":

@@ -99,7 +99,7 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
   if (path.ends_with(".fll") || path.ends_with(".fis")) {
     fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} "
-                       "system (eval, explain, check, import and export read it)\n", path, path.ends_with(".fll") ? "FLL" : "FIS",
+                       "system (eval, explain, check, compile, ir, import and export read it)\n", path, path.ends_with(".fll") ? "FLL" : "FIS",
                path.ends_with(".fll") ? "fuzzylite" : "MATLAB");
     throw InputError(path);
   }

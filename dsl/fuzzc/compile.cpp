@@ -19,6 +19,7 @@ output term's activation slot.
 )";
 
 const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float|q15|q31]
+       fuzzc compile FILE.fll|FILE.fis -o OUT.hpp [--namespace NS]
 
 Writes a standalone header with the rules of FILE.fuzzy compiled into a
 branch-free evaluator. C++17 (the default):
@@ -44,6 +45,21 @@ C++ header's results for the same scalar type:
 values with int32_t or int64_t arithmetic; the header's first comment gives
 each input's and output's Q scale, and NS_inputs_from_real and
 NS_outputs_to_real convert (in double, for host tools and tests).
+
+A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
+`semantics fuzzylite|matlab`) is written as C++17 in double, for GCC and clang:
+
+  namespace NS {
+    struct Inputs { ... }; struct Outputs { ... };
+    struct State { ... };  constexpr bool has_state;   (empty unless it carries values)
+    Outputs evaluate(const Inputs&) noexcept;          (systems without state)
+    Outputs evaluate(const Inputs&, State&) noexcept;
+    void evaluate(const InputArrays&, const OutputArrays&, std::size_t n, State* states) noexcept;
+  }
+
+bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs. Refused, at
+their line: the activation methods Highest and Lowest, an integral output over
+a term that reads the variables, a Discrete term with its x out of order.
 
 The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.

@@ -135,7 +135,7 @@ fuzzc_cli_test(explain_fll EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
 fuzzc_cli_test(fll_elsewhere EXIT 1
   STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system"
-  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/Laundry.fll -o -)
+  COMMAND $<TARGET_FILE:fuzzc> plot ${fuzzylite_examples}/mamdani/Laundry.fll -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.svg)
 fuzzc_cli_test(table_fll_has_no_maps EXIT 0
   STDERR "Laundry.fll: no rule maps: an FLL file holds rules only \\(fuzzc explain shows them\\)"
   COMMAND $<TARGET_FILE:fuzzc> table ${fuzzylite_examples}/mamdani/Laundry.fll)
@@ -144,7 +144,7 @@ fuzzc_cli_test(explain_imported_spelling EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> explain tests/golden/Laundry.fuzzy --set Load=1 --set Dirt=1)
 fuzzc_cli_test(semantics_elsewhere EXIT 1
   STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\); this command reads only files in fuzzc's own semantics so far"
-  COMMAND $<TARGET_FILE:fuzzc> compile tests/golden/approximation.fuzzy -o -)
+  COMMAND $<TARGET_FILE:fuzzc> plot tests/golden/approximation.fuzzy -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.svg)
 
 fuzzc_cli_test(help EXIT 0 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc> --help)
 fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll\\|FILE.fis --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)

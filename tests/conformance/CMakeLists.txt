@@ -97,8 +97,12 @@ catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its
 # evaluate() holds no conditional jump but loop latches and the guards of the
-# C library calls it names (header_branch_free.cmake).
+# C library calls it names (header_branch_free.cmake). Once, in the plain
+# build: they compile the headers themselves, without the build's flags.
 find_program(CLANGXX NAMES clang++ clang++-14)
+if(FUZZC_SANITIZE)
+  set(header_namespaces "")
+endif()
 foreach(NAMESPACE IN LISTS header_namespaces)
   foreach(compiler IN ITEMS ${CMAKE_CXX_COMPILER} ${CLANGXX})
     get_filename_component(compiler_name ${compiler} NAME)

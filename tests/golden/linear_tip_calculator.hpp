@@ -15,6 +15,9 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #if !defined(__GNUC__)
 #error "this header needs GCC or clang: their vector selects keep evaluate() free of branches"
@@ -79,8 +82,52 @@ struct vector_ops {
   static constexpr std::size_t width = Live;  // the lanes that hold states
   static FUZZC_INLINE V splat(scalar x) noexcept { return V{} + x; }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
-  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept { return m ? a : b; }
+  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
+    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
+    // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into
+    // a jump where an operand is a load).
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) {
+      __m128d bits = (__m128d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm_or_pd(_mm_and_pd(bits, (__m128d)a), _mm_andnot_pd(bits, (__m128d)b));
+    }
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) {
+      __m256d bits = (__m256d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, bits);
+    }
+#endif
+    return m ? a : b;
+  }
   static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept { return (m & a) | (~m & b); }
+  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.
+  static FUZZC_INLINE V min(V a, V b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_min_pd((__m256d)a, (__m256d)b);
+#endif
+    return a < b ? a : b;
+  }
+  static FUZZC_INLINE V max(V a, V b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_max_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_max_pd((__m256d)a, (__m256d)b);
+#endif
+    return a > b ? a : b;
+  }
+  static FUZZC_INLINE V load(const scalar* p) noexcept {
+    V r;
+    __builtin_memcpy(&r, p, sizeof r);
+    return r;
+  }
+  static FUZZC_INLINE void store(scalar* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
   static FUZZC_INLINE mask both(mask a, mask b) noexcept { return a & b; }
   static FUZZC_INLINE mask either(mask a, mask b) noexcept { return a | b; }
   static FUZZC_INLINE mask negate(mask a) noexcept { return ~a; }
@@ -98,24 +145,24 @@ struct vector_ops {
     for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k], b[k]);
     return r;
   }
-  static FUZZC_INLINE V fabs(V a) noexcept { return map(a, [](scalar v) { return std::fabs(v); }); }
+  static FUZZC_INLINE V fabs(V a) noexcept { return (V)((mask)a & (mask{} + 0x7fffffffffffffff)); }  // the sign bit cleared
   static FUZZC_INLINE mask eq(V a, V b) noexcept {
     return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));
   }
-  static FUZZC_INLINE mask lt(V a, V b) noexcept { return ~eq(a, b) & (a < b); }
-  static FUZZC_INLINE mask le(V a, V b) noexcept { return eq(a, b) | (a < b); }
-  static FUZZC_INLINE mask gt(V a, V b) noexcept { return ~eq(a, b) & (a > b); }
-  static FUZZC_INLINE mask ge(V a, V b) noexcept { return eq(a, b) | (a > b); }
-  // fuzzylite's Op::min and Op::max: a NaN argument is skipped
-  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept { return pick(a != a, b, pick(b != b, a, pick(a < b, a, b))); }
-  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept { return pick(a != a, b, pick(b != b, a, pick(a > b, a, b))); }
+  static FUZZC_INLINE mask gt(V a, V b) noexcept { return (a - b) >= splat(tolerance); }
+  static FUZZC_INLINE mask lt(V a, V b) noexcept { return (b - a) >= splat(tolerance); }
+  static FUZZC_INLINE mask le(V a, V b) noexcept { return ~gt(a, b) & ~((a != a) ^ (b != b)); }
+  static FUZZC_INLINE mask ge(V a, V b) noexcept { return ~lt(a, b) & ~((a != a) ^ (b != b)); }
+  // fuzzylite's Op::min and Op::max: a NaN argument is skipped (both NaN: NaN)
+  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a < b, a, b)); }
+  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a > b, a, b)); }
   static FUZZC_INLINE V lock(V v, scalar low, scalar high) noexcept {
     return pick(v > splat(high), splat(high), pick(v < splat(low), splat(low), v));
   }
-  /// table[index] in each lane (an index computed without branches, always within the table).
-  static FUZZC_INLINE V gather(const scalar* table, V index) noexcept {
+  /// table[index] in each lane (an integer index counted from masks, always within the table).
+  static FUZZC_INLINE V gather(const scalar* table, mask index) noexcept {
     V r{};
-    for (std::size_t k = 0; k < width; ++k) r[k] = table[static_cast<long long>(index[k])];
+    for (std::size_t k = 0; k < width; ++k) r[k] = table[index[k]];
     return r;
   }
 };

@@ -16,6 +16,9 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #if !defined(__GNUC__)
 #error "this header needs GCC or clang: their vector selects keep evaluate() free of branches"
@@ -81,8 +84,52 @@ struct vector_ops {
   static constexpr std::size_t width = Live;  // the lanes that hold states
   static FUZZC_INLINE V splat(scalar x) noexcept { return V{} + x; }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
-  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept { return m ? a : b; }
+  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
+    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
+    // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into
+    // a jump where an operand is a load).
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) {
+      __m128d bits = (__m128d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm_or_pd(_mm_and_pd(bits, (__m128d)a), _mm_andnot_pd(bits, (__m128d)b));
+    }
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) {
+      __m256d bits = (__m256d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, bits);
+    }
+#endif
+    return m ? a : b;
+  }
   static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept { return (m & a) | (~m & b); }
+  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.
+  static FUZZC_INLINE V min(V a, V b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_min_pd((__m256d)a, (__m256d)b);
+#endif
+    return a < b ? a : b;
+  }
+  static FUZZC_INLINE V max(V a, V b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_max_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_max_pd((__m256d)a, (__m256d)b);
+#endif
+    return a > b ? a : b;
+  }
+  static FUZZC_INLINE V load(const scalar* p) noexcept {
+    V r;
+    __builtin_memcpy(&r, p, sizeof r);
+    return r;
+  }
+  static FUZZC_INLINE void store(scalar* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
   static FUZZC_INLINE mask both(mask a, mask b) noexcept { return a & b; }
   static FUZZC_INLINE mask either(mask a, mask b) noexcept { return a | b; }
   static FUZZC_INLINE mask negate(mask a) noexcept { return ~a; }
@@ -100,24 +147,24 @@ struct vector_ops {
     for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k], b[k]);
     return r;
   }
-  static FUZZC_INLINE V fabs(V a) noexcept { return map(a, [](scalar v) { return std::fabs(v); }); }
+  static FUZZC_INLINE V fabs(V a) noexcept { return (V)((mask)a & (mask{} + 0x7fffffffffffffff)); }  // the sign bit cleared
   static FUZZC_INLINE mask eq(V a, V b) noexcept {
     return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));
   }
-  static FUZZC_INLINE mask lt(V a, V b) noexcept { return ~eq(a, b) & (a < b); }
-  static FUZZC_INLINE mask le(V a, V b) noexcept { return eq(a, b) | (a < b); }
-  static FUZZC_INLINE mask gt(V a, V b) noexcept { return ~eq(a, b) & (a > b); }
-  static FUZZC_INLINE mask ge(V a, V b) noexcept { return eq(a, b) | (a > b); }
-  // fuzzylite's Op::min and Op::max: a NaN argument is skipped
-  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept { return pick(a != a, b, pick(b != b, a, pick(a < b, a, b))); }
-  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept { return pick(a != a, b, pick(b != b, a, pick(a > b, a, b))); }
+  static FUZZC_INLINE mask gt(V a, V b) noexcept { return (a - b) >= splat(tolerance); }
+  static FUZZC_INLINE mask lt(V a, V b) noexcept { return (b - a) >= splat(tolerance); }
+  static FUZZC_INLINE mask le(V a, V b) noexcept { return ~gt(a, b) & ~((a != a) ^ (b != b)); }
+  static FUZZC_INLINE mask ge(V a, V b) noexcept { return ~lt(a, b) & ~((a != a) ^ (b != b)); }
+  // fuzzylite's Op::min and Op::max: a NaN argument is skipped (both NaN: NaN)
+  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a < b, a, b)); }
+  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a > b, a, b)); }
   static FUZZC_INLINE V lock(V v, scalar low, scalar high) noexcept {
     return pick(v > splat(high), splat(high), pick(v < splat(low), splat(low), v));
   }
-  /// table[index] in each lane (an index computed without branches, always within the table).
-  static FUZZC_INLINE V gather(const scalar* table, V index) noexcept {
+  /// table[index] in each lane (an integer index counted from masks, always within the table).
+  static FUZZC_INLINE V gather(const scalar* table, mask index) noexcept {
     V r{};
-    for (std::size_t k = 0; k < width; ++k) r[k] = table[static_cast<long long>(index[k])];
+    for (std::size_t k = 0; k < width; ++k) r[k] = table[index[k]];
     return r;
   }
 };
@@ -161,7 +208,7 @@ constexpr scalar x0[] = {
     26.474999999999998, 26.625, 26.775, 26.925, 27.075, 27.224999999999998, 27.375, 27.525,
     27.675, 27.825, 27.974999999999998, 28.125, 28.275, 28.425, 28.575, 28.724999999999998,
     28.875, 29.025, 29.174999999999997, 29.325, 29.474999999999998, 29.625, 29.775, 29.924999999999997};
-constexpr scalar table0_0[] = {  // AboutTenPercent
+constexpr scalar table0_0[] = {  // AboutTenPercent, then 8 zeros
     4.49204220742593e-06, 6.499221711006053e-06, 9.350524453063455e-06, 1.3377275818535592e-05, 1.9030775519819582e-05, 2.6921694080116266e-05, 3.787087825526889e-05, 5.297432874795784e-05,
     7.368560291517195e-05, 0.00010191941305872192, 0.00014018071798867234, 0.00019172411410089878, 0.0002607487846688268, 0.000352634613972856, 0.0004742252562482532, 0.0006341638965671071,
     0.0008432870692604929, 0.001115081118163711, 0.0014662045953342763, 0.0019170780041609938, 0.002492539708653537, 0.003222563477916572, 0.004143028963345552, 0.005296531402658781,
@@ -186,8 +233,9 @@ constexpr scalar table0_0[] = {  // AboutTenPercent
     2.1552421501944347e-13, 1.2120075099091346e-13, 6.777533037180213e-14, 3.768730385302565e-14, 2.083893829209745e-14, 1.145811565676838e-14, 6.264810057869407e-15, 3.406118148253815e-15,
     1.8414867652012633e-15, 9.899986197075071e-16, 5.292461041404442e-16, 2.8134412069428807e-16, 1.4872196393189912e-16, 7.817528499130662e-17, 4.0862123120464395e-17, 2.123877560279751e-17,
     1.0977289513275519e-17, 5.641802174146336e-18, 2.8833521229740158e-18, 1.4653271804402422e-18, 7.405060678056094e-19, 3.721171886345672e-19, 1.859464683788841e-19, 9.239601295462827e-20,
-    4.56536622279628e-20, 2.2431334161337234e-20, 1.0959523758399205e-20, 5.324579960755529e-21, 2.5723858842417e-21, 1.2357880056679096e-21, 5.903491295319173e-22, 2.80434197340917e-22};
-constexpr scalar table0_1[] = {  // AboutFifteenPercent
+    4.56536622279628e-20, 2.2431334161337234e-20, 1.0959523758399205e-20, 5.324579960755529e-21, 2.5723858842417e-21, 1.2357880056679096e-21, 5.903491295319173e-22, 2.80434197340917e-22,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+constexpr scalar table0_1[] = {  // AboutFifteenPercent, then 8 zeros
     8.078070818370344e-13, 1.409793149193515e-12, 2.4465845504985464e-12, 4.222038173395791e-12, 7.245046477953623e-12, 1.2362812700778936e-11, 2.097734384756311e-11, 3.539490881206376e-11,
     5.938656313486593e-11, 9.908152448706439e-11, 1.6438200055099586e-10, 2.711895413363288e-10, 4.4488596501293526e-10, 7.257408469160006e-10, 1.177257654274687e-09, 1.8989720471465105e-09,
     3.045949611880871e-09, 4.858295770681489e-09, 7.70552583160023e-09, 1.2152837868610318e-08, 1.905944371762785e-08, 2.9723492070259704e-08, 4.6094226887123826e-08, 7.108047685314955e-08,
@@ -212,8 +260,9 @@ constexpr scalar table0_1[] = {  // AboutFifteenPercent
     1.856248346815956e-06, 1.2591443877575796e-06, 8.493214290949092e-07, 5.69673113905044e-07, 3.7995875674420025e-07, 2.5200217336698997e-07, 1.6619930686851068e-07, 1.0899616650659533e-07,
     7.108047685315005e-08, 4.6094226887123826e-08, 2.9723492070259913e-08, 1.905944371762785e-08, 1.2152837868610318e-08, 7.705525831600285e-09, 4.858295770681489e-09, 3.0459496118808924e-09,
     1.8989720471465105e-09, 1.177257654274687e-09, 7.257408469160032e-10, 4.4488596501293526e-10, 2.711895413363307e-10, 1.6438200055099586e-10, 9.908152448706439e-11, 5.938656313486636e-11,
-    3.539490881206376e-11, 2.0977343847563185e-11, 1.2362812700779112e-11, 7.245046477953623e-12, 4.222038173395821e-12, 2.4465845504985464e-12, 1.4097931491935201e-12, 8.078070818370431e-13};
-constexpr scalar table0_2[] = {  // AboutTwentyPercent
+    3.539490881206376e-11, 2.0977343847563185e-11, 1.2362812700779112e-11, 7.245046477953623e-12, 4.222038173395821e-12, 2.4465845504985464e-12, 1.4097931491935201e-12, 8.078070818370431e-13,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+constexpr scalar table0_2[] = {  // AboutTwentyPercent, then 8 zeros
     2.80434197340913e-22, 5.903491295319173e-22, 1.2357880056679096e-21, 2.5723858842416635e-21, 5.324579960755529e-21, 1.0959523758399049e-20, 2.2431334161337234e-20, 4.56536622279628e-20,
     9.23960129546263e-20, 1.859464683788841e-19, 3.721171886345672e-19, 7.405060678056094e-19, 1.4653271804402422e-18, 2.8833521229739745e-18, 5.641802174146336e-18, 1.0977289513275519e-17,
     2.123877560279751e-17, 4.0862123120464395e-17, 7.817528499130551e-17, 1.4872196393189912e-16, 2.8134412069428807e-16, 5.292461041404442e-16, 9.899986197075071e-16, 1.8414867652012373e-15,
@@ -238,7 +287,8 @@ constexpr scalar table0_2[] = {  // AboutTwentyPercent
     0.030862817864117723, 0.025252550334871903, 0.020546223525013892, 0.0166232472760924, 0.013373861317024633, 0.010699287537623585, 0.00851157629495661, 0.006733211045280621,
     0.0052965314026587945, 0.004143028963345552, 0.0032225634779165803, 0.002492539708653537, 0.0019170780041609956, 0.0014662045953342815, 0.001115081118163711, 0.0008432870692604958,
     0.0006341638965671071, 0.00047422525624825405, 0.00035263461397285725, 0.0002607487846688268, 0.0001917241141008995, 0.00014018071798867234, 0.00010191941305872192, 7.368560291517235e-05,
-    5.297432874795784e-05, 3.787087825526903e-05, 2.692169408011646e-05, 1.9030775519819582e-05, 1.337727581853564e-05, 9.350524453063455e-06, 6.499221711006088e-06, 4.49204220742597e-06};
+    5.297432874795784e-05, 3.787087825526903e-05, 2.692169408011646e-05, 1.9030775519819582e-05, 1.337727581853564e-05, 9.350524453063455e-06, 6.499221711006088e-06, 4.49204220742597e-06,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 // CheckPlusTip: where its defuzzifier samples it, and each activated term there
 constexpr scalar x1[] = {
     1.00075, 1.00225, 1.00375, 1.00525, 1.00675, 1.00825, 1.00975, 1.01125,
@@ -266,7 +316,7 @@ constexpr scalar x1[] = {
     1.26475, 1.26625, 1.26775, 1.26925, 1.27075, 1.27225, 1.2737500000000002, 1.27525,
     1.27675, 1.27825, 1.27975, 1.28125, 1.28275, 1.2842500000000001, 1.2857500000000002, 1.28725,
     1.28875, 1.2902500000000001, 1.29175, 1.29325, 1.29475, 1.2962500000000001, 1.2977500000000002, 1.29925};
-constexpr scalar table1_0[] = {  // PlusAboutTenPercent
+constexpr scalar table1_0[] = {  // PlusAboutTenPercent, then 8 zeros
     4.492042207425867e-06, 6.499221711006053e-06, 9.350524453063072e-06, 1.3377275818535211e-05, 1.903077551981931e-05, 2.6921694080116314e-05, 3.7870878255267544e-05, 5.297432874795662e-05,
     7.368560291517117e-05, 0.00010191941305872192, 0.00014018071798866812, 0.00019172411410089504, 0.0002607487846688245, 0.00035263461397285693, 0.0004742252562482393, 0.0006341638965670964,
     0.0008432870692604876, 0.001115081118163715, 0.0014662045953342357, 0.0019170780041609633, 0.002492539708653526, 0.0032225634779165864, 0.0041430289633454555, 0.005296531402658705,
@@ -291,8 +341,9 @@ constexpr scalar table1_0[] = {  // PlusAboutTenPercent
     2.1552421501944652e-13, 1.212007509909139e-13, 6.777533037180646e-14, 3.7687303853026985e-14, 2.083893829209797e-14, 1.145811565676838e-14, 6.2648100578692734e-15, 3.4061181482539603e-15,
     1.8414867652012767e-15, 9.899986197075071e-16, 5.292461041404744e-16, 2.8134412069430005e-16, 1.4872196393190121e-16, 7.817528499130607e-17, 4.0862123120463236e-17, 2.1238775602798264e-17,
     1.097728951327583e-17, 5.641802174146296e-18, 2.8833521229742e-18, 1.4653271804403048e-18, 7.405060678056094e-19, 3.7211718863456457e-19, 1.8594646837887751e-19, 9.23960129546309e-20,
-    4.5653662227963127e-20, 2.2431334161336755e-20, 1.0959523758399828e-20, 5.324579960755719e-21, 2.5723858842417184e-21, 1.2357880056678921e-21, 5.90349129531888e-22, 2.8043419734092297e-22};
-constexpr scalar table1_1[] = {  // PlusAboutFifteenPercent
+    4.5653662227963127e-20, 2.2431334161336755e-20, 1.0959523758399828e-20, 5.324579960755719e-21, 2.5723858842417184e-21, 1.2357880056678921e-21, 5.90349129531888e-22, 2.8043419734092297e-22,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+constexpr scalar table1_1[] = {  // PlusAboutFifteenPercent, then 8 zeros
     8.078070818370717e-13, 1.4097931491936053e-12, 2.4465845504985638e-12, 4.222038173395896e-12, 7.2450464779539315e-12, 1.236281270077977e-11, 2.097734384756326e-11, 3.539490881206476e-11,
     5.938656313486869e-11, 9.908152448707073e-11, 1.6438200055099762e-10, 2.711895413363365e-10, 4.4488596501295423e-10, 7.257408469160444e-10, 1.1772576542746953e-09, 1.8989720471465643e-09,
     3.0459496118810223e-09, 4.8582957706817995e-09, 7.705525831600313e-09, 1.2152837868610621e-08, 1.905944371762873e-08, 2.9723492070261604e-08, 4.6094226887124315e-08, 7.108047685315132e-08,
@@ -317,8 +368,9 @@ constexpr scalar table1_1[] = {  // PlusAboutFifteenPercent
     1.8562483468158934e-06, 1.2591443877575237e-06, 8.493214290949062e-07, 5.696731139050309e-07, 3.7995875674418807e-07, 2.52002173366977e-07, 1.6619930686850006e-07, 1.0899616650659301e-07,
     7.108047685314702e-08, 4.609422688712137e-08, 2.97234920702596e-08, 1.9059443717627513e-08, 1.21528378686098e-08, 7.705525831599794e-09, 4.85829577068111e-09, 3.045949611880806e-09,
     1.8989720471464295e-09, 1.1772576542746074e-09, 7.257408469159928e-10, 4.448859650129226e-10, 2.7118954133631627e-10, 1.6438200055098534e-10, 9.90815244870556e-11, 5.938656313486403e-11,
-    3.5394908812061996e-11, 2.097734384756162e-11, 1.2362812700778803e-11, 7.24504647795334e-12, 4.222038173395551e-12, 2.4465845504983554e-12, 1.409793149193375e-12, 8.078070818370057e-13};
-constexpr scalar table1_2[] = {  // PlusAboutTwentyPercent
+    3.5394908812061996e-11, 2.097734384756162e-11, 1.2362812700778803e-11, 7.24504647795334e-12, 4.222038173395551e-12, 2.4465845504983554e-12, 1.409793149193375e-12, 8.078070818370057e-13,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+constexpr scalar table1_2[] = {  // PlusAboutTwentyPercent, then 8 zeros
     2.8043419734092297e-22, 5.903491295319551e-22, 1.2357880056678921e-21, 2.5723858842417184e-21, 5.324579960755719e-21, 1.0959523758399828e-20, 2.2431334161336755e-20, 4.5653662227963127e-20,
     9.23960129546309e-20, 1.8594646837889733e-19, 3.7211718863456457e-19, 7.405060678056094e-19, 1.4653271804403048e-18, 2.8833521229742e-18, 5.641802174146296e-18, 1.097728951327583e-17,
     2.1238775602798264e-17, 4.08621231204673e-17, 7.817528499130607e-17, 1.4872196393190121e-16, 2.8134412069430005e-16, 5.292461041404744e-16, 9.899986197075071e-16, 1.8414867652012767e-15,
@@ -343,7 +395,8 @@ constexpr scalar table1_2[] = {  // PlusAboutTwentyPercent
     0.030862817864117365, 0.025252550334871476, 0.020546223525013965, 0.016623247276092296, 0.013373861317024479, 0.010699287537623347, 0.008511576294956368, 0.006733211045280584,
     0.005296531402658705, 0.0041430289633454555, 0.0032225634779165864, 0.002492539708653526, 0.0019170780041609633, 0.0014662045953342357, 0.0011150811181636694, 0.0008432870692604876,
     0.0006341638965670964, 0.0004742252562482393, 0.00035263461397285693, 0.0002607487846688245, 0.00019172411410089504, 0.00014018071798866812, 0.00010191941305871704, 7.368560291517117e-05,
-    5.297432874795662e-05, 3.7870878255267544e-05, 2.6921694080116314e-05, 1.903077551981931e-05, 1.3377275818535211e-05, 9.350524453063072e-06, 6.4992217110057065e-06, 4.492042207425867e-06};
+    5.297432874795662e-05, 3.7870878255267544e-05, 2.6921694080116314e-05, 1.903077551981931e-05, 1.3377275818535211e-05, 9.350524453063072e-06, 6.4992217110057065e-06, 4.492042207425867e-06,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 template <class T>
 struct In {
@@ -380,17 +433,46 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   T s19;
   {  // Tip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
     constexpr std::size_t samples = 200;
+    const T degree0_0 = O::pick(s7, s6, O::splat(0.0));
+    const T degree0_1 = O::pick(s10, s9, O::splat(0.0));
+    const T degree0_2 = O::pick(s14, s13, O::splat(0.0));
+    const T degree0_3 = O::pick(s17, s16, O::splat(0.0));
+    [[maybe_unused]] alignas(64) scalar set[200];
+    if constexpr (O::width == 1) {
+      using W = vector_ops<wide>;
+      const typename W::value w_degree0 = W::splat(degree0_0[0]);
+      const typename W::value w_degree1 = W::splat(degree0_1[0]);
+      const typename W::value w_degree2 = W::splat(degree0_2[0]);
+      const typename W::value w_degree3 = W::splat(degree0_3[0]);
+      for (std::size_t i = 0; i < 200; i += W::width) {
+        typename W::value y = W::splat(0.0);
+        const typename W::value y_0 = W::min(W::load(table0_0 + i), w_degree0);  // AboutTenPercent
+        y = y + y_0 - (y * y_0);
+        const typename W::value y_1 = W::min(W::load(table0_1 + i), w_degree1);  // AboutFifteenPercent
+        y = y + y_1 - (y * y_1);
+        const typename W::value y_2 = W::min(W::load(table0_1 + i), w_degree2);  // AboutFifteenPercent
+        y = y + y_2 - (y * y_2);
+        const typename W::value y_3 = W::min(W::load(table0_2 + i), w_degree3);  // AboutTwentyPercent
+        y = y + y_3 - (y * y_3);
+        W::store(set + i, y);
+      }
+    }
     T area = O::splat(0.0), moment = O::splat(0.0);
     for (std::size_t i = 0; i < samples; ++i) {
-      T y = O::splat(0.0);
-      const T y_0 = O::min_skip_nan(O::splat(table0_0[i]), s6);  // AboutTenPercent
-      y = O::pick(s7, y + y_0 - (y * y_0), y);
-      const T y_1 = O::min_skip_nan(O::splat(table0_1[i]), s9);  // AboutFifteenPercent
-      y = O::pick(s10, y + y_1 - (y * y_1), y);
-      const T y_2 = O::min_skip_nan(O::splat(table0_1[i]), s13);  // AboutFifteenPercent
-      y = O::pick(s14, y + y_2 - (y * y_2), y);
-      const T y_3 = O::min_skip_nan(O::splat(table0_2[i]), s16);  // AboutTwentyPercent
-      y = O::pick(s17, y + y_3 - (y * y_3), y);
+      T y;
+      if constexpr (O::width == 1) {
+        y = O::splat(set[i]);
+      } else {
+        y = O::splat(0.0);
+        const T y_0 = O::min(O::splat(table0_0[i]), degree0_0);  // AboutTenPercent
+        y = y + y_0 - (y * y_0);
+        const T y_1 = O::min(O::splat(table0_1[i]), degree0_1);  // AboutFifteenPercent
+        y = y + y_1 - (y * y_1);
+        const T y_2 = O::min(O::splat(table0_1[i]), degree0_2);  // AboutFifteenPercent
+        y = y + y_2 - (y * y_2);
+        const T y_3 = O::min(O::splat(table0_2[i]), degree0_3);  // AboutTwentyPercent
+        y = y + y_3 - (y * y_3);
+      }
       moment = moment + y * x0[i];
       area = area + y;
     }
@@ -401,17 +483,46 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   T s21;
   {  // CheckPlusTip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
     constexpr std::size_t samples = 200;
+    const T degree1_0 = O::pick(s7, s6, O::splat(0.0));
+    const T degree1_1 = O::pick(s10, s9, O::splat(0.0));
+    const T degree1_2 = O::pick(s14, s13, O::splat(0.0));
+    const T degree1_3 = O::pick(s17, s16, O::splat(0.0));
+    [[maybe_unused]] alignas(64) scalar set[200];
+    if constexpr (O::width == 1) {
+      using W = vector_ops<wide>;
+      const typename W::value w_degree0 = W::splat(degree1_0[0]);
+      const typename W::value w_degree1 = W::splat(degree1_1[0]);
+      const typename W::value w_degree2 = W::splat(degree1_2[0]);
+      const typename W::value w_degree3 = W::splat(degree1_3[0]);
+      for (std::size_t i = 0; i < 200; i += W::width) {
+        typename W::value y = W::splat(0.0);
+        const typename W::value y_0 = W::min(W::load(table1_0 + i), w_degree0);  // PlusAboutTenPercent
+        y = y + y_0 - (y * y_0);
+        const typename W::value y_1 = W::min(W::load(table1_1 + i), w_degree1);  // PlusAboutFifteenPercent
+        y = y + y_1 - (y * y_1);
+        const typename W::value y_2 = W::min(W::load(table1_1 + i), w_degree2);  // PlusAboutFifteenPercent
+        y = y + y_2 - (y * y_2);
+        const typename W::value y_3 = W::min(W::load(table1_2 + i), w_degree3);  // PlusAboutTwentyPercent
+        y = y + y_3 - (y * y_3);
+        W::store(set + i, y);
+      }
+    }
     T area = O::splat(0.0), moment = O::splat(0.0);
     for (std::size_t i = 0; i < samples; ++i) {
-      T y = O::splat(0.0);
-      const T y_0 = O::min_skip_nan(O::splat(table1_0[i]), s6);  // PlusAboutTenPercent
-      y = O::pick(s7, y + y_0 - (y * y_0), y);
-      const T y_1 = O::min_skip_nan(O::splat(table1_1[i]), s9);  // PlusAboutFifteenPercent
-      y = O::pick(s10, y + y_1 - (y * y_1), y);
-      const T y_2 = O::min_skip_nan(O::splat(table1_1[i]), s13);  // PlusAboutFifteenPercent
-      y = O::pick(s14, y + y_2 - (y * y_2), y);
-      const T y_3 = O::min_skip_nan(O::splat(table1_2[i]), s16);  // PlusAboutTwentyPercent
-      y = O::pick(s17, y + y_3 - (y * y_3), y);
+      T y;
+      if constexpr (O::width == 1) {
+        y = O::splat(set[i]);
+      } else {
+        y = O::splat(0.0);
+        const T y_0 = O::min(O::splat(table1_0[i]), degree1_0);  // PlusAboutTenPercent
+        y = y + y_0 - (y * y_0);
+        const T y_1 = O::min(O::splat(table1_1[i]), degree1_1);  // PlusAboutFifteenPercent
+        y = y + y_1 - (y * y_1);
+        const T y_2 = O::min(O::splat(table1_1[i]), degree1_2);  // PlusAboutFifteenPercent
+        y = y + y_2 - (y * y_2);
+        const T y_3 = O::min(O::splat(table1_2[i]), degree1_3);  // PlusAboutTwentyPercent
+        y = y + y_3 - (y * y_3);
+      }
       moment = moment + y * x1[i];
       area = area + y;
     }
