@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "examples_bench.hpp"
+#include "fld_grid.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/system_program.hpp"
@@ -43,27 +44,6 @@ std::string read(const fs::path& path) {
   return std::move(text).str();
 }
 
-/// The grid fuzzylite's FldExporter writes: r = 1023 steps for one input,
-/// floor(1024^(1/n)) - 1 for n, the last input fastest.
-std::vector<std::vector<double>> grid(const fuzzy::System& system) {
-  const std::size_t n = system.inputs.size();
-  const int steps = n == 1 ? 1023 : static_cast<int>(std::pow(1024.0, 1.0 / static_cast<double>(n))) - 1;
-  std::vector<int> k(n, 0);
-  std::vector<std::vector<double>> out;
-  for (;;) {
-    std::vector<double> x(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& in = system.inputs[i];
-      x[i] = in.low + k[i] * (in.high - in.low) / steps;
-    }
-    out.push_back(std::move(x));
-    std::size_t i = n;
-    while (i > 0 && k[i - 1] == steps) k[--i] = 0;
-    if (i == 0) break;
-    ++k[i - 1];
-  }
-  return out;
-}
 
 std::vector<Example> examples() {
   const fs::path root = FUZZYLITE_EXAMPLES_DIR;
@@ -83,7 +63,7 @@ std::vector<Example> examples() {
     if (!system) throw std::runtime_error("cannot read " + p.string());
     std::string name = fs::relative(p, root).replace_extension().string();
     std::replace(name.begin(), name.end(), '/', '.');
-    auto points = grid(*system);
+    auto points = conformance::fld_grid(*system);
     fuzzy::SystemProgram program = fuzzy::compile(*system);
     out.push_back({name, text, std::move(*system), std::move(program), {std::move(points)}});
   }

@@ -10,6 +10,7 @@
 
 #include "engines.hpp"
 #include "examples.hpp"
+#include "fld_grid.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/system_program.hpp"
 
@@ -42,23 +43,6 @@ void compare(const fuzzy::System& system, const std::vector<std::vector<double>>
   }
 }
 
-/// fuzzylite's FldExporter grid (see fld_test.cpp).
-std::vector<std::vector<double>> fld_grid(const fuzzy::System& system) {
-  const std::size_t n = system.inputs.size();
-  const int steps = n == 1 ? 1023 : static_cast<int>(std::pow(1024.0, 1.0 / static_cast<double>(n))) - 1;
-  std::vector<int> k(n, 0);
-  std::vector<std::vector<double>> out;
-  for (;;) {
-    std::vector<double> x(n);
-    for (std::size_t i = 0; i < n; ++i) x[i] = system.inputs[i].low + k[i] * (system.inputs[i].high - system.inputs[i].low) / steps;
-    out.push_back(std::move(x));
-    std::size_t i = n;
-    while (i > 0 && k[i - 1] == steps) k[--i] = 0;
-    if (i == 0) break;
-    ++k[i - 1];
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -68,7 +52,7 @@ TEST_CASE("the flat IR of each of fuzzylite's shipped examples gives the interpr
     SECTION(std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string()) {
       const fuzzy::System system = conformance::read_system(fll);
       Tally tally;
-      compare(system, fld_grid(system), tally);
+      compare(system, conformance::fld_grid(system), tally);
       compare(system, conformance::probe_points(system, 2000, rng), tally);
       INFO(tally.first);
       CHECK(tally.differing == 0);

@@ -15,6 +15,7 @@
 
 #include "engines.hpp"
 #include "examples.hpp"
+#include "fld_grid.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/dsl/fis.hpp"
 #include "header_cases.hpp"
@@ -30,22 +31,6 @@ namespace {
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; }
 
-std::vector<std::vector<double>> fld_grid(const fuzzy::System& system) {
-  const std::size_t n = system.inputs.size();
-  const int steps = n == 1 ? 1023 : static_cast<int>(std::pow(1024.0, 1.0 / static_cast<double>(n))) - 1;
-  std::vector<int> k(n, 0);
-  std::vector<std::vector<double>> out;
-  for (;;) {
-    std::vector<double> x(n);
-    for (std::size_t i = 0; i < n; ++i) x[i] = system.inputs[i].low + k[i] * (system.inputs[i].high - system.inputs[i].low) / steps;
-    out.push_back(std::move(x));
-    std::size_t i = n;
-    while (i > 0 && k[i - 1] == steps) k[--i] = 0;
-    if (i == 0) break;
-    ++k[i - 1];
-  }
-  return out;
-}
 
 /// The header against the interpreter and against fuzzylite, on `points` in
 /// order. Returns how many of its outputs were numbers, and how many outputs in all.
@@ -123,7 +108,7 @@ TEST_CASE("the header fuzzc compiles from each of fuzzylite's examples gives the
     SECTION(name) {
       const fuzzy::System system = conformance::read_system(fll);
       std::unique_ptr<conformance::HeaderRunner> holder;
-      auto points = fld_grid(system);
+      auto points = conformance::fld_grid(system);
       const auto probes = conformance::probe_points(system, 2000, rng);
       points.insert(points.end(), probes.begin(), probes.end());
       const auto [finite, outputs] = check_header(system, conformance::text_of(fll), runner(name, holder), points);
