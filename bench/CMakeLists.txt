@@ -26,9 +26,11 @@ endif()
 add_executable(step_loop step_loop.cpp)
 fuzzc_generate(TARGET step_loop RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
 
-# fuzzylite's 18 shipped examples: fuzzylite against fuzzc's interpreter, its
+# fuzzylite's 18 shipped examples (not in a sanitized build: its 18 generated
+# headers are checked there by tests/conformance): fuzzylite against fuzzc's interpreter, its
 # in-process evaluator of the flat IR, and the header fuzzc_generate() writes
 # for each (scalar and batch), one configured source per header.
+if(NOT FUZZC_SANITIZE)
 set(examples_dir /usr/share/doc/fuzzylite/examples)
 file(GLOB_RECURSE example_flls ${examples_dir}/*.fll)
 list(SORT example_flls)
@@ -58,4 +60,5 @@ target_compile_definitions(examples_bench PRIVATE FUZZYLITE_EXAMPLES_DIR="/usr/s
 fuzzc_describe_build(TARGET examples_bench)
 if(FUZZC_BUILD_TESTS)
   add_test(NAME bench.examples_smoke COMMAND examples_bench --benchmark_min_time=0 --benchmark_repetitions=1)
+endif()
 endif()

@@ -33,6 +33,9 @@ endforeach()
 # Made-up engines with every FLL feature fuzzc compiles, written at build time
 # (make_engines.cpp) and compiled into headers the same way.
 set(made_count 16)
+if(FUZZC_SANITIZE)
+  set(made_count 4)  # under the sanitizers a few suffice: the plain build checks all 16
+endif()
 set(made_dir ${CMAKE_CURRENT_BINARY_DIR}/made)
 add_executable(make_engines make_engines.cpp)
 target_link_libraries(make_engines PRIVATE fuzzc::engine fmt::fmt)
