@@ -3,8 +3,8 @@
 // fuzzy/engine/system.hpp in C++: one table per list, keyed by the entry's
 // keyword, each written in the operation order of the entry's function in
 // system_specs.cpp so that the header computes the same bits, with every `if`
-// of it a select (O::pick). tests/codegen/system_code_test.cpp checks that
-// every entry of every list has its spelling here.
+// of it a select (O::pick). An entry without its spelling here makes the
+// generator stop with a CodegenError naming it.
 
 #include <optional>
 #include <string_view>
