@@ -117,20 +117,28 @@ FUZZC_INLINE T spike(T x, scalar center, scalar width, scalar h) noexcept {
 })", "exp fabs"},
     TermCode{"Trapezoid", R"(template <class O, class T>
 FUZZC_INLINE T trapezoid(T x, scalar a, scalar b, scalar c, scalar d, scalar h) noexcept {
-  const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), (x - a) / (b - a));
-  const T fall = d == inf ? O::splat(h * 1.0) : h * (d - x) / (d - c);
+  // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
+  // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c).
+  const auto rising = O::lt(x, O::splat(b));
+  const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
+  const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
+  const T ratio = O::pick(rising, rise_numerator, fall_numerator) / O::pick(rising, O::splat(a == -inf ? 1.0 : b - a), O::splat(d == inf ? 1.0 : d - c));
+  const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = O::splat(d == inf ? h * 1.0 : h * 0.0);
-  r = O::pick(O::lt(x, O::splat(d)), fall, r);
+  r = O::pick(O::lt(x, O::splat(d)), ratio, r);
   r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
-  r = O::pick(O::lt(x, O::splat(b)), rise, r);
+  r = O::pick(rising, rise, r);
   r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(d))), O::splat(h * 0.0), r);
   return O::pick(O::isnan(x), O::splat(nan), r);
 })", ""},
     TermCode{"Triangle", R"(template <class O, class T>
 FUZZC_INLINE T triangle(T x, scalar a, scalar b, scalar c, scalar h) noexcept {
-  const T rise = a == -inf ? O::splat(h * 1.0) : h * (x - a) / (b - a);
-  const T fall = c == inf ? O::splat(h * 1.0) : h * (c - x) / (c - b);
-  T r = O::pick(O::lt(x, O::splat(b)), rise, fall);
+  // fuzzylite divides on the side x is on: one division of the picked side's numbers (an
+  // infinite foot's side is h * 1.0 / 1.0, exact).
+  const auto rising = O::lt(x, O::splat(b));
+  const T rise_numerator = a == -inf ? O::splat(h * 1.0) : h * (x - a);
+  const T fall_numerator = c == inf ? O::splat(h * 1.0) : h * (c - x);
+  T r = O::pick(rising, rise_numerator, fall_numerator) / O::pick(rising, O::splat(a == -inf ? 1.0 : b - a), O::splat(c == inf ? 1.0 : c - b));
   r = O::pick(O::eq(x, O::splat(b)), O::splat(h * 1.0), r);
   r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(c))), O::splat(h * 0.0), r);
   return O::pick(O::isnan(x), O::splat(nan), r);

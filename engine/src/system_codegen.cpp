@@ -763,7 +763,6 @@ class SystemWriter {
     line("#endif");
     line("    return m ? a : b;");
     line("  }}");
-    line("  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept {{ return (m & a) | (~m & b); }}");
     line("  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.");
     line("  static FUZZC_INLINE V min(V a, V b) noexcept {{");
     line("#if defined(__SSE2__)");
@@ -789,9 +788,24 @@ class SystemWriter {
     line("    return r;");
     line("  }}");
     line("  static FUZZC_INLINE void store(scalar* p, V v) noexcept {{ __builtin_memcpy(p, &v, sizeof v); }}");
-    line("  static FUZZC_INLINE mask both(mask a, mask b) noexcept {{ return a & b; }}");
-    line("  static FUZZC_INLINE mask either(mask a, mask b) noexcept {{ return a | b; }}");
-    line("  static FUZZC_INLINE mask negate(mask a) noexcept {{ return ~a; }}");
+    line("  // Masks combine through the intrinsics: GCC lowers | and & of two comparisons by moving");
+    line("  // each lane through a general register and back.");
+    struct MaskOp {
+      const char *name, *intrinsic, *op;
+    };
+    for (const MaskOp& m : {MaskOp{"both", "and", "&"}, MaskOp{"either", "or", "|"}, MaskOp{"differ", "xor", "^"}}) {
+      line("  static FUZZC_INLINE mask {}(mask a, mask b) noexcept {{", m.name);
+      line("#if defined(__SSE2__)");
+      line("    if constexpr (sizeof(V) == 16) return (mask)_mm_{}_pd((__m128d)a, (__m128d)b);", m.intrinsic);
+      line("#endif");
+      line("#if defined(__AVX__)");
+      line("    if constexpr (sizeof(V) == 32) return (mask)_mm256_{}_pd((__m256d)a, (__m256d)b);", m.intrinsic);
+      line("#endif");
+      line("    return a {} b;", m.op);
+      line("  }}");
+    }
+    line("  static FUZZC_INLINE mask negate(mask a) noexcept {{ return differ(a, mask{{}} - 1); }}");
+    line("  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept {{ return either(both(m, a), both(negate(m), b)); }}");
     line("  static FUZZC_INLINE mask isnan(V a) noexcept {{ return a != a; }}");
     line("  static FUZZC_INLINE mask isfinite(V a) noexcept {{ return (a - a) == splat(0.0); }}");
     line("  template <class F>");
@@ -868,30 +882,30 @@ class SystemWriter {
   void comparisons() {
     if (p_.tolerance.epsilon > 0) {
       line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{");
-      line("    return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));");
+      line("    return either(either(a == b, fabs(a - b) < splat(tolerance)), both(a != a, b != b));");
       line("  }}");
       line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return (a - b) >= splat(tolerance); }}");
       line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return (b - a) >= splat(tolerance); }}");
-      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return ~gt(a, b) & ~((a != a) ^ (b != b)); }}");
-      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return ~lt(a, b) & ~((a != a) ^ (b != b)); }}");
+      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return both(negate(gt(a, b)), negate(differ(a != a, b != b))); }}");
+      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return both(negate(lt(a, b)), negate(differ(a != a, b != b))); }}");
     } else {  // MATLAB's: exact, NaN equal to NaN only
-      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{ return (a == b) | ((a != a) & (b != b)); }}");
+      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{ return either(a == b, both(a != a, b != b)); }}");
       line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return a > b; }}");
       line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return a < b; }}");
-      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return (a <= b) | ((a != a) & (b != b)); }}");
-      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return (a >= b) | ((a != a) & (b != b)); }}");
+      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return either(a <= b, both(a != a, b != b)); }}");
+      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return either(a >= b, both(a != a, b != b)); }}");
     }
   }
 
   void tables() {
-    const auto padded = [](std::vector<double> v) {  // the first and the last once more (see discrete)
+    const auto with_ends_repeated = [](std::vector<double> v) {  // the first and the last once more (see discrete)
       v.insert(v.begin(), v.front());
       v.push_back(v.back());
       return v;
     };
     for (std::size_t d = 0; d < discretes_.size(); ++d) {
-      line("constexpr scalar discrete{}_x[] = {{{}}};", d, list(padded(discretes_[d].first)));
-      line("constexpr scalar discrete{}_y[] = {{{}}};", d, list(padded(discretes_[d].second)));
+      line("constexpr scalar discrete{}_x[] = {{{}}};", d, list(with_ends_repeated(discretes_[d].first)));
+      line("constexpr scalar discrete{}_y[] = {{{}}};", d, list(with_ends_repeated(discretes_[d].second)));
     }
     for (std::size_t o = 0; o < p_.outputs.size(); ++o) {
       const auto& out = p_.outputs[o];

@@ -104,7 +104,6 @@ struct vector_ops {
 #endif
     return m ? a : b;
   }
-  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept { return (m & a) | (~m & b); }
   // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.
   static FUZZC_INLINE V min(V a, V b) noexcept {
 #if defined(__SSE2__)
@@ -130,9 +129,37 @@ struct vector_ops {
     return r;
   }
   static FUZZC_INLINE void store(scalar* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
-  static FUZZC_INLINE mask both(mask a, mask b) noexcept { return a & b; }
-  static FUZZC_INLINE mask either(mask a, mask b) noexcept { return a | b; }
-  static FUZZC_INLINE mask negate(mask a) noexcept { return ~a; }
+  // Masks combine through the intrinsics: GCC lowers | and & of two comparisons by moving
+  // each lane through a general register and back.
+  static FUZZC_INLINE mask both(mask a, mask b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (mask)_mm_and_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (mask)_mm256_and_pd((__m256d)a, (__m256d)b);
+#endif
+    return a & b;
+  }
+  static FUZZC_INLINE mask either(mask a, mask b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (mask)_mm_or_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (mask)_mm256_or_pd((__m256d)a, (__m256d)b);
+#endif
+    return a | b;
+  }
+  static FUZZC_INLINE mask differ(mask a, mask b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (mask)_mm_xor_pd((__m128d)a, (__m128d)b);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (mask)_mm256_xor_pd((__m256d)a, (__m256d)b);
+#endif
+    return a ^ b;
+  }
+  static FUZZC_INLINE mask negate(mask a) noexcept { return differ(a, mask{} - 1); }
+  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept { return either(both(m, a), both(negate(m), b)); }
   static FUZZC_INLINE mask isnan(V a) noexcept { return a != a; }
   static FUZZC_INLINE mask isfinite(V a) noexcept { return (a - a) == splat(0.0); }
   template <class F>
@@ -149,12 +176,12 @@ struct vector_ops {
   }
   static FUZZC_INLINE V fabs(V a) noexcept { return (V)((mask)a & (mask{} + 0x7fffffffffffffff)); }  // the sign bit cleared
   static FUZZC_INLINE mask eq(V a, V b) noexcept {
-    return (a == b) | (fabs(a - b) < splat(tolerance)) | ((a != a) & (b != b));
+    return either(either(a == b, fabs(a - b) < splat(tolerance)), both(a != a, b != b));
   }
   static FUZZC_INLINE mask gt(V a, V b) noexcept { return (a - b) >= splat(tolerance); }
   static FUZZC_INLINE mask lt(V a, V b) noexcept { return (b - a) >= splat(tolerance); }
-  static FUZZC_INLINE mask le(V a, V b) noexcept { return ~gt(a, b) & ~((a != a) ^ (b != b)); }
-  static FUZZC_INLINE mask ge(V a, V b) noexcept { return ~lt(a, b) & ~((a != a) ^ (b != b)); }
+  static FUZZC_INLINE mask le(V a, V b) noexcept { return both(negate(gt(a, b)), negate(differ(a != a, b != b))); }
+  static FUZZC_INLINE mask ge(V a, V b) noexcept { return both(negate(lt(a, b)), negate(differ(a != a, b != b))); }
   // fuzzylite's Op::min and Op::max: a NaN argument is skipped (both NaN: NaN)
   static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a < b, a, b)); }
   static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept { return pick(b != b, a, pick(a > b, a, b)); }
@@ -171,12 +198,17 @@ struct vector_ops {
 
 template <class O, class T>
 FUZZC_INLINE T trapezoid(T x, scalar a, scalar b, scalar c, scalar d, scalar h) noexcept {
-  const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), (x - a) / (b - a));
-  const T fall = d == inf ? O::splat(h * 1.0) : h * (d - x) / (d - c);
+  // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
+  // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c).
+  const auto rising = O::lt(x, O::splat(b));
+  const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
+  const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
+  const T ratio = O::pick(rising, rise_numerator, fall_numerator) / O::pick(rising, O::splat(a == -inf ? 1.0 : b - a), O::splat(d == inf ? 1.0 : d - c));
+  const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = O::splat(d == inf ? h * 1.0 : h * 0.0);
-  r = O::pick(O::lt(x, O::splat(d)), fall, r);
+  r = O::pick(O::lt(x, O::splat(d)), ratio, r);
   r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
-  r = O::pick(O::lt(x, O::splat(b)), rise, r);
+  r = O::pick(rising, rise, r);
   r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(d))), O::splat(h * 0.0), r);
   return O::pick(O::isnan(x), O::splat(nan), r);
 }
