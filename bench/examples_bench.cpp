@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -125,14 +126,20 @@ std::map<std::string, HeaderBenchmarks>& header_benchmarks() {
 
 int main(int argc, char** argv) {
   static const std::vector<Example> all = examples();
+  // A fixed number of iterations, for counting instructions (bench/count_example_instructions.sh).
+  const char* fixed = std::getenv("FUZZC_BENCH_ITERATIONS");
+  const auto add = [&](const std::string& name, auto function, const auto* argument) {
+    auto* b = benchmark::RegisterBenchmark(name.c_str(), function, argument);
+    if (fixed) b->Iterations(std::stoll(fixed));
+  };
   for (const Example& e : all) {
     const auto header = bench::header_benchmarks().find(e.name);
     if (header == bench::header_benchmarks().end()) throw std::runtime_error("no generated header for " + e.name);
-    benchmark::RegisterBenchmark(("example/" + e.name + "/fuzzylite").c_str(), fuzzylite_process, &e);
-    benchmark::RegisterBenchmark(("example/" + e.name + "/interpreter").c_str(), fuzzc_interpreter, &e);
-    benchmark::RegisterBenchmark(("example/" + e.name + "/evaluator").c_str(), fuzzc_evaluator, &e);
-    benchmark::RegisterBenchmark(("example/" + e.name + "/header").c_str(), header->second.scalar, &e.points);
-    benchmark::RegisterBenchmark(("example/" + e.name + "/batch").c_str(), header->second.batch, &e.points);
+    add("example/" + e.name + "/fuzzylite", fuzzylite_process, &e);
+    add("example/" + e.name + "/interpreter", fuzzc_interpreter, &e);
+    add("example/" + e.name + "/evaluator", fuzzc_evaluator, &e);
+    add("example/" + e.name + "/header", header->second.scalar, &e.points);
+    add("example/" + e.name + "/batch", header->second.batch, &e.points);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

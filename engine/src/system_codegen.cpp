@@ -489,7 +489,7 @@ class SystemWriter {
     const std::string array = high ? "set_high" : "set";
     body_line(body, "      T {};", y);
     body_line(body, "      if constexpr (O::width == 1) {{");
-    body_line(body, "        {} = {};", y, gathered ? fmt::format("O::gather({}, {})", array, index) : fmt::format("O::splat({}[{}])", array, index));
+    body_line(body, "        {} = {};", y, gathered ? fmt::format("O::gather({}, {})", array, index) : fmt::format("O::broadcast({} + {})", array, index));
     body_line(body, "      }} else {{");
     body_line(body, "        {} = O::splat(0.0);", y);
     const auto degree = [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); };
@@ -497,7 +497,7 @@ class SystemWriter {
     fold(body, out, o, y, "O", "T", "        ",
          [&](const std::string& table) {
            const std::string at = fmt::format("{}{}", table, high ? " + samples" : "");
-           return gathered ? fmt::format("O::gather({}, {})", at, index) : fmt::format("O::splat({}[{}])", at, index);
+           return gathered ? fmt::format("O::gather({}, {})", at, index) : fmt::format("O::broadcast({} + {})", at, index);
          },
          degree, fired);
     body_line(body, "      }}");
@@ -556,7 +556,7 @@ class SystemWriter {
       loop("i");
       set_at(body, out, o, "y", "i", false, false);
       body_line(body, "      const M higher = {};", higher);
-      body_line(body, "      x_at = O::pick(higher, O::splat({}[i]), x_at);", xs);
+      body_line(body, "      x_at = O::pick(higher, O::broadcast({} + i), x_at);", xs);
       body_line(body, "      y_max = O::pick(higher, y, y_max);");
       body_line(body, "    }}");
       body_line(body, "    {} = x_at;", r);
@@ -567,7 +567,7 @@ class SystemWriter {
       body_line(body, "    M same_plateau = O::never();  // on the first plateau at the maximum");
       loop("i");
       set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const T x = O::splat({}[i]);", xs);
+      body_line(body, "      const T x = O::broadcast({} + i);", xs);
       body_line(body, "      const T d = y - y_max;");
       body_line(body, "      const M higher = d >= O::splat(tolerance);");
       body_line(body, "      const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
@@ -583,7 +583,7 @@ class SystemWriter {
       body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
       loop("i");
       set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const T x = O::splat({}[i]);", xs);
+      body_line(body, "      const T x = O::broadcast({} + i);", xs);
       body_line(body, "      const M higher = O::gt(y, y_max);");
       body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
       body_line(body, "      const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
@@ -741,7 +741,27 @@ class SystemWriter {
     line("  using value = V;");
     line("  using mask = decltype(V{{}} < V{{}});");
     line("  static constexpr std::size_t width = Live;  // the lanes that hold states");
-    line("  static FUZZC_INLINE V splat(scalar x) noexcept {{ return V{{}} + x; }}");
+    line("  static FUZZC_INLINE V splat(scalar x) noexcept {{  // x in every lane (-0.0 stays -0.0: not V{{}} + x)");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) return (V)_mm_set1_pd(x);");
+    line("#endif");
+    line("#if defined(__AVX__)");
+    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);");
+    line("#endif");
+    line("    V r{{}};");
+    line("    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;");
+    line("    return r;");
+    line("  }}");
+    line("  /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.");
+    line("  static FUZZC_INLINE V broadcast(const scalar* p) noexcept {{");
+    line("    if constexpr (Live > 1) return splat(*p);");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) return (V)_mm_load_sd(p);");
+    line("#endif");
+    line("    V r{{}};");
+    line("    r[0] = *p;");
+    line("    return r;");
+    line("  }}");
     line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
     line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{");
     line("    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the");

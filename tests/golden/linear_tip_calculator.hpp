@@ -80,7 +80,27 @@ struct vector_ops {
   using value = V;
   using mask = decltype(V{} < V{});
   static constexpr std::size_t width = Live;  // the lanes that hold states
-  static FUZZC_INLINE V splat(scalar x) noexcept { return V{} + x; }
+  static FUZZC_INLINE V splat(scalar x) noexcept {  // x in every lane (-0.0 stays -0.0: not V{} + x)
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_set1_pd(x);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);
+#endif
+    V r{};
+    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;
+    return r;
+  }
+  /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.
+  static FUZZC_INLINE V broadcast(const scalar* p) noexcept {
+    if constexpr (Live > 1) return splat(*p);
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_load_sd(p);
+#endif
+    V r{};
+    r[0] = *p;
+    return r;
+  }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
   static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
     // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the

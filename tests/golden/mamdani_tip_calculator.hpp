@@ -82,7 +82,27 @@ struct vector_ops {
   using value = V;
   using mask = decltype(V{} < V{});
   static constexpr std::size_t width = Live;  // the lanes that hold states
-  static FUZZC_INLINE V splat(scalar x) noexcept { return V{} + x; }
+  static FUZZC_INLINE V splat(scalar x) noexcept {  // x in every lane (-0.0 stays -0.0: not V{} + x)
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_set1_pd(x);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);
+#endif
+    V r{};
+    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;
+    return r;
+  }
+  /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.
+  static FUZZC_INLINE V broadcast(const scalar* p) noexcept {
+    if constexpr (Live > 1) return splat(*p);
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_load_sd(p);
+#endif
+    V r{};
+    r[0] = *p;
+    return r;
+  }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
   static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
     // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
@@ -493,16 +513,16 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
     for (std::size_t i = 0; i < samples; ++i) {
       T y;
       if constexpr (O::width == 1) {
-        y = O::splat(set[i]);
+        y = O::broadcast(set + i);
       } else {
         y = O::splat(0.0);
-        const T y_0 = O::min(O::splat(table0_0[i]), degree0_0);  // AboutTenPercent
+        const T y_0 = O::min(O::broadcast(table0_0 + i), degree0_0);  // AboutTenPercent
         y = y + y_0 - (y * y_0);
-        const T y_1 = O::min(O::splat(table0_1[i]), degree0_1);  // AboutFifteenPercent
+        const T y_1 = O::min(O::broadcast(table0_1 + i), degree0_1);  // AboutFifteenPercent
         y = y + y_1 - (y * y_1);
-        const T y_2 = O::min(O::splat(table0_1[i]), degree0_2);  // AboutFifteenPercent
+        const T y_2 = O::min(O::broadcast(table0_1 + i), degree0_2);  // AboutFifteenPercent
         y = y + y_2 - (y * y_2);
-        const T y_3 = O::min(O::splat(table0_2[i]), degree0_3);  // AboutTwentyPercent
+        const T y_3 = O::min(O::broadcast(table0_2 + i), degree0_3);  // AboutTwentyPercent
         y = y + y_3 - (y * y_3);
       }
       moment = moment + y * x0[i];
@@ -543,16 +563,16 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
     for (std::size_t i = 0; i < samples; ++i) {
       T y;
       if constexpr (O::width == 1) {
-        y = O::splat(set[i]);
+        y = O::broadcast(set + i);
       } else {
         y = O::splat(0.0);
-        const T y_0 = O::min(O::splat(table1_0[i]), degree1_0);  // PlusAboutTenPercent
+        const T y_0 = O::min(O::broadcast(table1_0 + i), degree1_0);  // PlusAboutTenPercent
         y = y + y_0 - (y * y_0);
-        const T y_1 = O::min(O::splat(table1_1[i]), degree1_1);  // PlusAboutFifteenPercent
+        const T y_1 = O::min(O::broadcast(table1_1 + i), degree1_1);  // PlusAboutFifteenPercent
         y = y + y_1 - (y * y_1);
-        const T y_2 = O::min(O::splat(table1_1[i]), degree1_2);  // PlusAboutFifteenPercent
+        const T y_2 = O::min(O::broadcast(table1_1 + i), degree1_2);  // PlusAboutFifteenPercent
         y = y + y_2 - (y * y_2);
-        const T y_3 = O::min(O::splat(table1_2[i]), degree1_3);  // PlusAboutTwentyPercent
+        const T y_3 = O::min(O::broadcast(table1_2 + i), degree1_3);  // PlusAboutTwentyPercent
         y = y + y_3 - (y * y_3);
       }
       moment = moment + y * x1[i];
