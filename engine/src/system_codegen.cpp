@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "codegen_common.hpp"
@@ -239,12 +240,19 @@ class SystemWriter {
       if (k.op == Op::defuzzify)
         for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
     }
+    const std::vector<Slot> partner = partners();
+    std::vector<bool> paired_later(p_.code.size(), false);
+    for (std::size_t s = 0; s < p_.code.size(); ++s)
+      if (partner[s] != no_partner) paired_later[partner[s]] = true;
     for (std::size_t s = 0; s < p_.code.size(); ++s) {
       const auto& k = p_.code[s];
       const Slot slot = static_cast<Slot>(s);
       if (!used[s] && k.op != Op::defuzzify && k.op != Op::finish) continue;
       if (k.op == Op::defuzzify) {
-        integral(body, slot, k.index);
+        if (partner[s] != no_partner)
+          paired_integral(body, slot, partner[s]);
+        else if (!paired_later[s])
+          integral(body, slot, k.index);
         continue;
       }
       if (k.op == Op::finish) {
@@ -458,8 +466,8 @@ class SystemWriter {
         body_line(body, "    const T {} = O::pick({}, {}, O::splat(0.0));", degree_of(o, k), name(a.fired), name(a.degree));
     }
     const std::size_t padded = (static_cast<std::size_t>(out.defuzzifier.resolution) + 7) / 8 * 8;
-    body_line(body, "    [[maybe_unused]] alignas(64) scalar set[{}];", padded);
-    if (high_grid) body_line(body, "    [[maybe_unused]] alignas(64) scalar set_high[{}];", padded);
+    body_line(body, "    [[maybe_unused]] alignas(64) scalar set{}[{}];", o, padded);
+    if (high_grid) body_line(body, "    [[maybe_unused]] alignas(64) scalar set_high{}[{}];", o, padded);
     body_line(body, "    if constexpr (O::width == 1) {{");
     body_line(body, "      using W = vector_ops<wide>;");
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
@@ -475,7 +483,7 @@ class SystemWriter {
       body_line(body, "        typename W::value y = W::splat(0.0);");
       fold(body, out, o, "y", "W", "typename W::value", "        ",
            [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, high ? " + samples" : ""); }, w_degree, w_fired);
-      body_line(body, "        W::store({} + i, y);", high ? "set_high" : "set");
+      body_line(body, "        W::store({}{} + i, y);", high ? "set_high" : "set", o);
       body_line(body, "      }}");
     }
     body_line(body, "    }}");
@@ -486,7 +494,7 @@ class SystemWriter {
   void set_at(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& index, bool gathered,
               bool high) {
     const FoldPlan fold_plan = plan(out);
-    const std::string array = high ? "set_high" : "set";
+    const std::string array = fmt::format("{}{}", high ? "set_high" : "set", o);
     body_line(body, "      T {};", y);
     body_line(body, "      if constexpr (O::width == 1) {{");
     body_line(body, "        {} = {};", y, gathered ? fmt::format("O::gather({}, {})", array, index) : fmt::format("O::broadcast({} + {})", array, index));
@@ -501,6 +509,157 @@ class SystemWriter {
          },
          degree, fired);
     body_line(body, "      }}");
+  }
+
+  /// The defuzzifiers that scan the samples once in order, reading each sample's value and x.
+  static bool sequential_scan(std::string_view keyword) {
+    return keyword == "Centroid" || keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum";
+  }
+
+  /// Where a scan reads: lines defining `y` at sample i, and expressions in T for x at sample i
+  /// and the range's ends. One output's, or two outputs' side by side in the lanes.
+  struct ScanSource {
+    std::function<void(std::string&)> define_y;
+    std::string x, low, high;
+  };
+
+  void scan(std::string& body, std::string_view keyword, bool finite, const ScanSource& from, const std::string& r) {
+    const auto loop = [&] {
+      body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
+      from.define_y(body);
+    };
+    if (keyword == "Centroid") {
+      body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
+      loop();
+      body_line(body, "      moment = moment + y * {};", from.x);
+      body_line(body, "      area = area + y;");
+      body_line(body, "    }}");
+      body_line(body, "    {} = moment / area;", r);
+    } else if (keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum") {
+      const bool smallest = keyword == "SmallestOfMaximum";
+      // gt(y, y_max) and ge(y, y_max); on finite numbers d >= e and d > -e, d = y - y_max
+      const std::string higher = !finite ? fmt::format("O::{}(y, y_max)", smallest ? "gt" : "ge")
+                                             : (smallest ? "(y - y_max) >= O::splat(tolerance)" : "(y - y_max) > O::splat(-tolerance)");
+      body_line(body, "    T y_max = O::splat(-1.0), x_at = {};", smallest ? from.low : from.high);
+      loop();
+      body_line(body, "      const M higher = {};", higher);
+      body_line(body, "      x_at = O::pick(higher, {}, x_at);", from.x);
+      body_line(body, "      y_max = O::pick(higher, y, y_max);");
+      body_line(body, "    }}");
+      body_line(body, "    {} = x_at;", r);
+    } else if (keyword == "MeanOfMaximum" && finite) {
+      // The set is a finite number at every sample, so with d = y - y_max computed once
+      // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive.
+      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", from.low, from.high);
+      body_line(body, "    M same_plateau = O::never();  // on the first plateau at the maximum");
+      loop();
+      body_line(body, "      const T x = {};", from.x);
+      body_line(body, "      const T d = y - y_max;");
+      body_line(body, "      const M higher = d >= O::splat(tolerance);");
+      body_line(body, "      const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
+      body_line(body, "      const M lower = d <= O::splat(-tolerance);");
+      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
+      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(body, "      y_max = O::pick(higher, y, y_max);");
+      body_line(body, "      same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
+      body_line(body, "    }}");
+      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
+    } else {  // MeanOfMaximum
+      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", from.low, from.high);
+      body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
+      loop();
+      body_line(body, "      const T x = {};", from.x);
+      body_line(body, "      const M higher = O::gt(y, y_max);");
+      body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
+      body_line(body, "      const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
+      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
+      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(body, "      y_max = O::pick(higher, y, y_max);");
+      body_line(body, "      same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
+      body_line(body, "    }}");
+      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
+    }
+  }
+
+  static constexpr Slot no_partner = static_cast<Slot>(-1);
+
+  /// For each defuzzify slot, a later one it shares one evaluation's two lanes with (or
+  /// no_partner): both outputs scanned the same way over as many samples, and the later one's
+  /// activations ready at the first. Laundry's two 500-sample means of maximum, one chain.
+  std::vector<Slot> partners() const {
+    std::vector<Slot> partner(p_.code.size(), no_partner);
+    std::vector<bool> taken(p_.code.size(), false);
+    const auto scanned = [&](std::size_t o) -> std::string_view {
+      const Defuzzifier& d = p_.outputs[o].defuzzifier;
+      if (d.family != Defuzzifier::Family::integral || !std::isfinite(p_.outputs[o].low + p_.outputs[o].high)) return {};
+      const std::string_view keyword = integral_defuzzifier_specs()[d.spec].keyword;
+      return sequential_scan(keyword) ? keyword : std::string_view{};
+    };
+    for (std::size_t a = 0; a < p_.code.size(); ++a) {
+      if (p_.code[a].op != Op::defuzzify || taken[a] || scanned(p_.code[a].index).empty()) continue;
+      const auto& first = p_.outputs[p_.code[a].index];
+      for (std::size_t b = a + 1; b < p_.code.size(); ++b) {
+        if (p_.code[b].op != Op::defuzzify || taken[b]) continue;
+        const auto& second = p_.outputs[p_.code[b].index];
+        bool ready = true;
+        for (const auto& act : second.activations) ready = ready && act.degree < a && act.fired < a;
+        if (ready && scanned(p_.code[b].index) == scanned(p_.code[a].index) && second.defuzzifier.resolution == first.defuzzifier.resolution &&
+            finite_set(second) == finite_set(first)) {
+          partner[a] = static_cast<Slot>(b);
+          taken[a] = taken[b] = true;
+          break;
+        }
+      }
+    }
+    return partner;
+  }
+
+  /// The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
+  bool finite_set(const SystemProgram::Output& out) const { return plan(out).plain_max && p_.tolerance.epsilon > 0; }
+
+  /// Two outputs' integrals: one evaluation scans both at once, the first in lane 0 and the
+  /// second in lane 1 (every operation is lane by lane, so each lane's bits are as if alone);
+  /// the batch, whose lanes are states, scans them one after the other.
+  void paired_integral(std::string& body, Slot first, Slot second) {
+    paired_ = true;
+    const std::size_t o = p_.code[first].index, q = p_.code[second].index;
+    const auto& out = p_.outputs[o];
+    const auto& other = p_.outputs[q];
+    const std::string_view keyword = integral_defuzzifier_specs()[out.defuzzifier.spec].keyword;
+    body_line(body, "  T {}, {};", name(first), name(second));
+    body_line(body, "  {{  // {}: {}; {}: {}", out.name, describe(out), other.name, describe(other));
+    body_line(body, "    constexpr std::size_t samples = {};", out.defuzzifier.resolution);
+    sample_set(body, out, o, false);
+    sample_set(body, other, q, false);
+    body_line(body, "    if constexpr (O::width == 1) {{  // {} in the first lane, {} in the second", out.name, other.name);
+    const ScanSource both{[&](std::string& b) { body_line(b, "      const T y = O::pair(set{} + i, set{} + i);", o, q); },
+                          fmt::format("O::pair(x{} + i, x{} + i)", o, q), fmt::format("T{{{}, {}}}", literal(out.low), literal(other.low)),
+                          fmt::format("T{{{}, {}}}", literal(out.high), literal(other.high))};
+    const auto nested = [&](const std::string& indent, const std::function<void(std::string&)>& emit) {  // more indented
+      std::string lines;
+      emit(lines);
+      for (std::size_t at = 0; at < lines.size(); at = lines.find('\n', at) + 1) body += indent + lines.substr(at, lines.find('\n', at) + 1 - at);
+    };
+    nested("  ", [&](std::string& b) {
+      body_line(b, "    T side_by_side;");
+      scan(b, keyword, finite_set(out), both, "side_by_side");
+      body_line(b, "    {} = side_by_side;", name(first));
+      body_line(b, "    {} = T{{side_by_side[1]}};", name(second));
+    });
+    body_line(body, "    }} else {{  // one after the other");
+    for (const auto& [slot, index] : {std::pair{first, o}, std::pair{second, q}}) {
+      const auto& v = p_.outputs[index];
+      body_line(body, "      {{");
+      nested("    ", [&](std::string& b) { scan(b, keyword, finite_set(v), one_output(v, index), name(slot)); });
+      body_line(body, "      }}");
+    }
+    body_line(body, "    }}");
+    body_line(body, "  }}");
+  }
+
+  ScanSource one_output(const SystemProgram::Output& out, std::size_t o) {
+    return ScanSource{[this, &out, o](std::string& b) { set_at(b, out, o, "y", "i", false, false); }, fmt::format("O::broadcast(x{} + i)", o),
+                      fmt::format("O::splat({})", literal(out.low)), fmt::format("O::splat({})", literal(out.high))};
   }
 
   void integral(std::string& body, Slot slot, std::size_t o) {
@@ -518,17 +677,9 @@ class SystemWriter {
       return;
     }
     sample_set(body, out, o, keyword == "Bisector");
-    // The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
-    const bool finite_set = plan(out).plain_max && p_.tolerance.epsilon > 0;
     const auto loop = [&](const std::string& i) { body_line(body, "    for (std::size_t {0} = 0; {0} < samples; ++{0}) {{", i); };
-    if (keyword == "Centroid") {
-      body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
-      loop("i");
-      set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      moment = moment + y * {}[i];", xs);
-      body_line(body, "      area = area + y;");
-      body_line(body, "    }}");
-      body_line(body, "    {} = moment / area;", r);
+    if (sequential_scan(keyword)) {
+      scan(body, keyword, finite_set(out), one_output(out, o), r);
     } else if (keyword == "Bisector") {
       // Fills from both ends, one sample at a time on the side with less area: the
       // side's next sample is a gather at its count.
@@ -547,52 +698,6 @@ class SystemWriter {
       body_line(body, "      right -= O::negate(to_left);");
       body_line(body, "    }}");
       body_line(body, "    {} = (left_area * x_right + right_area * x_left) / (left_area + right_area);", r);
-    } else if (keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum") {
-      const bool smallest = keyword == "SmallestOfMaximum";
-      // gt(y, y_max) and ge(y, y_max); on finite numbers d >= e and d > -e, d = y - y_max
-      const std::string higher = !finite_set ? fmt::format("O::{}(y, y_max)", smallest ? "gt" : "ge")
-                                             : (smallest ? "(y - y_max) >= O::splat(tolerance)" : "(y - y_max) > O::splat(-tolerance)");
-      body_line(body, "    T y_max = O::splat(-1.0), x_at = O::splat({});", literal(smallest ? out.low : out.high));
-      loop("i");
-      set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const M higher = {};", higher);
-      body_line(body, "      x_at = O::pick(higher, O::broadcast({} + i), x_at);", xs);
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "    }}");
-      body_line(body, "    {} = x_at;", r);
-    } else if (keyword == "MeanOfMaximum" && finite_set) {
-      // The set is a finite number at every sample, so with d = y - y_max computed once
-      // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive.
-      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
-      body_line(body, "    M same_plateau = O::never();  // on the first plateau at the maximum");
-      loop("i");
-      set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const T x = O::broadcast({} + i);", xs);
-      body_line(body, "      const T d = y - y_max;");
-      body_line(body, "      const M higher = d >= O::splat(tolerance);");
-      body_line(body, "      const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
-      body_line(body, "      const M lower = d <= O::splat(-tolerance);");
-      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
-      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "      same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
-      body_line(body, "    }}");
-      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
-    } else if (keyword == "MeanOfMaximum") {
-      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = O::splat({}), x_largest = O::splat({});", literal(out.low), literal(out.high));
-      body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
-      loop("i");
-      set_at(body, out, o, "y", "i", false, false);
-      body_line(body, "      const T x = O::broadcast({} + i);", xs);
-      body_line(body, "      const M higher = O::gt(y, y_max);");
-      body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
-      body_line(body, "      const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
-      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
-      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "      same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
-      body_line(body, "    }}");
-      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
     } else if (keyword == "centroid") {
       body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
       loop("i");
@@ -752,6 +857,18 @@ class SystemWriter {
     line("    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;");
     line("    return r;");
     line("  }}");
+    if (paired_) {
+      line("  /// *a in the first lane, *b in the second: two outputs scanned side by side.");
+      line("  static FUZZC_INLINE V pair(const scalar* a, const scalar* b) noexcept {{");
+      line("#if defined(__SSE2__)");
+      line("    if constexpr (sizeof(V) == 16) return (V)_mm_loadh_pd(_mm_load_sd(a), b);");
+      line("#endif");
+      line("    V r{{}};");
+      line("    r[0] = *a;");
+      line("    r[1] = *b;");
+      line("    return r;");
+      line("  }}");
+    }
     line("  /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.");
     line("  static FUZZC_INLINE V broadcast(const scalar* p) noexcept {{");
     line("    if constexpr (Live > 1) return splat(*p);");
@@ -1034,6 +1151,7 @@ class SystemWriter {
   std::vector<Slot> input_slots_;
   std::vector<bool> finished_;
   std::set<std::string> libm_, helpers_, inverses_;
+  bool paired_ = false;  // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;
 };
 

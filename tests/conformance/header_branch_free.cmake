@@ -50,9 +50,9 @@ foreach(entry IN LISTS counts)
   math(EXPR bytes "${n} * 8")
   list(APPEND trip_counts ${n} ${bytes})
 endforeach()
-# The loops over an output's samples: the defuzzifier's, and the one that fills the set a
-# vector of samples at a time.
-file(STRINGS ${HEADER} loops REGEX "^    for \\(std::size_t [a-z] = 0; [a-z] < samples;|^      for \\(std::size_t i = 0; i < [0-9]+; i \\+= W::width\\)")
+# The loops over an output's samples: the defuzzifier's (two outputs scanned side by side
+# have one more, for the batch), and the one that fills the set a vector of samples at a time.
+file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = 0; i < [0-9]+; i \\+= W::width\\)")
 list(LENGTH loops loop_count)
 
 string(REGEX MATCHALL "\n[ \t]*[0-9a-f]+:[ \t]+[a-z][^\n]*(\n[ \t]+[0-9a-f]+: R_[^\n]*)?" instructions "${body}")

@@ -93,6 +93,16 @@ struct vector_ops {
     for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;
     return r;
   }
+  /// *a in the first lane, *b in the second: two outputs scanned side by side.
+  static FUZZC_INLINE V pair(const scalar* a, const scalar* b) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_loadh_pd(_mm_load_sd(a), b);
+#endif
+    V r{};
+    r[0] = *a;
+    r[1] = *b;
+    return r;
+  }
   /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.
   static FUZZC_INLINE V broadcast(const scalar* p) noexcept {
     if constexpr (Live > 1) return splat(*p);
@@ -482,14 +492,14 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   const T s16 = s12 * s8;
   const M s17 = O::gt(s16, O::splat(0.0));  // mamdani_tip_calculator.fll:45 fires: if FoodQuality is Good and Service is Good then Tip is AboutTwentyPercent and CheckPlusTip is PlusAboutTwentyPercent
   const M s18 = O::either(s15, s17);
-  T s19;
-  {  // Tip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
+  T s19, s21;
+  {  // Tip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum; CheckPlusTip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
     constexpr std::size_t samples = 200;
     const T degree0_0 = O::pick(s7, s6, O::splat(0.0));
     const T degree0_1 = O::pick(s10, s9, O::splat(0.0));
     const T degree0_2 = O::pick(s14, s13, O::splat(0.0));
     const T degree0_3 = O::pick(s17, s16, O::splat(0.0));
-    [[maybe_unused]] alignas(64) scalar set[200];
+    [[maybe_unused]] alignas(64) scalar set0[200];
     if constexpr (O::width == 1) {
       using W = vector_ops<wide>;
       const typename W::value w_degree0 = W::splat(degree0_0[0]);
@@ -506,40 +516,14 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
         y = y + y_2 - (y * y_2);
         const typename W::value y_3 = W::min(W::load(table0_2 + i), w_degree3);  // AboutTwentyPercent
         y = y + y_3 - (y * y_3);
-        W::store(set + i, y);
+        W::store(set0 + i, y);
       }
     }
-    T area = O::splat(0.0), moment = O::splat(0.0);
-    for (std::size_t i = 0; i < samples; ++i) {
-      T y;
-      if constexpr (O::width == 1) {
-        y = O::broadcast(set + i);
-      } else {
-        y = O::splat(0.0);
-        const T y_0 = O::min(O::broadcast(table0_0 + i), degree0_0);  // AboutTenPercent
-        y = y + y_0 - (y * y_0);
-        const T y_1 = O::min(O::broadcast(table0_1 + i), degree0_1);  // AboutFifteenPercent
-        y = y + y_1 - (y * y_1);
-        const T y_2 = O::min(O::broadcast(table0_1 + i), degree0_2);  // AboutFifteenPercent
-        y = y + y_2 - (y * y_2);
-        const T y_3 = O::min(O::broadcast(table0_2 + i), degree0_3);  // AboutTwentyPercent
-        y = y + y_3 - (y * y_3);
-      }
-      moment = moment + y * x0[i];
-      area = area + y;
-    }
-    s19 = moment / area;
-  }
-  // Tip: its value
-  T s20 = O::pick(s18, s19, O::splat(nan));
-  T s21;
-  {  // CheckPlusTip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
-    constexpr std::size_t samples = 200;
     const T degree1_0 = O::pick(s7, s6, O::splat(0.0));
     const T degree1_1 = O::pick(s10, s9, O::splat(0.0));
     const T degree1_2 = O::pick(s14, s13, O::splat(0.0));
     const T degree1_3 = O::pick(s17, s16, O::splat(0.0));
-    [[maybe_unused]] alignas(64) scalar set[200];
+    [[maybe_unused]] alignas(64) scalar set1[200];
     if constexpr (O::width == 1) {
       using W = vector_ops<wide>;
       const typename W::value w_degree0 = W::splat(degree1_0[0]);
@@ -556,30 +540,69 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
         y = y + y_2 - (y * y_2);
         const typename W::value y_3 = W::min(W::load(table1_2 + i), w_degree3);  // PlusAboutTwentyPercent
         y = y + y_3 - (y * y_3);
-        W::store(set + i, y);
+        W::store(set1 + i, y);
       }
     }
-    T area = O::splat(0.0), moment = O::splat(0.0);
-    for (std::size_t i = 0; i < samples; ++i) {
-      T y;
-      if constexpr (O::width == 1) {
-        y = O::broadcast(set + i);
-      } else {
-        y = O::splat(0.0);
-        const T y_0 = O::min(O::broadcast(table1_0 + i), degree1_0);  // PlusAboutTenPercent
-        y = y + y_0 - (y * y_0);
-        const T y_1 = O::min(O::broadcast(table1_1 + i), degree1_1);  // PlusAboutFifteenPercent
-        y = y + y_1 - (y * y_1);
-        const T y_2 = O::min(O::broadcast(table1_1 + i), degree1_2);  // PlusAboutFifteenPercent
-        y = y + y_2 - (y * y_2);
-        const T y_3 = O::min(O::broadcast(table1_2 + i), degree1_3);  // PlusAboutTwentyPercent
-        y = y + y_3 - (y * y_3);
+    if constexpr (O::width == 1) {  // Tip in the first lane, CheckPlusTip in the second
+      T side_by_side;
+      T area = O::splat(0.0), moment = O::splat(0.0);
+      for (std::size_t i = 0; i < samples; ++i) {
+        const T y = O::pair(set0 + i, set1 + i);
+        moment = moment + y * O::pair(x0 + i, x1 + i);
+        area = area + y;
       }
-      moment = moment + y * x1[i];
-      area = area + y;
+      side_by_side = moment / area;
+      s19 = side_by_side;
+      s21 = T{side_by_side[1]};
+    } else {  // one after the other
+      {
+        T area = O::splat(0.0), moment = O::splat(0.0);
+        for (std::size_t i = 0; i < samples; ++i) {
+          T y;
+          if constexpr (O::width == 1) {
+            y = O::broadcast(set0 + i);
+          } else {
+            y = O::splat(0.0);
+            const T y_0 = O::min(O::broadcast(table0_0 + i), degree0_0);  // AboutTenPercent
+            y = y + y_0 - (y * y_0);
+            const T y_1 = O::min(O::broadcast(table0_1 + i), degree0_1);  // AboutFifteenPercent
+            y = y + y_1 - (y * y_1);
+            const T y_2 = O::min(O::broadcast(table0_1 + i), degree0_2);  // AboutFifteenPercent
+            y = y + y_2 - (y * y_2);
+            const T y_3 = O::min(O::broadcast(table0_2 + i), degree0_3);  // AboutTwentyPercent
+            y = y + y_3 - (y * y_3);
+          }
+          moment = moment + y * O::broadcast(x0 + i);
+          area = area + y;
+        }
+        s19 = moment / area;
+      }
+      {
+        T area = O::splat(0.0), moment = O::splat(0.0);
+        for (std::size_t i = 0; i < samples; ++i) {
+          T y;
+          if constexpr (O::width == 1) {
+            y = O::broadcast(set1 + i);
+          } else {
+            y = O::splat(0.0);
+            const T y_0 = O::min(O::broadcast(table1_0 + i), degree1_0);  // PlusAboutTenPercent
+            y = y + y_0 - (y * y_0);
+            const T y_1 = O::min(O::broadcast(table1_1 + i), degree1_1);  // PlusAboutFifteenPercent
+            y = y + y_1 - (y * y_1);
+            const T y_2 = O::min(O::broadcast(table1_1 + i), degree1_2);  // PlusAboutFifteenPercent
+            y = y + y_2 - (y * y_2);
+            const T y_3 = O::min(O::broadcast(table1_2 + i), degree1_3);  // PlusAboutTwentyPercent
+            y = y + y_3 - (y * y_3);
+          }
+          moment = moment + y * O::broadcast(x1 + i);
+          area = area + y;
+        }
+        s21 = moment / area;
+      }
     }
-    s21 = moment / area;
   }
+  // Tip: its value
+  T s20 = O::pick(s18, s19, O::splat(nan));
   // CheckPlusTip: its value
   T s22 = O::pick(s18, s21, O::splat(nan));
   return Out<T>{s20, s22};
