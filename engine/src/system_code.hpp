@@ -17,6 +17,9 @@ struct TermCode {
   std::string_view keyword;
   std::string_view definition;  ///< empty: written inline by the generator (Constant, Linear, Function)
   std::string_view calls;       ///< space-separated libm functions, as O::NAME
+  /// The parameters may be vectors (template parameter P): one evaluation computes two terms
+  /// of one input in one call, a term in each lane.
+  bool lane_parameters = false;
 };
 [[nodiscard]] std::optional<TermCode> term_code(std::string_view keyword);
 

@@ -240,6 +240,23 @@ class SystemWriter {
       if (k.op == Op::defuzzify)
         for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
     }
+    // Two terms of one input whose code takes vectors share one evaluation's lanes.
+    std::vector<Slot> term_partner(p_.code.size(), no_partner), term_first(p_.code.size(), no_partner);
+    const auto lanes = [&](std::size_t s) {
+      if (p_.code[s].op != Op::membership || !used[s]) return false;
+      const auto code = system_code::term_code(term_specs()[p_.terms[p_.code[s].index].spec].keyword);
+      return code && code->lane_parameters;
+    };
+    for (std::size_t s = 0; s < p_.code.size(); ++s) {
+      if (!lanes(s) || term_first[s] != no_partner) continue;
+      for (std::size_t t = s + 1; t < p_.code.size(); ++t)
+        if (lanes(t) && term_first[t] == no_partner && term_partner[t] == no_partner && p_.code[t].a == p_.code[s].a &&
+            p_.terms[p_.code[t].index].spec == p_.terms[p_.code[s].index].spec) {
+          term_partner[s] = static_cast<Slot>(t);
+          term_first[t] = static_cast<Slot>(s);
+          break;
+        }
+    }
     const std::vector<Slot> partner = partners();
     std::vector<bool> paired_later(p_.code.size(), false);
     for (std::size_t s = 0; s < p_.code.size(); ++s)
@@ -260,7 +277,18 @@ class SystemWriter {
         continue;
       }
       const std::string& note = p_.notes[s];
-      body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), expression(k), note.empty() ? "" : "  // " + note);
+      const std::string comment = note.empty() ? "" : "  // " + note;
+      if (term_partner[s] != no_partner) {  // this term and a later one of the same input, side by side
+        paired_terms_ = true;
+        const Term& second = p_.terms[p_.code[term_partner[s]].index];
+        body_line(body, "  const T {0}_{1} = O::width == 1 ? {2} : T{{}};  // {3} and {4}", name(slot), name(term_partner[s]),
+                  membership(p_.terms[k.index], second, name(k.a)), p_.terms[k.index].name, second.name);
+        body_line(body, "  const T {} = O::width == 1 ? {}_{} : {};{}", name(slot), name(slot), name(term_partner[s]), expression(k), comment);
+      } else if (term_first[s] != no_partner) {
+        body_line(body, "  const T {} = O::width == 1 ? O::second({}_{}) : {};{}", name(slot), name(term_first[s]), name(slot), expression(k), comment);
+      } else {
+        body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), expression(k), comment);
+      }
     }
     std::string values;
     for (const auto& out : p_.outputs) values += fmt::format("{}{}", values.empty() ? "" : ", ", name(out.value));
@@ -360,6 +388,17 @@ class SystemWriter {
     if (spec.keyword == "Constant") return fmt::format("O::splat({})", literal(t.parameters[0]));
     helpers_.insert(std::string(spec.keyword));
     return fmt::format("{}<O>({}, {}, {})", lower(spec.keyword), x, parameters(t), literal(t.height));
+  }
+
+  /// Two terms of one class in one call, their numbers as vectors: the first's in lane 0.
+  std::string membership(const Term& first, const Term& second, const std::string& x) {
+    std::string numbers;
+    for (std::size_t i = 0; i <= first.parameters.size(); ++i) {
+      const double a = i < first.parameters.size() ? first.parameters[i] : first.height;
+      const double b = i < second.parameters.size() ? second.parameters[i] : second.height;
+      numbers += fmt::format(", T{{{}, {}}}", literal(a), literal(b));
+    }
+    return fmt::format("{}<O>({}{})", lower(term_specs()[first.spec].keyword), x, numbers);
   }
 
   /// The postfix formula as one expression; an output reads its value as it stands at this point.
@@ -826,9 +865,10 @@ class SystemWriter {
     line("#define FUZZC_BATCH_BYTES 16");
     line("#endif");
     line("#endif");
-    line("// One evaluation runs in a vector of two lanes, the second idle: compilers scalarise one-lane");
-    line("// vectors and may then turn their selects into jumps, never those of two. The C library is");
-    line("// called for the first lane only.");
+    line("// One evaluation runs in a vector of two lanes (compilers scalarise one-lane vectors and may");
+    line("// then turn their selects into jumps, never those of two); the first holds the result, the");
+    line("// second a second term's membership or output's scan where two go side by side. The C");
+    line("// library is called for the first lane only.");
     line("typedef scalar lane __attribute__((vector_size(2 * sizeof(scalar))));");
     line("typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));");
     line("");
@@ -857,6 +897,16 @@ class SystemWriter {
     line("    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;");
     line("    return r;");
     line("  }}");
+    line("  static FUZZC_INLINE V splat(V x) noexcept {{ return x; }}  // a term's numbers that are already a vector");
+    if (paired_terms_) {
+      line("  /// The second lane in both: the second of two terms computed side by side.");
+      line("  static FUZZC_INLINE V second(V v) noexcept {{");
+      line("#if defined(__SSE2__)");
+      line("    if constexpr (sizeof(V) == 16) return (V)_mm_unpackhi_pd((__m128d)v, (__m128d)v);");
+      line("#endif");
+      line("    return splat(v[1]);");
+      line("  }}");
+    }
     if (paired_) {
       line("  /// *a in the first lane, *b in the second: two outputs scanned side by side.");
       line("  static FUZZC_INLINE V pair(const scalar* a, const scalar* b) noexcept {{");
@@ -1069,7 +1119,7 @@ class SystemWriter {
   void entry_points() {
     const bool state = p_.stateful;
     std::string inputs_lanes, outputs_lanes;
-    for (const auto& v : p_.inputs) inputs_lanes += fmt::format("{}detail::lane{{in.{}}}", inputs_lanes.empty() ? "" : ", ", v.name);
+    for (const auto& v : p_.inputs) inputs_lanes += fmt::format("{0}detail::lane{{in.{1}, in.{1}}}", inputs_lanes.empty() ? "" : ", ", v.name);
     for (const auto& v : p_.outputs) outputs_lanes += fmt::format("{}y.{}[0]", outputs_lanes.empty() ? "" : ", ", v.name);
     line("/// The outputs at `in`{}.", state ? ", advancing `state`" : "");
     line("inline Outputs evaluate(const Inputs& in{}) noexcept {{", state ? ", State& state" : "");
@@ -1151,7 +1201,8 @@ class SystemWriter {
   std::vector<Slot> input_slots_;
   std::vector<bool> finished_;
   std::set<std::string> libm_, helpers_, inverses_;
-  bool paired_ = false;  // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
+  bool paired_ = false;        // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
+  bool paired_terms_ = false;  // and two terms: vector_ops needs second()
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;
 };
 

@@ -60,9 +60,10 @@ namespace detail {
 #define FUZZC_BATCH_BYTES 16
 #endif
 #endif
-// One evaluation runs in a vector of two lanes, the second idle: compilers scalarise one-lane
-// vectors and may then turn their selects into jumps, never those of two. The C library is
-// called for the first lane only.
+// One evaluation runs in a vector of two lanes (compilers scalarise one-lane vectors and may
+// then turn their selects into jumps, never those of two); the first holds the result, the
+// second a second term's membership or output's scan where two go side by side. The C
+// library is called for the first lane only.
 typedef scalar lane __attribute__((vector_size(2 * sizeof(scalar))));
 typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));
 
@@ -90,6 +91,14 @@ struct vector_ops {
     V r{};
     for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;
     return r;
+  }
+  static FUZZC_INLINE V splat(V x) noexcept { return x; }  // a term's numbers that are already a vector
+  /// The second lane in both: the second of two terms computed side by side.
+  static FUZZC_INLINE V second(V v) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return (V)_mm_unpackhi_pd((__m128d)v, (__m128d)v);
+#endif
+    return splat(v[1]);
   }
   /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.
   static FUZZC_INLINE V broadcast(const scalar* p) noexcept {
@@ -214,16 +223,18 @@ struct vector_ops {
   }
 };
 
-template <class O, class T>
-FUZZC_INLINE T trapezoid(T x, scalar a, scalar b, scalar c, scalar d, scalar h) noexcept {
+template <class O, class T, class P>
+FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
-  // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c).
+  // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c). P is
+  // scalar, or a vector of two terms' numbers (then each ?: on them picks lane by lane).
   const auto rising = O::lt(x, O::splat(b));
   const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
   const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
-  const T ratio = O::pick(rising, rise_numerator, fall_numerator) / O::pick(rising, O::splat(a == -inf ? 1.0 : b - a), O::splat(d == inf ? 1.0 : d - c));
+  const T ratio = O::pick(rising, rise_numerator, fall_numerator) /
+                  O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), d == inf ? O::splat(1.0) : O::splat(d - c));
   const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
-  T r = O::splat(d == inf ? h * 1.0 : h * 0.0);
+  T r = d == inf ? O::splat(h * 1.0) : O::splat(h * 0.0);
   r = O::pick(O::lt(x, O::splat(d)), ratio, r);
   r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
   r = O::pick(rising, rise, r);
@@ -249,15 +260,17 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   const T s0 = O::splat(0.0);
   const T s2 = in.FoodQuality;
   const T s3 = in.Service;
-  const T s4 = trapezoid<O>(s2, 0.0, 1.0, 3.0, 7.0, 1.0);  // FoodQuality is Bad
-  const T s5 = trapezoid<O>(s3, 0.0, 1.0, 3.0, 7.0, 1.0);  // Service is Bad
+  const T s4_s12 = O::width == 1 ? trapezoid<O>(s2, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}) : T{};  // Bad and Good
+  const T s4 = O::width == 1 ? s4_s12 : trapezoid<O>(s2, 0.0, 1.0, 3.0, 7.0, 1.0);  // FoodQuality is Bad
+  const T s5_s8 = O::width == 1 ? trapezoid<O>(s3, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}) : T{};  // Bad and Good
+  const T s5 = O::width == 1 ? s5_s8 : trapezoid<O>(s3, 0.0, 1.0, 3.0, 7.0, 1.0);  // Service is Bad
   const T s6 = O::min_skip_nan(s4, s5);
   const M s7 = O::gt(s6, O::splat(0.0));  // linear_tip_calculator.fll:31 fires: if FoodQuality is Bad and Service is Bad then Tip is TenPercent
-  const T s8 = trapezoid<O>(s3, 3.0, 7.0, 10.0, 11.0, 1.0);  // Service is Good
+  const T s8 = O::width == 1 ? O::second(s5_s8) : trapezoid<O>(s3, 3.0, 7.0, 10.0, 11.0, 1.0);  // Service is Good
   const T s9 = O::min_skip_nan(s4, s8);
   const M s10 = O::gt(s9, O::splat(0.0));  // linear_tip_calculator.fll:32 fires: if FoodQuality is Bad and Service is Good then Tip is FifteenPercent
   const M s11 = O::either(s7, s10);
-  const T s12 = trapezoid<O>(s2, 3.0, 7.0, 10.0, 11.0, 1.0);  // FoodQuality is Good
+  const T s12 = O::width == 1 ? O::second(s4_s12) : trapezoid<O>(s2, 3.0, 7.0, 10.0, 11.0, 1.0);  // FoodQuality is Good
   const T s13 = O::min_skip_nan(s12, s5);
   const M s14 = O::gt(s13, O::splat(0.0));  // linear_tip_calculator.fll:33 fires: if FoodQuality is Good and Service is Bad then Tip is FifteenPercent
   const M s15 = O::either(s11, s14);
@@ -298,7 +311,7 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
 
 /// The outputs at `in`.
 inline Outputs evaluate(const Inputs& in) noexcept {
-  const detail::In<detail::lane> x{detail::lane{in.FoodQuality}, detail::lane{in.Service}};
+  const detail::In<detail::lane> x{detail::lane{in.FoodQuality, in.FoodQuality}, detail::lane{in.Service, in.Service}};
   const detail::Out<detail::lane> y = detail::evaluate<detail::vector_ops<detail::lane, 1>>(x);
   return Outputs{y.Tip[0]};
 }
