@@ -1,9 +1,12 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Catch2's main is compiled once; the test sources link against it.
+# Catch2's main is compiled once; the test sources link against it. It is the
+# runner, not code under test: -O1 without debug information, since at -O2 -g
+# under the sanitizers it was the slowest file of the build (over 3 minutes).
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
+target_compile_options(catch_main PRIVATE -O1 -g0)
 
 add_executable(fuzzc_tests
   engine/shapes_test.cpp
