@@ -240,10 +240,11 @@ class SystemWriter {
       if (k.op == Op::defuzzify)
         for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
     }
-    // Two terms of one input whose code takes vectors share one evaluation's lanes.
+    // Two terms of one input whose code takes vectors share one evaluation's lanes. Only of an
+    // input, whose value fills both lanes: a degree's second lane may hold another term's.
     std::vector<Slot> term_partner(p_.code.size(), no_partner), term_first(p_.code.size(), no_partner);
     const auto lanes = [&](std::size_t s) {
-      if (p_.code[s].op != Op::membership || !used[s]) return false;
+      if (p_.code[s].op != Op::membership || !used[s] || p_.code[p_.code[s].a].op != Op::input) return false;
       const auto code = system_code::term_code(term_specs()[p_.terms[p_.code[s].index].spec].keyword);
       return code && code->lane_parameters;
     };

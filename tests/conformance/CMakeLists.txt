@@ -87,6 +87,24 @@ if(FUZZC_OCTAVE_TOOLKIT_DIR)
   endforeach()
 endif()
 
+# Engines written for one construct each, which the examples and the made-up engines may miss.
+file(GLOB written_flls ${CMAKE_CURRENT_SOURCE_DIR}/engines/*.fll)
+list(SORT written_flls)
+list(LENGTH written_flls written_count)
+foreach(fll IN LISTS written_flls)
+  get_filename_component(stem ${fll} NAME_WE)
+  set(EXAMPLE written/${stem}.fll)
+  set(NAMESPACE written_${stem})
+  add_library(header_${NAMESPACE} INTERFACE)
+  fuzzc_generate(TARGET header_${NAMESPACE} RULES ${fll} NAMESPACE ${NAMESPACE})
+  set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}.hpp)
+  configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
+  list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp)
+  list(APPEND header_targets header_${NAMESPACE})
+  list(APPEND header_namespaces ${NAMESPACE})
+  set(header_of_${NAMESPACE} ${HEADER})
+endforeach()
+
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp examples.cpp ${header_cases})
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
@@ -95,6 +113,7 @@ target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::eng
 target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
                                                    FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good"
                                                    FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count}
+                                                   FUZZC_WRITTEN_ENGINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/engines" FUZZC_WRITTEN_ENGINES=${written_count}
                                                    FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 

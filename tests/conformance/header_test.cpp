@@ -135,6 +135,21 @@ TEST_CASE("the header fuzzc compiles from made-up engines with every feature it 
   CHECK(finite > outputs / 2);
 }
 
+TEST_CASE("the header fuzzc compiles from engines written for one construct each agrees with the interpreter and fuzzylite",
+          "[conformance][header]") {
+  std::mt19937 rng(7);
+  for (const auto& entry : std::filesystem::directory_iterator(FUZZC_WRITTEN_ENGINES_DIR)) {
+    if (entry.path().extension() != ".fll") continue;
+    const std::string name = "written/" + entry.path().filename().string();
+    SECTION(name) {
+      const fuzzy::System system = conformance::read_system(entry.path());
+      std::unique_ptr<conformance::HeaderRunner> holder;
+      const auto [finite, outputs] = check_header(system, conformance::text_of(entry.path()), runner(name, holder), conformance::probe_points(system, 3000, rng));
+      CHECK(finite > outputs / 2);
+    }
+  }
+}
+
 TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fis) gives the interpreter's outputs bit for bit",
           "[conformance][header][fis]") {
   if (FUZZC_TOOLKIT_EXAMPLES == 0) {
@@ -158,5 +173,6 @@ TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fi
 }
 
 TEST_CASE("every generated header is registered", "[conformance][header]") {
-  CHECK(conformance::header_runners().size() == conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_TOOLKIT_EXAMPLES);
+  CHECK(conformance::header_runners().size() ==
+        conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES);
 }
