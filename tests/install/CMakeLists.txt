@@ -65,6 +65,9 @@ if(DPKG_DEB_EXECUTABLE AND DPKG_SHLIBDEPS_EXECUTABLE)
   add_test(NAME install.debian_package
            COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DDPKG_DEB=${DPKG_DEB_EXECUTABLE} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DWORK=${work}/deb -DVERSION=${PROJECT_VERSION} -P ${scripts}/debian_package.cmake)
+  # CPack builds the preinstall target first, which may relink test binaries: alone, so no
+  # test running beside it finds its executable half-written (tests run two at a time).
+  set_tests_properties(install.debian_package PROPERTIES RUN_SERIAL TRUE)
 else()
   message(STATUS "dpkg-deb or dpkg-shlibdeps not found (package dpkg-dev): install.debian_package is not run")
 endif()
