@@ -58,8 +58,8 @@ A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
   }
 
 bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs. Refused, at
-their line: the activation methods Highest and Lowest, an integral output over
-a term that reads the variables, a Discrete term with its x out of order.
+their line: an integral output over a term that reads the variables, a
+Discrete term with its x out of order.
 
 The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.

@@ -300,4 +300,93 @@ std::optional<LibmCode> libm_code(std::string_view name) {
   return std::nullopt;
 }
 
+const std::string_view ranking_code = R"(/// fuzzylite's Highest (Greatest) and Lowest: the rules that fire (degree > 0 by the
+/// tolerance) pushed in rule order onto libstdc++'s std::priority_queue and popped, step by
+/// step as its push_heap and pop_heap go, but without a jump: every step of a sift is a
+/// select, and a sift takes as many steps as the heap can be deep. Equal degrees come out
+/// in the order that heap gives them, as in fuzzylite.
+template <bool Greatest, std::size_t N>
+struct ranking {
+  static constexpr int depth(int i) noexcept { return i > 0 ? 1 + depth((i - 1) / 2) : 0; }  // the steps from index i up
+  scalar key[N]{};    // each rule's degree
+  int heap[N + 1]{};  // rule numbers (always some rule's: stale entries are read and not used)
+  int place[N]{};
+  int size = 0;
+
+  // c ? a : b as and/or, the mask hidden from the optimiser (clang makes a select it sees
+  // into a jump over a load).
+  static FUZZC_INLINE int choose(bool c, int a, int b) noexcept {
+    int m = -static_cast<int>(c);
+    __asm__("" : "+r"(m));
+    return (a & m) | (b & ~m);
+  }
+  // The queue's comparison: rule a below a rule of degree d.
+  FUZZC_INLINE bool below(int a, scalar d) const noexcept { return Greatest ? key[a] < d : key[a] > d; }
+  // __push_heap: the hole rises while its parent is below the value; where it stops.
+  template <int Steps>
+  FUZZC_INLINE int rise(int hole, bool going, int value) noexcept {
+    if constexpr (Steps == 0) {
+      return hole;
+    } else {
+      const int parent = (hole - 1) / 2;
+      going = (going & (hole > 0) & below(heap[parent], key[value])) != 0;
+      heap[hole] = choose(going, heap[parent], heap[hole]);
+      return rise<Steps - 1>(choose(going, parent, hole), going, value);
+    }
+  }
+  // __adjust_heap's loop: the hole goes down to the child that is not below the other.
+  template <int Steps>
+  FUZZC_INLINE void sink(int& hole, int& second, bool going, int len) noexcept {
+    if constexpr (Steps > 0) {
+      const bool step = (going & (second < (len - 1) / 2)) != 0;
+      const int right = choose(step, 2 * (second + 1), 1);
+      const int child = right - static_cast<int>(step & below(heap[right], key[heap[right - 1]]));
+      heap[hole] = choose(step, heap[child], heap[hole]);
+      hole = choose(step, child, hole);
+      second = choose(step, child, second);
+      sink<Steps - 1>(hole, second, going, len);
+    }
+  }
+  template <int Rule>
+  FUZZC_INLINE void push() noexcept {
+    const bool fires = key[Rule] >= tolerance;  // Op::isGt(degree, 0.0)
+    heap[rise<depth(Rule)>(size, fires, Rule)] = Rule;  // one that does not fire: past the heap
+    size += static_cast<int>(fires);
+  }
+  // top() is placed; pop_heap (more than one left) takes the last and sifts it from the top.
+  template <int Place>
+  FUZZC_INLINE void pop() noexcept {
+    const bool live = size > 0;
+    place[heap[0]] = choose(live, Place, place[heap[0]]);
+    const int len = size - 1, value = heap[choose(live, len, 0)];
+    const bool going = (live & (size > 1)) != 0;
+    int hole = 0, second = 0;
+    sink<depth(static_cast<int>(N))>(hole, second, going, len);
+    const bool tail = (going & ((len & 1) == 0) & (second == (len - 2) / 2)) != 0;
+    const int child = choose(tail, 2 * second + 1, 0);
+    heap[hole] = choose(tail, heap[child], heap[hole]);
+    const int at = rise<depth(static_cast<int>(N))>(choose(tail, child, hole), going, value);
+    heap[at] = choose(going, value, heap[at]);
+    size -= static_cast<int>(live);
+  }
+  template <class T, std::size_t... R, std::size_t... P>
+  static FUZZC_INLINE void run(const T (&degree)[N], T (&places)[N], std::size_t k, std::index_sequence<R...>,
+                               std::index_sequence<P...>) noexcept {
+    ranking r;
+    ((r.key[R] = degree[R][k]), ...);
+    ((r.place[R] = static_cast<int>(N)), ...);
+    (r.template push<static_cast<int>(R)>(), ...);
+    (r.template pop<static_cast<int>(P)>(), ...);
+    ((places[R][k] = static_cast<scalar>(r.place[R])), ...);
+  }
+};
+
+/// place[r]: the pop (0 first) at which rule r triggers, or N where it does not in Places pops.
+template <class O, bool Greatest, std::size_t Places, class T, std::size_t N>
+FUZZC_INLINE void rank(const T (&degree)[N], T (&place)[N]) noexcept {
+  for (std::size_t k = 0; k < O::width; ++k)
+    ranking<Greatest, N>::run(degree, place, k, std::make_index_sequence<N>{}, std::make_index_sequence<Places>{});
+}
+)";
+
 }  // namespace fuzzy::system_code

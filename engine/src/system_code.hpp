@@ -40,6 +40,10 @@ struct ExpressionCode {
 /// A formula's operator or function over {a} (and {b}).
 [[nodiscard]] std::optional<ExpressionCode> formula_code(std::string_view keyword);
 
+/// Highest and Lowest: `rank<O, Greatest, Places>({degrees...}, place)`, each rule's place in
+/// the order fuzzylite triggers them (fuzzy::ranked_rules()), without a jump.
+extern const std::string_view ranking_code;
+
 /// The libm functions the header may wrap per lane, and each one's C++ call on a scalar `v` (and `w`).
 struct LibmCode {
   std::string_view name;

@@ -102,6 +102,7 @@ class SystemWriter {
     line("#include <cmath>");
     line("#include <cstddef>");
     line("#include <limits>");
+    if (!ranked_.empty()) line("#include <utility>");
     line("#if defined(__SSE2__)");
     line("#include <immintrin.h>");
     line("#endif");
@@ -239,6 +240,8 @@ class SystemWriter {
       if (k.op == Op::finish) used[p_.outputs[k.index].any_fired] = true;
       if (k.op == Op::defuzzify)
         for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
+      if (k.op == Op::rank)
+        for (const Slot d : p_.rankings[k.index].degrees) used[d] = true;
     }
     // Two terms of one input whose code takes vectors share one evaluation's lanes. Only of an
     // input, whose value fills both lanes: a degree's second lane may hold another term's.
@@ -279,6 +282,7 @@ class SystemWriter {
       }
       const std::string& note = p_.notes[s];
       const std::string comment = note.empty() ? "" : "  // " + note;
+      if (k.op == Op::rank && ranked_.insert(k.index).second) rank(body, k.index);
       if (term_partner[s] != no_partner) {  // this term and a later one of the same input, side by side
         paired_terms_ = true;
         const Term& second = p_.terms[p_.code[term_partner[s]].index];
@@ -346,10 +350,21 @@ class SystemWriter {
       case Op::both: return fmt::format("O::both({}, {})", a, b);
       case Op::either: return fmt::format("O::either({}, {})", a, b);
       case Op::pick: return fmt::format("O::pick({}, {}, {})", a, b, name(k.c));
+      case Op::rank: return fmt::format("place{}[{}]", k.index, k.b);
       case Op::defuzzify:
       case Op::finish: break;
     }
     return {};
+  }
+
+  /// A Highest or Lowest block's places, all its rules' at once (ranking() in the helpers).
+  void rank(std::string& body, std::uint32_t id) {
+    const SystemProgram::Ranking& ranking = p_.rankings[id];
+    std::string degrees;
+    for (const Slot d : ranking.degrees) degrees += fmt::format("{}{}", degrees.empty() ? "" : ", ", name(d));
+    body_line(body, "  T place{}[{}]{{}};  // {}: the place at which each rule triggers, {} where it does not", id, ranking.degrees.size(),
+              ranking.greatest_first ? "Highest" : "Lowest", ranking.degrees.size());
+    body_line(body, "  rank<O, {}, {}>({{{}}}, place{});", ranking.greatest_first ? "true" : "false", ranking.places, degrees, id);
   }
 
   std::string parameters(const Term& t) const {
@@ -1060,6 +1075,7 @@ class SystemWriter {
       line("{}", system_code::tsukamoto_code(keyword)->definition);
       line("");
     }
+    if (!ranked_.empty()) line("{}", system_code::ranking_code);
   }
 
   /// fuzzylite's comparisons through the tolerance, each in the fewest operations that give
@@ -1202,6 +1218,7 @@ class SystemWriter {
   std::vector<Slot> input_slots_;
   std::vector<bool> finished_;
   std::set<std::string> libm_, helpers_, inverses_;
+  std::set<std::uint32_t> ranked_;  // the rankings whose places are computed
   bool paired_ = false;        // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
   bool paired_terms_ = false;  // and two terms: vector_ops needs second()
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;

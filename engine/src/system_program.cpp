@@ -210,11 +210,24 @@ class Lowering {
         const Slot d = op(Op::divide, degrees[r], sum);
         trigger(b, r, d, emit({Op::fires, 0, d}));
       }
-    } else {
-      throw SystemCompileError(rules.origin, fmt::format("activation {} is not compiled: which rules it triggers, and in which "
-                                                         "order, needs a sort of the degrees; evaluate this system with the interpreter",
-                                                         name));
+    } else if (name == "Highest" || name == "Lowest") {
+      // Every degree first, then the triggers in the order the rules pop: the activations keep
+      // a fixed order (place, then rule), and a rule concludes at place k where its rank is k.
+      SystemProgram::Ranking ranking{name == "Highest", {}, 0};
+      for (std::size_t r = 0; r < n; ++r) ranking.degrees.push_back(degree(rules, r));
+      const int count = static_cast<int>(parameters.count);  // fuzzylite: `activated++ < count`, an int
+      ranking.places = count <= 0 ? 0 : std::min(static_cast<std::size_t>(count), n);
+      const std::uint32_t id = index(p_.rankings.size());
+      p_.rankings.push_back(ranking);
+      std::vector<Slot> places;
+      for (std::size_t r = 0; r < n; ++r) places.push_back(emit({Op::rank, id, ranking.degrees[r], static_cast<Slot>(r)}));
+      const std::uint32_t equal = index(threshold_index("=="));
+      for (std::size_t k = 0; k < ranking.places; ++k)
+        for (std::size_t r = 0; r < n; ++r)
+          trigger(b, r, ranking.degrees[r], emit({Op::compare, equal, places[r], 0, 0, static_cast<double>(k)}),
+                  fmt::format(" (place {} of {})", k + 1, name));
     }
+    p_.rule_count += n;
   }
 
   static std::size_t threshold_index(std::string_view keyword) {
@@ -224,15 +237,14 @@ class Lowering {
     return 0;
   }
 
-  void trigger(std::size_t b, std::size_t r, Slot degree, Slot fired) {
+  void trigger(std::size_t b, std::size_t r, Slot degree, Slot fired, std::string_view place = "") {
     const RuleBlock& block = s_.blocks[b];
     const SystemRule& rule = block.rules[r];
     // The file's name without its folder: generated code must not depend on where it was built.
     const std::string origin = rule.origin.substr(rule.origin.find_last_of('/') == std::string::npos ? 0 : rule.origin.find_last_of('/') + 1);
-    note(fired, fmt::format("{} fires: {}", origin.empty() ? fmt::format("rule {}", r + 1) : origin, rule_text(s_, rule, Grouping::needed)));
+    note(fired, fmt::format("{} fires{}: {}", origin.empty() ? fmt::format("rule {}", r + 1) : origin, place, rule_text(s_, rule, Grouping::needed)));
     rule_degrees_[b][r] = degree;
     p_.any_rule_fired = p_.any_rule_fired == never_ ? fired : op(Op::either, p_.any_rule_fired, fired);
-    ++p_.rule_count;
     Slot running = degree;
     for (const Conclusion& c : block.rules[r].conclusions) {
       const SystemOutput& out = s_.outputs[c.output];

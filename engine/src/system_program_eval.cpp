@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +46,14 @@ double defuzzify(const SystemProgram& p, const SystemProgram::Output& out, const
   return integral_defuzzifier_specs()[d.spec].defuzzify(samples, out.low, out.high, d.resolution, p.tolerance);
 }
 
+double place(const SystemProgram::Ranking& ranking, std::size_t rule, const std::vector<double>& slots, const Tolerance& tolerance) {
+  std::vector<double> degrees;
+  for (const SystemProgram::Slot d : ranking.degrees) degrees.push_back(slots[d]);
+  const std::vector<std::size_t> order = ranked_rules(degrees, ranking.greatest_first, tolerance);
+  const auto found = std::find(order.begin(), order.end(), rule);
+  return static_cast<double>(found == order.end() ? degrees.size() : static_cast<std::size_t>(found - order.begin()));
+}
+
 }  // namespace
 
 void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramState& state, std::vector<double>& slots) {
@@ -80,6 +89,7 @@ void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramSta
       case Op::both: v = a != 0.0 && b != 0.0 ? 1.0 : 0.0; break;
       case Op::either: v = a != 0.0 || b != 0.0 ? 1.0 : 0.0; break;
       case Op::pick: v = a != 0.0 ? b : slots[k.c]; break;
+      case Op::rank: v = place(p.rankings[k.index], k.b, slots, q); break;
       case Op::defuzzify: v = defuzzify(p, p.outputs[k.index], slots); break;
       case Op::finish: {
         const SystemProgram::Output& out = p.outputs[k.index];
@@ -102,7 +112,7 @@ void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramSta
 std::string dump(const SystemProgram& p) {
   static constexpr std::string_view names[] = {"number", "input",  "output", "membership", "inverse", "hedge",  "tnorm",     "snorm",
                                                "add",    "multiply", "divide", "fires",      "compare", "both",   "either",    "pick",
-                                               "defuzzify", "finish"};
+                                               "rank",   "defuzzify", "finish"};
   std::string out = fmt::format("system {} ({}): {} slots, {} terms\n", p.system, p.source, p.code.size(), p.terms.size());
   for (std::size_t s = 0; s < p.code.size(); ++s) {
     const SystemProgram::Instruction& k = p.code[s];
@@ -119,6 +129,7 @@ std::string dump(const SystemProgram& p) {
       case Op::compare: detail = fmt::format("s{} {} {}", k.a, threshold_comparisons()[k.index].keyword, shortest(k.value)); break;
       case Op::fires: detail = fmt::format("s{}", k.a); break;
       case Op::pick: detail = fmt::format("s{} s{} s{}", k.a, k.b, k.c); break;
+      case Op::rank: detail = fmt::format("rule {} of ranking {} (s{})", k.b + 1, k.index, k.a); break;
       default: detail = fmt::format("s{} s{}", k.a, k.b); break;
     }
     out += fmt::format("s{} = {} {}{}\n", s, names[static_cast<std::size_t>(k.op)], detail, p.notes[s].empty() ? "" : "  # " + p.notes[s]);

@@ -343,26 +343,14 @@ void activate_last(std::size_t rules, const ActivationParameters& p, Tol q, Rule
   }
 }
 
-/// Highest and Lowest push the rules that fire onto a std::priority_queue and
-/// pop `count` of them: the same container and comparison as fuzzylite, so ties
-/// come out in the same order.
-template <class Before>
+template <bool GreatestFirst>
 void activate_ranked(std::size_t rules, const ActivationParameters& p, Tol q, RuleFiring& block) {
-  std::priority_queue<Firing, std::vector<Firing>, Before> queue;
-  for (std::size_t r = 0; r < rules; ++r)
-    if (const double d = block.degree(r); q.gt(d, 0.0)) queue.push({r, d});
-  int activated = 0;
-  while (!queue.empty() && activated++ < static_cast<int>(p.count)) {
-    block.trigger(queue.top().rule, queue.top().degree);
-    queue.pop();
-  }
+  std::vector<double> degrees(rules);
+  for (std::size_t r = 0; r < rules; ++r) degrees[r] = block.degree(r);
+  const std::vector<std::size_t> order = ranked_rules(degrees, GreatestFirst, q);
+  // fuzzylite: `activated++ < count`, counted in an int.
+  for (std::size_t k = 0; k < order.size() && static_cast<int>(k) < static_cast<int>(p.count); ++k) block.trigger(order[k], degrees[order[k]]);
 }
-struct Descending {
-  bool operator()(const Firing& a, const Firing& b) const { return a.degree < b.degree; }
-};
-struct Ascending {
-  bool operator()(const Firing& a, const Firing& b) const { return a.degree > b.degree; }
-};
 
 void activate_proportional(std::size_t rules, const ActivationParameters&, Tol, RuleFiring& block) {
   std::vector<double> degrees(rules);
@@ -380,8 +368,8 @@ constexpr std::array activations{
     ActivationSpec{"General", "", activate_general},
     ActivationSpec{"First", "n threshold", activate_first},
     ActivationSpec{"Last", "n threshold", activate_last},
-    ActivationSpec{"Highest", "n", activate_ranked<Descending>},
-    ActivationSpec{"Lowest", "n", activate_ranked<Ascending>},
+    ActivationSpec{"Highest", "n", activate_ranked<true>},
+    ActivationSpec{"Lowest", "n", activate_ranked<false>},
     ActivationSpec{"Proportional", "", activate_proportional},
     ActivationSpec{"Threshold", "comparison value", activate_threshold},
 };
@@ -558,6 +546,16 @@ std::span<const HedgeSpec> hedge_specs() noexcept { return hedges; }
 std::span<const NormSpec> tnorm_specs() noexcept { return tnorms; }
 std::span<const NormSpec> snorm_specs() noexcept { return snorms; }
 std::span<const ActivationSpec> activation_specs() noexcept { return activations; }
+
+std::vector<std::size_t> ranked_rules(std::span<const double> degrees, bool greatest_first, const Tolerance& tolerance) {
+  const auto below = [&](std::size_t a, std::size_t b) { return greatest_first ? degrees[a] < degrees[b] : degrees[a] > degrees[b]; };
+  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(below)> queue(below);
+  for (std::size_t r = 0; r < degrees.size(); ++r)
+    if (tolerance.gt(degrees[r], 0.0)) queue.push(r);
+  std::vector<std::size_t> order;
+  for (; !queue.empty(); queue.pop()) order.push_back(queue.top());
+  return order;
+}
 std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
 std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
 std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }

@@ -199,12 +199,15 @@ fuzzc_cli_test(compile_system_not_c EXIT 2 STDERR "a fuzzylite or MATLAB system 
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c)
 fuzzc_cli_test(compile_system_float EXIT 1 STDERR "is compiled in double only"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --scalar float)
-fuzzc_cli_test(compile_system_highest EXIT 1 STDERR "highest.fll:18:1: error: activation Highest is not compiled.*\n +18 [|] RuleBlock: rules\n +[|] \\^"
+fuzzc_cli_test(compile_system_highest EXIT 0 STDOUT "rank<O, true, 1>[(][{]s[0-9]+, s[0-9]+[}], place0[)];"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/highest.fll -o -)
+fuzzc_cli_test(compile_system_integrated_function EXIT 1
+  STDERR "integrated_function.fll:8:1: error: output 'power' integrates term 'high', which reads the variables.*\n +8 [|] OutputVariable: power\n +[|] \\^"
+  COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/integrated_function.fll -o -)
 fuzzc_cli_test(ir_system EXIT 0 STDOUT "system SimpleDimmer .*SimpleDimmer.fll.: [0-9]+ slots.*s[0-9]+ = membership DARK s[0-9]+.*output Power = s[0-9]+: HIGH"
   COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/mamdani/SimpleDimmer.fll)
 add_test(NAME cli.compile_system_keeps_output_on_error
-         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/cli/data/highest.fll
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/cli/data/integrated_function.fll
                  -DGOOD=${fuzzylite_examples}/mamdani/SimpleDimmer.fll -DWORK=${CMAKE_CURRENT_BINARY_DIR}/keeps_system_output
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)
 

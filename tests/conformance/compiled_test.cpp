@@ -65,23 +65,12 @@ TEST_CASE("the flat IR of made-up engines with every FLL feature gives the inter
   conformance::EngineMaker maker(20261216);
   std::mt19937 rng(8);
   Tally tally;
-  std::size_t compiled = 0, refused = 0;
   for (int e = 0; e < 1000; ++e) {
     const std::string text = maker.make();
     const fuzzy::System system = conformance::read_system_text(text, fmt::format("made{}.fll", e));
-    try {
-      compare(system, conformance::probe_points(system, 200, rng), tally);
-      ++compiled;
-    } catch (const fuzzy::SystemCompileError& error) {
-      // Highest and Lowest only, each said so at its block.
-      CHECK_THAT(error.what(), Catch::Matchers::Contains("activation Highest is not compiled") ||
-                                   Catch::Matchers::Contains("activation Lowest is not compiled"));
-      ++refused;
-    }
+    compare(system, conformance::probe_points(system, 200, rng), tally);
   }
   INFO(tally.first);
   CHECK(tally.differing == 0);
-  CHECK(compiled > 600);
-  INFO(refused << " engines refused (Highest, Lowest)");
   CHECK(tally.finite > tally.outputs / 2);
 }

@@ -5,7 +5,7 @@
 # than the header has such loops) or the compiler's guard around a C library
 # function the header names (GCC and clang inline sqrt as an instruction, or
 # skip a call whose value cannot be an error, and call it only to have errno
-# set: a jump straight to that call); every call must be to one
+# set: a jump straight to that call, or one that skips it); every call must be to one
 # of those functions. Anything else fails the test. (With -fno-math-errno
 # the compilers need no guards.)
 #
@@ -145,6 +145,34 @@ foreach(instruction IN LISTS instructions)
       endif()
     endif()
   endforeach()
+  # Or the other way round: the jump skips the call where the value needs no errno, over
+  # nothing but moves (the argument in, the result out) and the call itself.
+  if(NOT guard)
+    set(skipped_call FALSE)
+    set(skip_ok TRUE)
+    foreach(candidate IN LISTS instructions)
+      if(candidate MATCHES "^\n[ \t]*([0-9a-f]+):[ \t]+([a-z]+)")
+        math(EXPR address "0x${CMAKE_MATCH_1}")
+        set(operation ${CMAKE_MATCH_2})
+        if(address GREATER from AND address LESS to)
+          if(skipped_call AND NOT operation MATCHES "^mov")
+            set(skip_ok FALSE)
+          elseif(operation STREQUAL "call")
+            list(FIND libm_call_addresses ${address} found)
+            if(found LESS 0)
+              set(skip_ok FALSE)
+            endif()
+            set(skipped_call TRUE)
+          elseif(NOT skipped_call AND NOT operation MATCHES "^(mov|xorp[sd]$|pxor$)")
+            set(skip_ok FALSE)
+          endif()
+        endif()
+      endif()
+    endforeach()
+    if(skipped_call AND skip_ok)
+      set(guard TRUE)
+    endif()
+  endif()
   if(NOT guard)
     message(FATAL_ERROR "${symbol} has a conditional jump that is neither a loop latch nor a C library guard (${CXX} -O2):${instruction}")
   endif()

@@ -2,8 +2,6 @@
 // hedge, norm, activation method and defuzzifier, chained rules, weights,
 // disabled parts, lock-range, lock-previous) for the build to compile into
 // headers: make_engines DIR COUNT SEED writes DIR/made_0.fll ... DIR/made_<COUNT-1>.fll.
-// fuzzc compiles every activation method but Highest and Lowest (it says so);
-// engines using those are drawn again.
 
 #include <fstream>
 #include <iostream>
@@ -19,10 +17,9 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   const int count = std::stoi(argv[2]);
   conformance::EngineMaker maker(static_cast<unsigned>(std::stoul(argv[3])));
-  for (int written = 0; written < count;) {
+  for (int written = 0; written < count; ++written) {
     const std::string text = maker.make();
-    if (text.find("activation: Highest") != std::string::npos || text.find("activation: Lowest") != std::string::npos) continue;
-    const std::string path = dir + "/made_" + std::to_string(written++) + ".fll";
+    const std::string path = dir + "/made_" + std::to_string(written) + ".fll";
     std::ofstream out(path, std::ios::binary);
     out << text;
     if (!out) {

@@ -138,6 +138,11 @@ struct ActivationSpec {
   void (*activate)(std::size_t rules, const ActivationParameters& parameters, const Tolerance& tolerance, RuleFiring& block);
 };
 [[nodiscard]] std::span<const ActivationSpec> activation_specs() noexcept;
+/// Highest (`greatest_first`) and Lowest: the rules whose degree exceeds 0 by the tolerance,
+/// in the order fuzzylite triggers them. It pushes them in rule order onto a
+/// std::priority_queue compared by plain < (or >) and pops: equal degrees come out in the
+/// order of libstdc++'s heap, which the generated headers reproduce step by step.
+[[nodiscard]] std::vector<std::size_t> ranked_rules(std::span<const double> degrees, bool greatest_first, const Tolerance& tolerance);
 /// Threshold's comparisons: < <= == != >= >, each through the tolerance.
 struct ThresholdComparison {
   std::string_view keyword;

@@ -44,6 +44,8 @@ struct SystemProgram {
     both,        ///< mask: a and b
     either,      ///< mask: a or b
     pick,        ///< mask a ? b : c (a mask or a value, as b and c are)
+    rank,        ///< the place (0 first) at which rankings[index] triggers its rule `b`, or the
+                 ///< number of its rules where it does not fire; a the rule's degree
     defuzzify,   ///< output `index`'s integral defuzzifier over its activations and tables
     finish,      ///< output `index`'s new value from its defuzzified value a: the default
                  ///< when nothing fired (or the last value, under lock-previous), then lock-range
@@ -63,6 +65,13 @@ struct SystemProgram {
     Slot fired = 0;
     std::size_t implication = no_operator;  ///< its block's, into tnorm_specs()
     std::uint32_t table = 0;        ///< integral defuzzifiers: into Output::tables
+  };
+
+  /// Highest and Lowest: a block's rules in the order they trigger (ranked_rules()).
+  struct Ranking {
+    bool greatest_first = true;  ///< Highest
+    std::vector<Slot> degrees;   ///< the rules' degrees, in rule order
+    std::size_t places = 0;      ///< how many it triggers at most: min(count, rules)
   };
 
   struct Input {
@@ -97,6 +106,7 @@ struct SystemProgram {
   std::vector<Output> outputs;
   std::vector<Term> terms;  ///< every term an instruction or an activation names
   std::vector<Instruction> code;  ///< slot s is code[s]
+  std::vector<Ranking> rankings;
   /// What a slot means to a reader ("Ambient is DARK", "rule 2 fires: if ..."), for the
   /// header's comments and the dump; empty where nothing needs saying. One per slot.
   std::vector<std::string> notes;
@@ -129,7 +139,8 @@ struct ProgramState {
 
 /// The in-process evaluator: runs the program's instructions in order, then
 /// each output's defuzzifier over its tables. The interpreter's outputs bit for bit.
-/// `slots` is scratch space (resized as needed), so a caller can evaluate without allocating.
+/// `slots` is scratch space (resized as needed), so a caller can evaluate without allocating
+/// (but for Highest and Lowest, which rank the degrees in a vector).
 void evaluate(const SystemProgram& program, std::span<const double> inputs, ProgramState& state, std::vector<double>& slots);
 
 /// The program as text, one line per slot, then each output's activations.
