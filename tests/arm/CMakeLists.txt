@@ -24,6 +24,8 @@ add_custom_command(OUTPUT ${points}
   COMMAND ${CMAKE_COMMAND} -DCSV=${PROJECT_SOURCE_DIR}/tests/golden/segway_points.csv -DOUTPUT=${points} -P ${CMAKE_CURRENT_SOURCE_DIR}/points.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/tests/golden/segway_points.csv ${CMAKE_CURRENT_SOURCE_DIR}/points.cmake
   COMMENT "Writing the golden points as C")
+# Built once, before whatever reads it: a rule listed by several targets runs in each.
+add_custom_target(arm_points DEPENDS ${points})
 
 # The host builds of the same source: the references.
 foreach(scalar double float q15 q31)
@@ -31,7 +33,8 @@ foreach(scalar double float q15 q31)
   if(scalar STREQUAL "double")
     set(ns segway)
   endif()
-  add_executable(arm_reference_${scalar} evaluate_points.c host_put.c ${points})
+  add_executable(arm_reference_${scalar} evaluate_points.c host_put.c)
+  add_dependencies(arm_reference_${scalar} arm_points)
   target_include_directories(arm_reference_${scalar} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${headers})
   target_compile_definitions(arm_reference_${scalar} PRIVATE HEADER="${ns}.h" NS=${ns} $<$<BOOL:$<STREQUAL:${scalar},q15>>:FIXED>
                                                               $<$<BOOL:$<STREQUAL:${scalar},q31>>:FIXED>)
@@ -88,3 +91,4 @@ foreach(target IN LISTS targets)
   endforeach()
 endforeach()
 add_custom_target(arm_images ALL DEPENDS ${elves})
+add_dependencies(arm_images arm_points arm_headers)

@@ -47,20 +47,14 @@ set(made_dir ${CMAKE_CURRENT_BINARY_DIR}/made)
 add_executable(make_engines make_engines.cpp)
 target_link_libraries(make_engines PRIVATE fuzzc::engine fmt::fmt)
 math(EXPR made_last "${made_count} - 1")
-set(made_files "")
 foreach(i RANGE ${made_last})
-  list(APPEND made_files ${made_dir}/made_${i}.fll)
-endforeach()
-add_custom_command(OUTPUT ${made_files}
-                   COMMAND ${CMAKE_COMMAND} -E make_directory ${made_dir}
-                   COMMAND make_engines ${made_dir} ${made_count} 20261215
-                   DEPENDS make_engines
-                   COMMENT "make_engines: ${made_count} made-up FLL engines"
-                   VERBATIM)
-foreach(i RANGE ${made_last})
-  set(EXAMPLE made/made_${i}.fll)
-  set(NAMESPACE made_${i})
-  add_header_case(${EXAMPLE} ${NAMESPACE} ${made_dir}/made_${i}.fll)
+  add_custom_command(OUTPUT ${made_dir}/made_${i}.fll
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${made_dir}
+                     COMMAND make_engines ${made_dir}/made_${i}.fll ${i} 20261215
+                     DEPENDS make_engines
+                     COMMENT "make_engines: made-up FLL engine ${i}"
+                     VERBATIM)
+  add_header_case(made/made_${i}.fll made_${i} ${made_dir}/made_${i}.fll)
 endforeach()
 
 # Octave's toolkit examples (.fis, MATLAB's semantics), when Octave's

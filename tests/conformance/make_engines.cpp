@@ -1,7 +1,10 @@
-// Writes made-up FLL engines (engines.hpp's EngineMaker: every term class,
+// Writes one made-up FLL engine (engines.hpp's EngineMaker: every term class,
 // hedge, norm, activation method and defuzzifier, chained rules, weights,
-// disabled parts, lock-range, lock-previous) for the build to compile into
-// headers: make_engines DIR COUNT SEED writes DIR/made_0.fll ... DIR/made_<COUNT-1>.fll.
+// disabled parts, lock-range, lock-previous) for the build to compile into a
+// header: make_engines FILE INDEX SEED writes the seed's engine number INDEX
+// (0 first). One file per run, so that each file is the output of one build
+// rule: a rule writing them all, shared by every header's target, ran once per
+// target, and a later run rewrote the files under headers already made.
 
 #include <fstream>
 #include <iostream>
@@ -11,21 +14,19 @@
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: make_engines DIR COUNT SEED\n";
+    std::cerr << "usage: make_engines FILE INDEX SEED\n";
     return 2;
   }
-  const std::string dir = argv[1];
-  const int count = std::stoi(argv[2]);
+  const std::string path = argv[1];
+  const int index = std::stoi(argv[2]);
   conformance::EngineMaker maker(static_cast<unsigned>(std::stoul(argv[3])));
-  for (int written = 0; written < count; ++written) {
-    const std::string text = maker.make();
-    const std::string path = dir + "/made_" + std::to_string(written) + ".fll";
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out) {
-      std::cerr << "cannot write " << path << "\n";
-      return 1;
-    }
+  std::string text;
+  for (int k = 0; k <= index; ++k) text = maker.make();
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) {
+    std::cerr << "cannot write " << path << "\n";
+    return 1;
   }
   return 0;
 }
