@@ -2,11 +2,12 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # Catch2's main is compiled once; the test sources link against it. It is the
-# runner, not code under test: -O1 without debug information, since at -O2 -g
-# under the sanitizers it was the slowest file of the build (over 3 minutes).
+# runner, not code under test: -O1 without debug information and, under the
+# sanitizers (which are for fuzzc's code), not instrumented; at -O2 -g with them
+# it was the slowest file of the build (over 3 minutes; a minute at -O1 -g0).
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
-target_compile_options(catch_main PRIVATE -O1 -g0)
+target_compile_options(catch_main PRIVATE -O1 -g0 -fno-sanitize=all)
 
 add_executable(fuzzc_tests
   engine/shapes_test.cpp
