@@ -47,7 +47,8 @@ each input's and output's Q scale, and NS_inputs_from_real and
 NS_outputs_to_real convert (in double, for host tools and tests).
 
 A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
-`semantics fuzzylite|matlab`) is written as C++17 in double, for GCC and clang:
+`semantics fuzzylite|matlab`) is written as C++17 in double (or in float, with
+--scalar float), for GCC and clang:
 
   namespace NS {
     struct Inputs { ... }; struct Outputs { ... };
@@ -57,7 +58,8 @@ A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
     void evaluate(const InputArrays&, const OutputArrays&, std::size_t n, State* states) noexcept;
   }
 
-bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs. Refused, at
+bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs; in float within
+the bounds the README states of them. Refused, at
 their line: an integral output over a term that reads the variables, a
 Discrete term with its x out of order.
 

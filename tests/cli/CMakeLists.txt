@@ -197,7 +197,7 @@ fuzzc_cli_test(golden_header_sugeno EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o -)
 fuzzc_cli_test(compile_system_not_c EXIT 2 STDERR "a fuzzylite or MATLAB system is written as C\\+\\+ only"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c)
-fuzzc_cli_test(compile_system_float EXIT 1 STDERR "is compiled in double only"
+fuzzc_cli_test(compile_system_float EXIT 0 STDOUT "using scalar = float;.*constexpr scalar x0\\[\\] = [{]\n +0\\.0005f, 0\\.0015f,"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --scalar float)
 fuzzc_cli_test(compile_system_highest EXIT 0 STDOUT "rank<O, true, 1>[(][{]s[0-9]+, s[0-9]+[}], place0[)];"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/highest.fll -o -)

@@ -5,14 +5,21 @@ find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h REQUIRED)
 find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
 set(FUZZYLITE_EXAMPLES_DIR /usr/share/doc/fuzzylite/examples CACHE PATH "fuzzylite's examples (Debian package fuzzylite)")
 
-# One header case: RULES compiled to a header at build time, named EXAMPLE in the
-# runner registry (header_case.cpp.in), and listed for the test binary and the
-# branch-free tests.
+# One header case: RULES compiled to a header at build time (in SCALAR, double
+# unless given), named EXAMPLE in the runner registry (header_case.cpp.in), and
+# listed for the test binary and the branch-free tests.
 function(add_header_case EXAMPLE NAMESPACE RULES)
+  cmake_parse_arguments(ARG "" "SCALAR" "" ${ARGN})
+  if(NOT ARG_SCALAR)
+    set(ARG_SCALAR double)
+  endif()
   get_filename_component(stem ${RULES} NAME_WE)
   add_library(header_${NAMESPACE} INTERFACE)
-  fuzzc_generate(TARGET header_${NAMESPACE} RULES ${RULES} NAMESPACE ${NAMESPACE})
+  fuzzc_generate(TARGET header_${NAMESPACE} RULES ${RULES} NAMESPACE ${NAMESPACE} SCALAR ${ARG_SCALAR})
   set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}.hpp)
+  if(NOT ARG_SCALAR STREQUAL "double")
+    set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}_${ARG_SCALAR}.hpp)
+  endif()
   configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
   set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
   set(header_targets ${header_targets} header_${NAMESPACE} PARENT_SCOPE)
@@ -26,6 +33,7 @@ set(header_cases "")
 set(header_targets "")
 file(GLOB_RECURSE example_flls ${FUZZYLITE_EXAMPLES_DIR}/*.fll)
 list(SORT example_flls)
+set(float_count 0)
 foreach(fll IN LISTS example_flls)
   string(REGEX REPLACE "\\.fll$" ".fld" fld "${fll}")
   if(fll MATCHES "/original/" OR NOT EXISTS "${fld}")
@@ -35,6 +43,11 @@ foreach(fll IN LISTS example_flls)
   string(REGEX REPLACE "\\.fll$" "" NAMESPACE "${EXAMPLE}")
   string(REGEX REPLACE "[^A-Za-z0-9]" "_" NAMESPACE "${NAMESPACE}")
   add_header_case(${EXAMPLE} ${NAMESPACE} ${fll})
+  # And in float, held to the double interpreter within the stated bounds (float_header_test.cpp).
+  if(NOT FUZZC_SANITIZE)
+    add_header_case(float/${EXAMPLE} float_${NAMESPACE} ${fll} SCALAR float)
+    math(EXPR float_count "${float_count} + 1")
+  endif()
 endforeach()
 
 # Made-up engines with every FLL feature fuzzc compiles, written at build time
@@ -85,7 +98,8 @@ foreach(fll IN LISTS written_flls)
   add_header_case(${EXAMPLE} ${NAMESPACE} ${fll})
 endforeach()
 
-add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp examples.cpp ${header_cases})
+add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp float_header_test.cpp examples.cpp
+                                 ${header_cases})
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
 target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
@@ -94,7 +108,8 @@ target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${F
                                                    FUZZC_FUZZYLITE_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/dsl/cases/fuzzylite_good"
                                                    FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count}
                                                    FUZZC_WRITTEN_ENGINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/engines" FUZZC_WRITTEN_ENGINES=${written_count}
-                                                   FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count})
+                                                   FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count}
+                                                   FUZZC_FLOAT_HEADERS=${float_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its

@@ -174,5 +174,5 @@ TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fi
 
 TEST_CASE("every generated header is registered", "[conformance][header]") {
   CHECK(conformance::header_runners().size() ==
-        conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES);
+        conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES + FUZZC_FLOAT_HEADERS);
 }
