@@ -14,9 +14,9 @@ spreads over all of them) each figure is the median.
 import json
 import sys
 
-PER_STEP = ("step/", "batch4096/", "iteration/")
+PER_STEP = ("step/", "chain/", "batch4096/", "iteration/")
 ORDER = ["step/fuzzylite", "step/interpreter", "step/evaluator", "step/header_double", "step/header_float", "step/anexo_b",
-         "iteration/", "run24s/fuzzy", "run24s/lqr_discrete", "run24s/lqr", "batch4096/scalar_loop", "batch4096/array_of_structs",
+         "chain/", "iteration/", "run24s/fuzzy", "run24s/lqr_discrete", "run24s/lqr", "batch4096/scalar_loop", "batch4096/array_of_structs",
          "batch4096/struct_of_arrays", "sweep/q_m1/", "sweep/q_m1_batched/"]
 
 
@@ -28,8 +28,14 @@ def rank(name):
     return (len(ORDER), name)
 
 
+UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
 def per_item_ns(b):
-    return 1e9 / b["items_per_second"]
+    """The time per item; a benchmark that counts no items (hold300s/*) per iteration."""
+    if "items_per_second" in b:
+        return 1e9 / b["items_per_second"]
+    return b["real_time"] * UNIT_NS[b.get("time_unit", "ns")]
 
 
 def fmt_time(ns):
@@ -66,7 +72,8 @@ def main(path):
         if b["name"].startswith(PER_STEP):
             ratios = (f"{fuzzylite / ns:,.0f}" if ns < fuzzylite else f"{fuzzylite / ns:.2f}",
                       f"{interpreter / ns:,.1f}")
-        print(f"| `{name}` | {fmt_time(ns)} | {b['items_per_second']:,.0f} | {ratios[0]} | {ratios[1]} |")
+        items = f"{b['items_per_second']:,.0f}" if "items_per_second" in b else ""
+        print(f"| `{name}` | {fmt_time(ns)} | {items} | {ratios[0]} | {ratios[1]} |")
 
 
 if __name__ == "__main__":

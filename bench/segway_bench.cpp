@@ -1,6 +1,7 @@
 // The 100 Hz loop's costs, side by side in one run (Google Benchmark):
 //   step/*       one controller step of rules/segway.fuzzy, both wheels
 //   iteration/*  one 100 Hz iteration: controller + plant update
+//   chain/*      the header's step, each step's inputs waiting for the outputs of the one before
 //   run24s/*     a whole 24 s closed-loop run, 2400 steps
 //   batch4096/*  4096 states: a scalar loop against the two batch forms
 //   sweep/*      (q, M1) closed-loop runs on every core, one at a time and batched
@@ -114,6 +115,24 @@ void step_evaluator(benchmark::State& state) {
 
 void step_header_double(benchmark::State& state) {
   step_benchmark(state, [](const Inputs5& x) { return segway::evaluate(segway::Inputs{x[0], x[1], x[2], x[3], x[4]}); });
+}
+
+/// The header's step as a chain: every input of a step waits for the step before's outputs
+/// (plus e - e, which is 0 for the finite voltages: a subtraction and an addition, 3 cycles
+/// each on AMD's Zen, added to the controller's own latency), as in the closed loop;
+/// step/header_double is the same work with every step independent.
+void chain_header_double(benchmark::State& state) {
+  const auto& states = ring();
+  std::size_t i = 0;
+  segway::Outputs last{0.0, 0.0};
+  for (auto _ : state) {
+    const Inputs5& x = states[i];
+    const double zero = last.e_right - last.e_right;
+    last = segway::evaluate(segway::Inputs{x[0] + zero, x[1] + zero, x[2] + zero, x[3] + zero, x[4] + zero});
+    i = (i + 1) & (ring_size - 1);
+  }
+  benchmark::DoNotOptimize(last);
+  state.SetItemsProcessed(state.iterations());
 }
 
 void step_c_double(benchmark::State& state) {
@@ -360,6 +379,7 @@ BENCHMARK(step_header_float)->Name("step/header_float");
 BENCHMARK(step_c_double)->Name("step/c_double");
 BENCHMARK(step_c_q15)->Name("step/c_q15");
 BENCHMARK(step_anexo_b)->Name("step/anexo_b");
+BENCHMARK(chain_header_double)->Name("chain/header_double");
 BENCHMARK(iteration_fuzzy)->Name("iteration/fuzzy");
 BENCHMARK(run24s_fuzzy)->Name("run24s/fuzzy")->Unit(benchmark::kMicrosecond);
 BENCHMARK(run24s_fuzzy_nonlinear)->Name("run24s/fuzzy_nonlinear")->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
