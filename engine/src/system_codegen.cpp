@@ -88,10 +88,6 @@ class SystemWriter {
                                      "floating point); --scalar {} is for fuzzc's own rule maps",
                                      p.semantics == Semantics::matlab ? "MATLAB" : "fuzzylite", o.scalar));
     single_ = o.scalar == "float";
-    // The intrinsics on the scalar's vectors: SSE2's __m128d and _mm_*_pd, or __m128 and _mm_*_ps.
-    ps_ = single_ ? "ps" : "pd";
-    m128_ = single_ ? "__m128" : "__m128d";
-    m256_ = single_ ? "__m256" : "__m256d";
     ns_ = o.name_space.empty() ? identifier(p.system) : o.name_space;
     codegen_detail::check_name(ns_, "namespace", "C++");
     masks_.assign(p.code.size(), false);
@@ -201,7 +197,7 @@ class SystemWriter {
     body += '\n';
   }
   /// A line of code in the header's scalar: the helpers' and the generator's own constants
-  /// are written for double (the tables' numbers are already in the scalar).
+  /// and intrinsics are written for double (the tables' numbers are already in the scalar).
   std::string code(std::string text) const {
     if (!single_ || tables_) return text;
     for (const auto& [from, to] : {std::pair{"_pd(", "_ps("}, std::pair{"__m128d", "__m128"}, std::pair{"__m256d", "__m256"},
@@ -934,12 +930,8 @@ class SystemWriter {
     line("// then turn their selects into jumps, never those of two); the first holds the result, the");
     line("// second a second term's membership or output's scan where two go side by side. The C");
     line("// library is called for the first lane only.");
-    if (single_) {
-      line("// In float the vector has four lanes (16 bytes, an SSE register); the last two are idle.");
-      line("typedef scalar lane __attribute__((vector_size(4 * sizeof(scalar))));");
-    } else {
-      line("typedef scalar lane __attribute__((vector_size(2 * sizeof(scalar))));");
-    }
+    if (single_) line("// In float the vector has four lanes (16 bytes, an SSE register); the last two are idle.");
+    line("typedef scalar lane __attribute__((vector_size({} * sizeof(scalar))));", single_ ? 4 : 2);
     line("typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));");
     line("");
     line("// fuzzylite's comparisons on the terms' numbers, folded at compile time.");
@@ -1285,7 +1277,6 @@ class SystemWriter {
   std::set<std::uint32_t> ranked_;  // the rankings whose places are computed
   bool single_ = false;             // --scalar float
   bool tables_ = false;             // writing the tables (their numbers are literals of the scalar)
-  std::string ps_, m128_, m256_;
   bool paired_ = false;        // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
   bool paired_terms_ = false;  // and two terms: vector_ops needs second()
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;

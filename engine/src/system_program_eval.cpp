@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,12 +45,14 @@ double defuzzify(const SystemProgram& p, const SystemProgram::Output& out, const
   return integral_defuzzifier_specs()[d.spec].defuzzify(samples, out.low, out.high, d.resolution, p.tolerance);
 }
 
-double place(const SystemProgram::Ranking& ranking, std::size_t rule, const std::vector<double>& slots, const Tolerance& tolerance) {
+/// Each rule's place in the ranking's order (0 first), the number of rules for those it does not trigger.
+std::vector<double> places(const SystemProgram::Ranking& ranking, const std::vector<double>& slots, const Tolerance& tolerance) {
   std::vector<double> degrees;
   for (const SystemProgram::Slot d : ranking.degrees) degrees.push_back(slots[d]);
+  std::vector<double> place(degrees.size(), static_cast<double>(degrees.size()));
   const std::vector<std::size_t> order = ranked_rules(degrees, ranking.greatest_first, tolerance);
-  const auto found = std::find(order.begin(), order.end(), rule);
-  return static_cast<double>(found == order.end() ? degrees.size() : static_cast<std::size_t>(found - order.begin()));
+  for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<double>(k);
+  return place;
 }
 
 }  // namespace
@@ -68,6 +69,7 @@ void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramSta
     locked[i] = p.inputs[i].lock_range ? lock_to_range(inputs[i], p.inputs[i].low, p.inputs[i].high) : inputs[i];
   const TermContext context{p.tolerance, locked, state.values};
   const Tolerance& q = p.tolerance;
+  std::vector<std::vector<double>> ranked(p.rankings.size());  // each ranking's places, at its first rank instruction
   for (std::size_t s = 0; s < n; ++s) {
     const SystemProgram::Instruction& k = p.code[s];
     const double a = slots[k.a], b = slots[k.b];
@@ -89,7 +91,12 @@ void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramSta
       case Op::both: v = a != 0.0 && b != 0.0 ? 1.0 : 0.0; break;
       case Op::either: v = a != 0.0 || b != 0.0 ? 1.0 : 0.0; break;
       case Op::pick: v = a != 0.0 ? b : slots[k.c]; break;
-      case Op::rank: v = place(p.rankings[k.index], k.b, slots, q); break;
+      case Op::rank: {
+        std::vector<double>& place = ranked[k.index];
+        if (place.empty()) place = places(p.rankings[k.index], slots, q);
+        v = place[k.b];
+        break;
+      }
       case Op::defuzzify: v = defuzzify(p, p.outputs[k.index], slots); break;
       case Op::finish: {
         const SystemProgram::Output& out = p.outputs[k.index];

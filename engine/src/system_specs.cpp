@@ -546,6 +546,10 @@ std::span<const HedgeSpec> hedge_specs() noexcept { return hedges; }
 std::span<const NormSpec> tnorm_specs() noexcept { return tnorms; }
 std::span<const NormSpec> snorm_specs() noexcept { return snorms; }
 std::span<const ActivationSpec> activation_specs() noexcept { return activations; }
+std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
+std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
+std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
+std::span<const FisDefuzzifierSpec> fis_defuzzifier_specs() noexcept { return fis_defuzzifiers; }
 
 std::vector<std::size_t> ranked_rules(std::span<const double> degrees, bool greatest_first, const Tolerance& tolerance) {
   const auto below = [&](std::size_t a, std::size_t b) { return greatest_first ? degrees[a] < degrees[b] : degrees[a] > degrees[b]; };
@@ -556,10 +560,6 @@ std::vector<std::size_t> ranked_rules(std::span<const double> degrees, bool grea
   for (; !queue.empty(); queue.pop()) order.push_back(queue.top());
   return order;
 }
-std::span<const ThresholdComparison> threshold_comparisons() noexcept { return comparisons; }
-std::span<const IntegralDefuzzifierSpec> integral_defuzzifier_specs() noexcept { return integral_defuzzifiers; }
-std::span<const WeightedDefuzzifierSpec> weighted_defuzzifier_specs() noexcept { return weighted_defuzzifiers; }
-std::span<const FisDefuzzifierSpec> fis_defuzzifier_specs() noexcept { return fis_defuzzifiers; }
 
 std::optional<std::size_t> System::input_index(std::string_view wanted) const noexcept { return index_by_name(inputs, wanted); }
 std::optional<std::size_t> System::output_index(std::string_view wanted) const noexcept { return index_by_name(outputs, wanted); }
