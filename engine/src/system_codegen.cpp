@@ -268,26 +268,29 @@ class SystemWriter {
     // Slots nothing reads (the never-firing mask, MATLAB's any-rule mask under fuzzylite) are left
     // out: marked from the outputs back through each slot's operands.
     std::vector<bool> used(p_.code.size(), false);
-    for (const auto& out : p_.outputs) used[out.value] = true;
-    if (p_.semantics == Semantics::matlab) used[p_.any_rule_fired] = true;
+    std::vector<std::size_t> readers(p_.code.size(), 0);  // how many used slots (and outputs) read each
+    const auto read = [&](Slot s) { used[s] = true, ++readers[s]; };
+    for (const auto& out : p_.outputs) read(out.value);
+    if (p_.semantics == Semantics::matlab) read(p_.any_rule_fired);
     for (std::size_t s = p_.code.size(); s-- > 0;) {
       const auto& k = p_.code[s];
       if (k.op == Op::finish || k.op == Op::defuzzify) used[s] = true;
       if (!used[s]) continue;
       const bool reads_b = k.op == Op::tnorm || k.op == Op::snorm || k.op == Op::add || k.op == Op::multiply || k.op == Op::divide ||
                            k.op == Op::both || k.op == Op::either || k.op == Op::pick;
-      if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) used[k.a] = true;
-      if (reads_b) used[k.b] = true;
-      if (k.op == Op::pick) used[k.c] = true;
+      if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) read(k.a);
+      if (reads_b) read(k.b);
+      if (k.op == Op::pick) read(k.c);
       if ((k.op == Op::membership || k.op == Op::inverse) && term_specs()[p_.terms[k.index].spec].arity != TermArity::fixed &&
           term_specs()[p_.terms[k.index].spec].arity != TermArity::pairs)
-        for (const Slot in : input_slots_) used[in] = true;
-      if (k.op == Op::finish) used[p_.outputs[k.index].any_fired] = true;
+        for (const Slot in : input_slots_) read(in);
+      if (k.op == Op::finish) read(p_.outputs[k.index].any_fired);
       if (k.op == Op::defuzzify)
-        for (const auto& a : p_.outputs[k.index].activations) used[a.degree] = used[a.fired] = true;
+        for (const auto& a : p_.outputs[k.index].activations) read(a.degree), read(a.fired);
       if (k.op == Op::rank)
-        for (const Slot d : p_.rankings[k.index].degrees) used[d] = true;
+        for (const Slot d : p_.rankings[k.index].degrees) read(d);
     }
+    const std::vector<Slot> kept = kept_terms(used, readers);
     // Two terms of one input whose code takes vectors share one evaluation's lanes. Only of an
     // input, whose value fills both lanes: a degree's second lane may hold another term's.
     std::vector<Slot> term_partner(p_.code.size(), no_partner), term_first(p_.code.size(), no_partner);
@@ -314,6 +317,7 @@ class SystemWriter {
       const auto& k = p_.code[s];
       const Slot slot = static_cast<Slot>(s);
       if (!used[s] && k.op != Op::defuzzify && k.op != Op::finish) continue;
+      if (kept[s] == absorbed) continue;
       if (k.op == Op::defuzzify) {
         if (partner[s] != no_partner)
           paired_integral(body, slot, partner[s]);
@@ -336,6 +340,8 @@ class SystemWriter {
         body_line(body, "  const T {} = O::width == 1 ? {}_{} : {};{}", name(slot), name(slot), name(term_partner[s]), expression(k), comment);
       } else if (term_first[s] != no_partner) {
         body_line(body, "  const T {} = O::width == 1 ? O::second({}_{}) : {};{}", name(slot), name(term_first[s]), name(slot), expression(k), comment);
+      } else if (kept[s] != no_partner) {
+        body_line(body, "  const T {} = {} + O::keep({}, {});{}", name(slot), name(k.c), name(k.a), name(kept[s]), comment);
       } else {
         body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), expression(k), comment);
       }
@@ -344,6 +350,30 @@ class SystemWriter {
     for (const auto& out : p_.outputs) values += fmt::format("{}{}", values.empty() ? "" : ", ", name(out.value));
     body_line(body, "  return Out<T>{{{}}};", values);
     return body;
+  }
+
+  /// The sums a rule adds to only where it fires, `pick(fired, y + z, y)` (the weighted
+  /// averages' and sums' running totals), are written `y + keep(fired, z)`: keep() is an and
+  /// with the mask, z or +0.0, and y + +0.0 is y for every y but -0.0 (NaN and the infinities
+  /// included). So where y is never -0.0 the two are equal bit for bit, with the select off
+  /// the running total's chain. For each slot: the z it keeps, `absorbed` for the y + z this
+  /// replaces (read by that pick alone), no_partner otherwise.
+  std::vector<Slot> kept_terms(const std::vector<bool>& used, const std::vector<std::size_t>& readers) const {
+    // -0.0 only as a number, or as the sum of two -0.0 (round to nearest), or picked.
+    std::vector<bool> never_negative_zero(p_.code.size(), false);
+    std::vector<Slot> kept(p_.code.size(), no_partner);
+    for (std::size_t s = 0; s < p_.code.size(); ++s) {
+      const auto& k = p_.code[s];
+      if (k.op == Op::number) never_negative_zero[s] = !(k.value == 0.0 && std::signbit(k.value));
+      if (k.op == Op::add) never_negative_zero[s] = never_negative_zero[k.a] || never_negative_zero[k.b];
+      if (k.op != Op::pick || masks_[s]) continue;
+      never_negative_zero[s] = never_negative_zero[k.b] && never_negative_zero[k.c];
+      const auto& sum = p_.code[k.b];
+      if (!used[s] || sum.op != Op::add || readers[k.b] != 1 || !never_negative_zero[k.c] || (sum.a != k.c && sum.b != k.c)) continue;
+      kept[s] = sum.a == k.c ? sum.b : sum.a;  // y + z = z + y, exactly
+      kept[k.b] = absorbed;
+    }
+    return kept;
   }
 
   std::string expression(const SystemProgram::Instruction& k) {
@@ -425,10 +455,14 @@ class SystemWriter {
     calls(code->calls);
     switch (spec.arity) {
       case TermArity::coefficients: {  // Σ c_i · input_i (+ constant), from 0 in order, as the interpreter adds
-        std::string sum = "O::splat(0.0)";
+        // 0.0 + p is p but for p = -0.0, and then a constant c other than -0.0 makes both sums c:
+        // with such a constant the first + is left out, exactly.
+        const bool constant = t.parameters.size() > p_.inputs.size();
+        const bool from_zero = !constant || (std::signbit(t.parameters.back()) && t.parameters.back() == 0.0) || p_.inputs.empty();
+        std::string sum = from_zero ? "O::splat(0.0)" : "";
         for (std::size_t i = 0; i < p_.inputs.size() && i < t.parameters.size(); ++i)
-          sum += fmt::format(" + {} * {}", lit(t.parameters[i]), name(input_slots_[i]));
-        if (t.parameters.size() > p_.inputs.size()) sum += fmt::format(" + {}", lit(t.parameters.back()));
+          sum += fmt::format("{}{} * {}", sum.empty() ? "" : " + ", lit(t.parameters[i]), name(input_slots_[i]));
+        if (constant) sum += fmt::format(" + {}", lit(t.parameters.back()));
         return sum;
       }
       case TermArity::formula: return formula(t.formula, x);
@@ -559,34 +593,48 @@ class SystemWriter {
   /// time (the degrees broadcast), into set[] (and set_high[], the bisector's second grid).
   /// The batch form folds per sample instead, its lanes being states.
   void sample_set(std::string& body, const SystemProgram::Output& out, std::size_t o, bool high_grid) {
-    const FoldPlan fold_plan = plan(out);
-    for (std::size_t k = 0; k < out.activations.size(); ++k) {
-      const auto& a = out.activations[k];
-      if (fold_plan.zero_degree)
-        body_line(body, "    const T {} = O::pick({}, {}, O::splat(0.0));", degree_of(o, k), name(a.fired), name(a.degree));
-    }
+    degrees(body, out, o);
     const std::size_t padded = (static_cast<std::size_t>(out.defuzzifier.resolution) + 7) / 8 * 8;
     body_line(body, "    [[maybe_unused]] alignas(64) scalar set{}[{}];", o, padded);
     if (high_grid) body_line(body, "    [[maybe_unused]] alignas(64) scalar set_high{}[{}];", o, padded);
     body_line(body, "    if constexpr (O::width == 1) {{");
     body_line(body, "      using W = vector_ops<wide>;");
-    for (std::size_t k = 0; k < out.activations.size(); ++k) {
-      const auto& a = out.activations[k];
-      body_line(body, "      const typename W::value w_degree{} = W::splat({}[0]);", k, fold_plan.zero_degree ? degree_of(o, k) : name(a.degree));
-      if (!fold_plan.zero_degree) body_line(body, "      const typename W::mask w_fired{} = typename W::mask{{}} + {}[0];", k, name(a.fired));
-    }
-    const auto w_degree = [](std::size_t k) { return fmt::format("w_degree{}", k); };
-    const auto w_fired = [](std::size_t k) { return fmt::format("w_fired{}", k); };
+    wide_degrees(body, out, o);
     for (const bool high : {false, true}) {
       if (high && !high_grid) continue;
       body_line(body, "      for (std::size_t i = 0; i < {}; i += W::width) {{", padded);
-      body_line(body, "        typename W::value y = W::splat(0.0);");
-      fold(body, out, o, "y", "W", "typename W::value", "        ",
-           [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, high ? " + samples" : ""); }, w_degree, w_fired);
+      wide_fold(body, out, o, "y", high ? " + samples" : "");
       body_line(body, "        W::store({}{} + i, y);", high ? "set_high" : "set", o);
       body_line(body, "      }}");
     }
     body_line(body, "    }}");
+  }
+
+  /// The degrees the activations enter the fold with, where a non-fired one enters as +0.
+  void degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
+    if (!plan(out).zero_degree) return;
+    for (std::size_t k = 0; k < out.activations.size(); ++k)
+      body_line(body, "    const T {} = O::keep({}, {});", degree_of(o, k), name(out.activations[k].fired), name(out.activations[k].degree));
+  }
+
+  /// For one evaluation's fold a vector of samples at a time (in W, declared here): each
+  /// degree (and mask) in every lane.
+  void wide_degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
+    const FoldPlan fold_plan = plan(out);
+    for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      const auto& a = out.activations[k];
+      body_line(body, "      const typename W::value {} = W::splat({}[0]);", wide_degree(o, k), fold_plan.zero_degree ? degree_of(o, k) : name(a.degree));
+      if (!fold_plan.zero_degree) body_line(body, "      const typename W::mask {} = typename W::mask{{}} + {}[0];", wide_fired(o, k), name(a.fired));
+    }
+  }
+  std::string wide_degree(std::size_t o, std::size_t k) const { return fmt::format("w_degree{}_{}", o, k); }
+  std::string wide_fired(std::size_t o, std::size_t k) const { return fmt::format("w_fired{}_{}", o, k); }
+
+  /// `y`, the set at the W::width samples from i (of the grid `offset` further on).
+  void wide_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& offset) {
+    body_line(body, "        typename W::value {} = W::splat(0.0);", y);
+    fold(body, out, o, y, "W", "typename W::value", "        ", [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, offset); },
+         [&](std::size_t k) { return wide_degree(o, k); }, [&](std::size_t k) { return wide_fired(o, k); });
   }
 
   /// `y`, the set at sample `index` (an integer mask-lane count when `gathered`), in O:
@@ -616,72 +664,124 @@ class SystemWriter {
     return keyword == "Centroid" || keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum";
   }
 
-  /// Where a scan reads: lines defining `y` at sample i, and expressions in T for x at sample i
-  /// and the range's ends. One output's, or two outputs' side by side in the lanes.
-  struct ScanSource {
-    std::function<void(std::string&)> define_y;
-    std::string x, low, high;
+  /// A sequential scan in code: its running values' declarations, the step at one sample
+  /// (reading `y`, the set there, and `x`, the sample's x) and the result into `r`. `low`
+  /// and `high` are the range's ends in T.
+  struct ScanCode {
+    std::string start, step, result;
   };
 
-  void scan(std::string& body, std::string_view keyword, bool finite, const ScanSource& from, const std::string& r) {
-    const auto loop = [&] {
-      body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
-      from.define_y(body);
-    };
+  ScanCode scan(std::string_view keyword, bool finite, const std::string& low, const std::string& high, const std::string& r) {
+    ScanCode c;
     if (keyword == "Centroid") {
-      body_line(body, "    T area = O::splat(0.0), moment = O::splat(0.0);");
-      loop();
-      body_line(body, "      moment = moment + y * {};", from.x);
-      body_line(body, "      area = area + y;");
-      body_line(body, "    }}");
-      body_line(body, "    {} = moment / area;", r);
+      body_line(c.start, "T area = O::splat(0.0), moment = O::splat(0.0);");
+      body_line(c.step, "moment = moment + y * x;");
+      body_line(c.step, "area = area + y;");
+      body_line(c.result, "{} = moment / area;", r);
     } else if (keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum") {
       const bool smallest = keyword == "SmallestOfMaximum";
       // gt(y, y_max) and ge(y, y_max); on finite numbers d >= e and d > -e, d = y - y_max
       const std::string higher = !finite ? fmt::format("O::{}(y, y_max)", smallest ? "gt" : "ge")
-                                             : (smallest ? "(y - y_max) >= O::splat(tolerance)" : "(y - y_max) > O::splat(-tolerance)");
-      body_line(body, "    T y_max = O::splat(-1.0), x_at = {};", smallest ? from.low : from.high);
-      loop();
-      body_line(body, "      const M higher = {};", higher);
-      body_line(body, "      x_at = O::pick(higher, {}, x_at);", from.x);
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "    }}");
-      body_line(body, "    {} = x_at;", r);
+                                         : (smallest ? "(y - y_max) >= O::splat(tolerance)" : "(y - y_max) > O::splat(-tolerance)");
+      body_line(c.start, "T y_max = O::splat(-1.0), x_at = {};", smallest ? low : high);
+      body_line(c.step, "const M higher = {};", higher);
+      body_line(c.step, "x_at = O::pick(higher, x, x_at);");
+      body_line(c.step, "y_max = O::pick(higher, y, y_max);");
+      body_line(c.result, "{} = x_at;", r);
     } else if (keyword == "MeanOfMaximum" && finite) {
       // The set is a finite number at every sample, so with d = y - y_max computed once
       // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive.
-      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", from.low, from.high);
-      body_line(body, "    M same_plateau = O::never();  // on the first plateau at the maximum");
-      loop();
-      body_line(body, "      const T x = {};", from.x);
-      body_line(body, "      const T d = y - y_max;");
-      body_line(body, "      const M higher = d >= O::splat(tolerance);");
-      body_line(body, "      const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
-      body_line(body, "      const M lower = d <= O::splat(-tolerance);");
-      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
-      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "      same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
-      body_line(body, "    }}");
-      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
+      body_line(c.start, "T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", low, high);
+      body_line(c.start, "M same_plateau = O::never();  // on the first plateau at the maximum");
+      body_line(c.step, "const T d = y - y_max;");
+      body_line(c.step, "const M higher = d >= O::splat(tolerance);");
+      body_line(c.step, "const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
+      body_line(c.step, "const M lower = d <= O::splat(-tolerance);");
+      body_line(c.step, "x_smallest = O::pick(higher, x, x_smallest);");
+      body_line(c.step, "x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(c.step, "y_max = O::pick(higher, y, y_max);");
+      body_line(c.step, "same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
+      body_line(c.result, "{} = 0.5 * (x_largest + x_smallest);", r);
     } else {  // MeanOfMaximum
-      body_line(body, "    T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", from.low, from.high);
-      body_line(body, "    T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
-      loop();
-      body_line(body, "      const T x = {};", from.x);
-      body_line(body, "      const M higher = O::gt(y, y_max);");
-      body_line(body, "      const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
-      body_line(body, "      const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
-      body_line(body, "      x_smallest = O::pick(higher, x, x_smallest);");
-      body_line(body, "      x_largest = O::pick(O::either(higher, level), x, x_largest);");
-      body_line(body, "      y_max = O::pick(higher, y, y_max);");
-      body_line(body, "      same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
-      body_line(body, "    }}");
-      body_line(body, "    {} = 0.5 * (x_largest + x_smallest);", r);
+      body_line(c.start, "T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", low, high);
+      body_line(c.start, "T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
+      body_line(c.step, "const M higher = O::gt(y, y_max);");
+      body_line(c.step, "const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
+      body_line(c.step, "const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
+      body_line(c.step, "x_smallest = O::pick(higher, x, x_smallest);");
+      body_line(c.step, "x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(c.step, "y_max = O::pick(higher, y, y_max);");
+      body_line(c.step, "same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
+      body_line(c.result, "{} = 0.5 * (x_largest + x_smallest);", r);
+    }
+    return c;
+  }
+
+  static void indented(std::string& body, const std::string& lines, const std::string& indent) {
+    for (std::size_t at = 0; at < lines.size(); at = lines.find('\n', at) + 1) body += indent + lines.substr(at, lines.find('\n', at) + 1 - at);
+  }
+
+  /// One evaluation's scan of one output (`outs` = {o}) or of two side by side in its two
+  /// lanes: each vector of W::width samples is folded, then stepped through sample by sample
+  /// in order, so the folds run beside the scan's chain rather than before it (a whole set
+  /// first and then the scan took up to 1.5 times as long).
+  void scan_vectors(std::string& body, const std::vector<std::size_t>& outs, const ScanCode& code) {
+    body_line(body, "      using W = vector_ops<wide>;");
+    for (const std::size_t o : outs) wide_degrees(body, p_.outputs[o], o);
+    indented(body, code.start, "      ");
+    body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
+    for (const bool rest : {false, true}) {
+      if (rest) {
+        body_line(body, "      if constexpr (whole < samples) {{");
+        body_line(body, "        constexpr std::size_t i = whole;");
+      } else {
+        body_line(body, "      for (std::size_t i = 0; i < whole; i += W::width) {{");
+      }
+      for (const std::size_t o : outs) wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
+      body_line(body, "#pragma GCC unroll 16");
+      body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
+      if (outs.size() == 1) {
+        body_line(body, "          const T y = O::splat(set{}[j]), x = O::broadcast(x{} + i + j);", outs[0], outs[0]);
+      } else {
+        body_line(body, "          const T y{{set{}[j], set{}[j]}}, x = O::pair(x{} + i + j, x{} + i + j);", outs[0], outs[1], outs[0], outs[1]);
+      }
+      indented(body, code.step, "          ");
+      body_line(body, "        }}");
+      body_line(body, "      }}");
     }
   }
 
+  /// The batch's scan of one output: its lanes are states, so the set is folded sample by sample.
+  void scan_samples(std::string& body, const SystemProgram::Output& out, std::size_t o, const ScanCode& code) {
+    const FoldPlan fold_plan = plan(out);
+    indented(body, code.start, "    ");
+    body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
+    body_line(body, "      T y = O::splat(0.0);");
+    fold(body, out, o, "y", "O", "T", "      ", [&](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); },
+         [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); },
+         [&](std::size_t k) { return name(out.activations[k].fired); });
+    body_line(body, "      const T x = O::broadcast(x{} + i);", o);
+    indented(body, code.step, "      ");
+    body_line(body, "    }}");
+  }
+
+  /// A sequential scan of one output.
+  void scan_one(std::string& body, const SystemProgram::Output& out, std::size_t o, std::string_view keyword, const std::string& r) {
+    const ScanCode code = scan(keyword, finite_set(out), fmt::format("O::splat({})", lit(out.low)), fmt::format("O::splat({})", lit(out.high)), r);
+    degrees(body, out, o);
+    body_line(body, "    if constexpr (O::width == 1) {{");
+    scan_vectors(body, {o}, code);
+    indented(body, code.result, "      ");
+    body_line(body, "    }} else {{");
+    std::string samples;
+    scan_samples(samples, out, o, code);
+    indented(body, samples, "  ");
+    indented(body, code.result, "      ");
+    body_line(body, "    }}");
+  }
+
   static constexpr Slot no_partner = static_cast<Slot>(-1);
+  static constexpr Slot absorbed = no_partner - 1;
 
   /// For each defuzzify slot, a later one it shares one evaluation's two lanes with (or
   /// no_partner): both outputs scanned the same way over as many samples, and the later one's
@@ -729,37 +829,28 @@ class SystemWriter {
     body_line(body, "  T {}, {};", name(first), name(second));
     body_line(body, "  {{  // {}: {}; {}: {}", out.name, describe(out), other.name, describe(other));
     body_line(body, "    constexpr std::size_t samples = {};", out.defuzzifier.resolution);
-    sample_set(body, out, o, false);
-    sample_set(body, other, q, false);
+    degrees(body, out, o);
+    degrees(body, other, q);
     body_line(body, "    if constexpr (O::width == 1) {{  // {} in the first lane, {} in the second", out.name, other.name);
-    const ScanSource both{[&](std::string& b) { body_line(b, "      const T y = O::pair(set{} + i, set{} + i);", o, q); },
-                          fmt::format("O::pair(x{} + i, x{} + i)", o, q), fmt::format("T{{{}, {}}}", lit(out.low), lit(other.low)),
-                          fmt::format("T{{{}, {}}}", lit(out.high), lit(other.high))};
-    const auto nested = [&](const std::string& indent, const std::function<void(std::string&)>& emit) {  // more indented
-      std::string lines;
-      emit(lines);
-      for (std::size_t at = 0; at < lines.size(); at = lines.find('\n', at) + 1) body += indent + lines.substr(at, lines.find('\n', at) + 1 - at);
-    };
-    nested("  ", [&](std::string& b) {
-      body_line(b, "    T side_by_side;");
-      scan(b, keyword, finite_set(out), both, "side_by_side");
-      body_line(b, "    {} = side_by_side;", name(first));
-      body_line(b, "    {} = T{{side_by_side[1]}};", name(second));
-    });
+    const ScanCode both = scan(keyword, finite_set(out), fmt::format("T{{{}, {}}}", lit(out.low), lit(other.low)),
+                               fmt::format("T{{{}, {}}}", lit(out.high), lit(other.high)), "const T side_by_side");
+    scan_vectors(body, {o, q}, both);
+    indented(body, both.result, "      ");
+    body_line(body, "      {} = side_by_side;", name(first));
+    body_line(body, "      {} = T{{side_by_side[1]}};", name(second));
     body_line(body, "    }} else {{  // one after the other");
     for (const auto& [slot, index] : {std::pair{first, o}, std::pair{second, q}}) {
       const auto& v = p_.outputs[index];
+      const ScanCode code = scan(keyword, finite_set(v), fmt::format("O::splat({})", lit(v.low)), fmt::format("O::splat({})", lit(v.high)), name(slot));
+      std::string samples;
+      scan_samples(samples, v, index, code);
       body_line(body, "      {{");
-      nested("    ", [&](std::string& b) { scan(b, keyword, finite_set(v), one_output(v, index), name(slot)); });
+      indented(body, samples, "    ");
+      indented(body, code.result, "        ");
       body_line(body, "      }}");
     }
     body_line(body, "    }}");
     body_line(body, "  }}");
-  }
-
-  ScanSource one_output(const SystemProgram::Output& out, std::size_t o) {
-    return ScanSource{[this, &out, o](std::string& b) { set_at(b, out, o, "y", "i", false, false); }, fmt::format("O::broadcast(x{} + i)", o),
-                      fmt::format("O::splat({})", lit(out.low)), fmt::format("O::splat({})", lit(out.high))};
   }
 
   void integral(std::string& body, Slot slot, std::size_t o) {
@@ -776,11 +867,14 @@ class SystemWriter {
       body_line(body, "  }}");
       return;
     }
+    if (!fis && sequential_scan(keyword)) {
+      scan_one(body, out, o, keyword, r);
+      body_line(body, "  }}");
+      return;
+    }
     sample_set(body, out, o, keyword == "Bisector");
     const auto loop = [&](const std::string& i) { body_line(body, "    for (std::size_t {0} = 0; {0} < samples; ++{0}) {{", i); };
-    if (sequential_scan(keyword)) {
-      scan(body, keyword, finite_set(out), one_output(out, o), r);
-    } else if (keyword == "Bisector") {
+    if (keyword == "Bisector") {
       // Fills from both ends, one sample at a time on the side with less area: the
       // side's next sample is a gather at its count.
       body_line(body, "    T left_area = O::splat(0.0), right_area = O::splat(0.0), x_left = O::splat({}), x_right = O::splat({});", lit(out.low),
@@ -998,6 +1092,24 @@ class SystemWriter {
     line("    return r;");
     line("  }}");
     line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
+    line("  /// a where m holds, +0.0 elsewhere: an and (the mask hidden as in pick).");
+    line("  static FUZZC_INLINE V keep(mask m, V a) noexcept {{");
+    line("#if defined(__SSE2__)");
+    line("    if constexpr (sizeof(V) == 16) {{");
+    line("      __m128d bits = (__m128d)m;");
+    line("      __asm__(\"\" : \"+x\"(bits));");
+    line("      return (V)_mm_and_pd(bits, (__m128d)a);");
+    line("    }}");
+    line("#endif");
+    line("#if defined(__AVX__)");
+    line("    if constexpr (sizeof(V) == 32) {{");
+    line("      __m256d bits = (__m256d)m;");
+    line("      __asm__(\"\" : \"+x\"(bits));");
+    line("      return (V)_mm256_and_pd(bits, (__m256d)a);");
+    line("    }}");
+    line("#endif");
+    line("    return (V)(m & (mask)a);");
+    line("  }}");
     line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{");
     line("    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the");
     line("    // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into");
@@ -1154,6 +1266,9 @@ class SystemWriter {
     }
   }
 
+  /// The widest vector's lanes: the zeros after each table, so that a last vector of samples reads within it.
+  std::size_t pad_lanes() const { return 64 / (single_ ? sizeof(float) : sizeof(double)); }
+
   void tables() {
     tables_ = true;  // numbers already in the scalar: nothing to rewrite
     const auto with_ends_repeated = [](std::vector<double> v) {  // the first and the last once more (see discrete)
@@ -1175,12 +1290,13 @@ class SystemWriter {
       for (int i = 0; i < d.resolution; ++i) xs.push_back(fis ? matlab_sample(out.low, out.high, d.resolution, i) : fuzzylite_sample(out.low, out.high, d.resolution, i));
       for (int j = 0; bisector && j < d.resolution; ++j) xs.push_back(fuzzylite_sample_from_high(out.low, out.high, d.resolution, j));
       line("// {}: where its defuzzifier samples it{}, and each activated term there", out.name, bisector ? " (from the low end, then from the high end)" : "");
-      line("constexpr scalar x{}[] = {{\n    {}}};", o, lst(xs));
+      xs.resize(xs.size() + pad_lanes(), 0.0);  // as the tables: a last vector of samples reads past the end
+      line("constexpr scalar x{}[] = {{  // then {} zeros\n    {}}};", o, pad_lanes(), lst(xs));
       std::vector<std::string> names(out.tables.size());
       for (const auto& a : out.activations) names[a.table] = p_.terms[a.term].name;
       for (std::size_t t = 0; t < out.tables.size(); ++t) {
         std::vector<double> padded = out.tables[t];
-        const std::size_t zeros = 64 / (single_ ? sizeof(float) : sizeof(double));  // the widest vector's lanes
+        const std::size_t zeros = pad_lanes();
         padded.resize(padded.size() + zeros, 0.0);  // the last vector of samples may read past the end
         line("constexpr scalar table{}_{}[] = {{  // {}, then {} zeros\n    {}}};", o, t, names[t], zeros, lst(padded));
       }

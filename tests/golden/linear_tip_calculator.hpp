@@ -111,6 +111,24 @@ struct vector_ops {
     return r;
   }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
+  /// a where m holds, +0.0 elsewhere: an and (the mask hidden as in pick).
+  static FUZZC_INLINE V keep(mask m, V a) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) {
+      __m128d bits = (__m128d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm_and_pd(bits, (__m128d)a);
+    }
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) {
+      __m256d bits = (__m256d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm256_and_pd(bits, (__m256d)a);
+    }
+#endif
+    return (V)(m & (mask)a);
+  }
   static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
     // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
     // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into
@@ -277,30 +295,22 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   const T s16 = O::min_skip_nan(s12, s8);
   const M s17 = O::gt(s16, O::splat(0.0));  // linear_tip_calculator.fll:34 fires: if FoodQuality is Good and Service is Good then Tip is TwentyPercent
   const M s18 = O::either(s15, s17);
-  const T s19 = O::splat(0.0) + 0.0 * s2 + 0.0 * s3 + 10.0;
+  const T s19 = 0.0 * s2 + 0.0 * s3 + 10.0;
   const T s20 = s6 * s19;
-  const T s21 = s0 + s20;
-  const T s22 = O::pick(s7, s21, s0);
-  const T s23 = s0 + s6;
-  const T s24 = O::pick(s7, s23, s0);
-  const T s25 = O::splat(0.0) + 0.0 * s2 + 0.0 * s3 + 15.0;
+  const T s22 = s0 + O::keep(s7, s20);
+  const T s24 = s0 + O::keep(s7, s6);
+  const T s25 = 0.0 * s2 + 0.0 * s3 + 15.0;
   const T s26 = s9 * s25;
-  const T s27 = s22 + s26;
-  const T s28 = O::pick(s10, s27, s22);
-  const T s29 = s24 + s9;
-  const T s30 = O::pick(s10, s29, s24);
-  const T s31 = O::splat(0.0) + 0.0 * s2 + 0.0 * s3 + 15.0;
+  const T s28 = s22 + O::keep(s10, s26);
+  const T s30 = s24 + O::keep(s10, s9);
+  const T s31 = 0.0 * s2 + 0.0 * s3 + 15.0;
   const T s32 = s13 * s31;
-  const T s33 = s28 + s32;
-  const T s34 = O::pick(s14, s33, s28);
-  const T s35 = s30 + s13;
-  const T s36 = O::pick(s14, s35, s30);
-  const T s37 = O::splat(0.0) + 0.0 * s2 + 0.0 * s3 + 20.0;
+  const T s34 = s28 + O::keep(s14, s32);
+  const T s36 = s30 + O::keep(s14, s13);
+  const T s37 = 0.0 * s2 + 0.0 * s3 + 20.0;
   const T s38 = s16 * s37;
-  const T s39 = s34 + s38;
-  const T s40 = O::pick(s17, s39, s34);
-  const T s41 = s36 + s16;
-  const T s42 = O::pick(s17, s41, s36);
+  const T s40 = s34 + O::keep(s17, s38);
+  const T s42 = s36 + O::keep(s17, s16);
   const T s43 = s40 / s42;
   // Tip: its value
   T s44 = O::pick(s18, s43, O::splat(nan));

@@ -123,6 +123,24 @@ struct vector_ops {
     return r;
   }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
+  /// a where m holds, +0.0 elsewhere: an and (the mask hidden as in pick).
+  static FUZZC_INLINE V keep(mask m, V a) noexcept {
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) {
+      __m128d bits = (__m128d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm_and_pd(bits, (__m128d)a);
+    }
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) {
+      __m256d bits = (__m256d)m;
+      __asm__("" : "+x"(bits));
+      return (V)_mm256_and_pd(bits, (__m256d)a);
+    }
+#endif
+    return (V)(m & (mask)a);
+  }
   static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
     // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
     // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into
@@ -255,7 +273,7 @@ FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h) noexcept {
 }
 
 // Tip: where its defuzzifier samples it, and each activated term there
-constexpr scalar x0[] = {
+constexpr scalar x0[] = {  // then 8 zeros
     0.075, 0.22499999999999998, 0.375, 0.525, 0.6749999999999999, 0.825, 0.975, 1.125,
     1.275, 1.425, 1.575, 1.7249999999999999, 1.875, 2.025, 2.175, 2.3249999999999997,
     2.475, 2.625, 2.775, 2.925, 3.0749999999999997, 3.225, 3.375, 3.525,
@@ -280,7 +298,8 @@ constexpr scalar x0[] = {
     25.275, 25.425, 25.575, 25.724999999999998, 25.875, 26.025, 26.175, 26.325,
     26.474999999999998, 26.625, 26.775, 26.925, 27.075, 27.224999999999998, 27.375, 27.525,
     27.675, 27.825, 27.974999999999998, 28.125, 28.275, 28.425, 28.575, 28.724999999999998,
-    28.875, 29.025, 29.174999999999997, 29.325, 29.474999999999998, 29.625, 29.775, 29.924999999999997};
+    28.875, 29.025, 29.174999999999997, 29.325, 29.474999999999998, 29.625, 29.775, 29.924999999999997,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 constexpr scalar table0_0[] = {  // AboutTenPercent, then 8 zeros
     4.49204220742593e-06, 6.499221711006053e-06, 9.350524453063455e-06, 1.3377275818535592e-05, 1.9030775519819582e-05, 2.6921694080116266e-05, 3.787087825526889e-05, 5.297432874795784e-05,
     7.368560291517195e-05, 0.00010191941305872192, 0.00014018071798867234, 0.00019172411410089878, 0.0002607487846688268, 0.000352634613972856, 0.0004742252562482532, 0.0006341638965671071,
@@ -363,7 +382,7 @@ constexpr scalar table0_2[] = {  // AboutTwentyPercent, then 8 zeros
     5.297432874795784e-05, 3.787087825526903e-05, 2.692169408011646e-05, 1.9030775519819582e-05, 1.337727581853564e-05, 9.350524453063455e-06, 6.499221711006088e-06, 4.49204220742597e-06,
     0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 // CheckPlusTip: where its defuzzifier samples it, and each activated term there
-constexpr scalar x1[] = {
+constexpr scalar x1[] = {  // then 8 zeros
     1.00075, 1.00225, 1.00375, 1.00525, 1.00675, 1.00825, 1.00975, 1.01125,
     1.01275, 1.01425, 1.01575, 1.01725, 1.01875, 1.02025, 1.02175, 1.02325,
     1.02475, 1.02625, 1.02775, 1.02925, 1.03075, 1.0322500000000001, 1.03375, 1.03525,
@@ -388,7 +407,8 @@ constexpr scalar x1[] = {
     1.25275, 1.25425, 1.25575, 1.25725, 1.25875, 1.26025, 1.2617500000000001, 1.26325,
     1.26475, 1.26625, 1.26775, 1.26925, 1.27075, 1.27225, 1.2737500000000002, 1.27525,
     1.27675, 1.27825, 1.27975, 1.28125, 1.28275, 1.2842500000000001, 1.2857500000000002, 1.28725,
-    1.28875, 1.2902500000000001, 1.29175, 1.29325, 1.29475, 1.2962500000000001, 1.2977500000000002, 1.29925};
+    1.28875, 1.2902500000000001, 1.29175, 1.29325, 1.29475, 1.2962500000000001, 1.2977500000000002, 1.29925,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 constexpr scalar table1_0[] = {  // PlusAboutTenPercent, then 8 zeros
     4.492042207425867e-06, 6.499221711006053e-06, 9.350524453063072e-06, 1.3377275818535211e-05, 1.903077551981931e-05, 2.6921694080116314e-05, 3.7870878255267544e-05, 5.297432874795662e-05,
     7.368560291517117e-05, 0.00010191941305872192, 0.00014018071798866812, 0.00019172411410089504, 0.0002607487846688245, 0.00035263461397285693, 0.0004742252562482393, 0.0006341638965670964,
@@ -508,84 +528,97 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   T s19, s21;
   {  // Tip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum; CheckPlusTip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
     constexpr std::size_t samples = 200;
-    const T degree0_0 = O::pick(s7, s6, O::splat(0.0));
-    const T degree0_1 = O::pick(s10, s9, O::splat(0.0));
-    const T degree0_2 = O::pick(s14, s13, O::splat(0.0));
-    const T degree0_3 = O::pick(s17, s16, O::splat(0.0));
-    [[maybe_unused]] alignas(64) scalar set0[200];
-    if constexpr (O::width == 1) {
-      using W = vector_ops<wide>;
-      const typename W::value w_degree0 = W::splat(degree0_0[0]);
-      const typename W::value w_degree1 = W::splat(degree0_1[0]);
-      const typename W::value w_degree2 = W::splat(degree0_2[0]);
-      const typename W::value w_degree3 = W::splat(degree0_3[0]);
-      for (std::size_t i = 0; i < 200; i += W::width) {
-        typename W::value y = W::splat(0.0);
-        const typename W::value y_0 = W::min(W::load(table0_0 + i), w_degree0);  // AboutTenPercent
-        y = y + y_0 - (y * y_0);
-        const typename W::value y_1 = W::min(W::load(table0_1 + i), w_degree1);  // AboutFifteenPercent
-        y = y + y_1 - (y * y_1);
-        const typename W::value y_2 = W::min(W::load(table0_1 + i), w_degree2);  // AboutFifteenPercent
-        y = y + y_2 - (y * y_2);
-        const typename W::value y_3 = W::min(W::load(table0_2 + i), w_degree3);  // AboutTwentyPercent
-        y = y + y_3 - (y * y_3);
-        W::store(set0 + i, y);
-      }
-    }
-    const T degree1_0 = O::pick(s7, s6, O::splat(0.0));
-    const T degree1_1 = O::pick(s10, s9, O::splat(0.0));
-    const T degree1_2 = O::pick(s14, s13, O::splat(0.0));
-    const T degree1_3 = O::pick(s17, s16, O::splat(0.0));
-    [[maybe_unused]] alignas(64) scalar set1[200];
-    if constexpr (O::width == 1) {
-      using W = vector_ops<wide>;
-      const typename W::value w_degree0 = W::splat(degree1_0[0]);
-      const typename W::value w_degree1 = W::splat(degree1_1[0]);
-      const typename W::value w_degree2 = W::splat(degree1_2[0]);
-      const typename W::value w_degree3 = W::splat(degree1_3[0]);
-      for (std::size_t i = 0; i < 200; i += W::width) {
-        typename W::value y = W::splat(0.0);
-        const typename W::value y_0 = W::min(W::load(table1_0 + i), w_degree0);  // PlusAboutTenPercent
-        y = y + y_0 - (y * y_0);
-        const typename W::value y_1 = W::min(W::load(table1_1 + i), w_degree1);  // PlusAboutFifteenPercent
-        y = y + y_1 - (y * y_1);
-        const typename W::value y_2 = W::min(W::load(table1_1 + i), w_degree2);  // PlusAboutFifteenPercent
-        y = y + y_2 - (y * y_2);
-        const typename W::value y_3 = W::min(W::load(table1_2 + i), w_degree3);  // PlusAboutTwentyPercent
-        y = y + y_3 - (y * y_3);
-        W::store(set1 + i, y);
-      }
-    }
+    const T degree0_0 = O::keep(s7, s6);
+    const T degree0_1 = O::keep(s10, s9);
+    const T degree0_2 = O::keep(s14, s13);
+    const T degree0_3 = O::keep(s17, s16);
+    const T degree1_0 = O::keep(s7, s6);
+    const T degree1_1 = O::keep(s10, s9);
+    const T degree1_2 = O::keep(s14, s13);
+    const T degree1_3 = O::keep(s17, s16);
     if constexpr (O::width == 1) {  // Tip in the first lane, CheckPlusTip in the second
-      T side_by_side;
+      using W = vector_ops<wide>;
+      const typename W::value w_degree0_0 = W::splat(degree0_0[0]);
+      const typename W::value w_degree0_1 = W::splat(degree0_1[0]);
+      const typename W::value w_degree0_2 = W::splat(degree0_2[0]);
+      const typename W::value w_degree0_3 = W::splat(degree0_3[0]);
+      const typename W::value w_degree1_0 = W::splat(degree1_0[0]);
+      const typename W::value w_degree1_1 = W::splat(degree1_1[0]);
+      const typename W::value w_degree1_2 = W::splat(degree1_2[0]);
+      const typename W::value w_degree1_3 = W::splat(degree1_3[0]);
       T area = O::splat(0.0), moment = O::splat(0.0);
-      for (std::size_t i = 0; i < samples; ++i) {
-        const T y = O::pair(set0 + i, set1 + i);
-        moment = moment + y * O::pair(x0 + i, x1 + i);
-        area = area + y;
+      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after
+      for (std::size_t i = 0; i < whole; i += W::width) {
+        typename W::value set0 = W::splat(0.0);
+        const typename W::value set0_0 = W::min(W::load(table0_0 + i), w_degree0_0);  // AboutTenPercent
+        set0 = set0 + set0_0 - (set0 * set0_0);
+        const typename W::value set0_1 = W::min(W::load(table0_1 + i), w_degree0_1);  // AboutFifteenPercent
+        set0 = set0 + set0_1 - (set0 * set0_1);
+        const typename W::value set0_2 = W::min(W::load(table0_1 + i), w_degree0_2);  // AboutFifteenPercent
+        set0 = set0 + set0_2 - (set0 * set0_2);
+        const typename W::value set0_3 = W::min(W::load(table0_2 + i), w_degree0_3);  // AboutTwentyPercent
+        set0 = set0 + set0_3 - (set0 * set0_3);
+        typename W::value set1 = W::splat(0.0);
+        const typename W::value set1_0 = W::min(W::load(table1_0 + i), w_degree1_0);  // PlusAboutTenPercent
+        set1 = set1 + set1_0 - (set1 * set1_0);
+        const typename W::value set1_1 = W::min(W::load(table1_1 + i), w_degree1_1);  // PlusAboutFifteenPercent
+        set1 = set1 + set1_1 - (set1 * set1_1);
+        const typename W::value set1_2 = W::min(W::load(table1_1 + i), w_degree1_2);  // PlusAboutFifteenPercent
+        set1 = set1 + set1_2 - (set1 * set1_2);
+        const typename W::value set1_3 = W::min(W::load(table1_2 + i), w_degree1_3);  // PlusAboutTwentyPercent
+        set1 = set1 + set1_3 - (set1 * set1_3);
+#pragma GCC unroll 16
+        for (std::size_t j = 0; j < W::width; ++j) {
+          const T y{set0[j], set1[j]}, x = O::pair(x0 + i + j, x1 + i + j);
+          moment = moment + y * x;
+          area = area + y;
+        }
       }
-      side_by_side = moment / area;
+      if constexpr (whole < samples) {
+        constexpr std::size_t i = whole;
+        typename W::value set0 = W::splat(0.0);
+        const typename W::value set0_0 = W::min(W::load(table0_0 + i), w_degree0_0);  // AboutTenPercent
+        set0 = set0 + set0_0 - (set0 * set0_0);
+        const typename W::value set0_1 = W::min(W::load(table0_1 + i), w_degree0_1);  // AboutFifteenPercent
+        set0 = set0 + set0_1 - (set0 * set0_1);
+        const typename W::value set0_2 = W::min(W::load(table0_1 + i), w_degree0_2);  // AboutFifteenPercent
+        set0 = set0 + set0_2 - (set0 * set0_2);
+        const typename W::value set0_3 = W::min(W::load(table0_2 + i), w_degree0_3);  // AboutTwentyPercent
+        set0 = set0 + set0_3 - (set0 * set0_3);
+        typename W::value set1 = W::splat(0.0);
+        const typename W::value set1_0 = W::min(W::load(table1_0 + i), w_degree1_0);  // PlusAboutTenPercent
+        set1 = set1 + set1_0 - (set1 * set1_0);
+        const typename W::value set1_1 = W::min(W::load(table1_1 + i), w_degree1_1);  // PlusAboutFifteenPercent
+        set1 = set1 + set1_1 - (set1 * set1_1);
+        const typename W::value set1_2 = W::min(W::load(table1_1 + i), w_degree1_2);  // PlusAboutFifteenPercent
+        set1 = set1 + set1_2 - (set1 * set1_2);
+        const typename W::value set1_3 = W::min(W::load(table1_2 + i), w_degree1_3);  // PlusAboutTwentyPercent
+        set1 = set1 + set1_3 - (set1 * set1_3);
+#pragma GCC unroll 16
+        for (std::size_t j = 0; j < samples - whole; ++j) {
+          const T y{set0[j], set1[j]}, x = O::pair(x0 + i + j, x1 + i + j);
+          moment = moment + y * x;
+          area = area + y;
+        }
+      }
+      const T side_by_side = moment / area;
       s19 = side_by_side;
       s21 = T{side_by_side[1]};
     } else {  // one after the other
       {
         T area = O::splat(0.0), moment = O::splat(0.0);
         for (std::size_t i = 0; i < samples; ++i) {
-          T y;
-          if constexpr (O::width == 1) {
-            y = O::broadcast(set0 + i);
-          } else {
-            y = O::splat(0.0);
-            const T y_0 = O::min(O::broadcast(table0_0 + i), degree0_0);  // AboutTenPercent
-            y = y + y_0 - (y * y_0);
-            const T y_1 = O::min(O::broadcast(table0_1 + i), degree0_1);  // AboutFifteenPercent
-            y = y + y_1 - (y * y_1);
-            const T y_2 = O::min(O::broadcast(table0_1 + i), degree0_2);  // AboutFifteenPercent
-            y = y + y_2 - (y * y_2);
-            const T y_3 = O::min(O::broadcast(table0_2 + i), degree0_3);  // AboutTwentyPercent
-            y = y + y_3 - (y * y_3);
-          }
-          moment = moment + y * O::broadcast(x0 + i);
+          T y = O::splat(0.0);
+          const T y_0 = O::min(O::broadcast(table0_0 + i), degree0_0);  // AboutTenPercent
+          y = y + y_0 - (y * y_0);
+          const T y_1 = O::min(O::broadcast(table0_1 + i), degree0_1);  // AboutFifteenPercent
+          y = y + y_1 - (y * y_1);
+          const T y_2 = O::min(O::broadcast(table0_1 + i), degree0_2);  // AboutFifteenPercent
+          y = y + y_2 - (y * y_2);
+          const T y_3 = O::min(O::broadcast(table0_2 + i), degree0_3);  // AboutTwentyPercent
+          y = y + y_3 - (y * y_3);
+          const T x = O::broadcast(x0 + i);
+          moment = moment + y * x;
           area = area + y;
         }
         s19 = moment / area;
@@ -593,21 +626,17 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
       {
         T area = O::splat(0.0), moment = O::splat(0.0);
         for (std::size_t i = 0; i < samples; ++i) {
-          T y;
-          if constexpr (O::width == 1) {
-            y = O::broadcast(set1 + i);
-          } else {
-            y = O::splat(0.0);
-            const T y_0 = O::min(O::broadcast(table1_0 + i), degree1_0);  // PlusAboutTenPercent
-            y = y + y_0 - (y * y_0);
-            const T y_1 = O::min(O::broadcast(table1_1 + i), degree1_1);  // PlusAboutFifteenPercent
-            y = y + y_1 - (y * y_1);
-            const T y_2 = O::min(O::broadcast(table1_1 + i), degree1_2);  // PlusAboutFifteenPercent
-            y = y + y_2 - (y * y_2);
-            const T y_3 = O::min(O::broadcast(table1_2 + i), degree1_3);  // PlusAboutTwentyPercent
-            y = y + y_3 - (y * y_3);
-          }
-          moment = moment + y * O::broadcast(x1 + i);
+          T y = O::splat(0.0);
+          const T y_0 = O::min(O::broadcast(table1_0 + i), degree1_0);  // PlusAboutTenPercent
+          y = y + y_0 - (y * y_0);
+          const T y_1 = O::min(O::broadcast(table1_1 + i), degree1_1);  // PlusAboutFifteenPercent
+          y = y + y_1 - (y * y_1);
+          const T y_2 = O::min(O::broadcast(table1_1 + i), degree1_2);  // PlusAboutFifteenPercent
+          y = y + y_2 - (y * y_2);
+          const T y_3 = O::min(O::broadcast(table1_2 + i), degree1_3);  // PlusAboutTwentyPercent
+          y = y + y_3 - (y * y_3);
+          const T x = O::broadcast(x1 + i);
+          moment = moment + y * x;
           area = area + y;
         }
         s21 = moment / area;
