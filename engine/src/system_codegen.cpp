@@ -1049,6 +1049,9 @@ class SystemWriter {
     line("#if defined(__AVX__)");
     line("    if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);");
     line("#endif");
+    line("#if defined(__AVX512F__)  // (GCC writes the loop below as a masked broadcast per lane)");
+    line("    if constexpr (sizeof(V) == 64) return (V)_mm512_set1_pd(x);");
+    line("#endif");
     line("    V r{{}};");
     line("    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;");
     line("    return r;");

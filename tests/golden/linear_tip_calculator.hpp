@@ -88,6 +88,9 @@ struct vector_ops {
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);
 #endif
+#if defined(__AVX512F__)  // (GCC writes the loop below as a masked broadcast per lane)
+    if constexpr (sizeof(V) == 64) return (V)_mm512_set1_pd(x);
+#endif
     V r{};
     for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;
     return r;
