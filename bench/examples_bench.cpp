@@ -115,6 +115,25 @@ void fuzzc_evaluator(benchmark::State& state, const Example* example) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The C library calls one evaluation of tsukamoto.fll's header makes, alone and in their
+/// order: each Bell term's pow, then each Sigmoid conclusion's inverse, a log of that degree
+/// (the numbers are tsukamoto.fll's). How much of the header's time they take.
+void tsukamoto_calls(benchmark::State& state, const Example* example) {
+  constexpr double centers[] = {-10.0, 0.0, 10.0}, inflections[] = {0.13, 0.5, 0.83}, slopes[] = {30.0, -30.0, 30.0};
+  double sink = 0;
+  std::size_t row = 0;
+  for (auto _ : state) {
+    const double x = example->points.rows[row][0];
+    for (int t = 0; t < 3; ++t) {
+      const double w = 1.0 * (1.0 / (1.0 + std::pow(std::fabs((x - centers[t]) / 5.0), 2.0 * 3.0)));
+      sink += inflections[t] + (std::log(1.0 / w - 1.0) / -slopes[t]);
+    }
+    row = row + 1 == example->points.rows.size() ? 0 : row + 1;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
 namespace bench {
@@ -140,6 +159,7 @@ int main(int argc, char** argv) {
     add("example/" + e.name + "/evaluator", fuzzc_evaluator, &e);
     add("example/" + e.name + "/header", header->second.scalar, &e.points);
     add("example/" + e.name + "/batch", header->second.batch, &e.points);
+    if (e.name == "tsukamoto.tsukamoto") add("libm/" + e.name + "/calls", tsukamoto_calls, &e);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

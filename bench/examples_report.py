@@ -3,7 +3,8 @@
 fuzzylite example, the time of one evaluation by fuzzylite 6, fuzzc's
 interpreter, its in-process evaluator of the flat IR, the generated header one
 evaluation at a time, and the header's batch form (time per state), with the
-header's and the batch's speed-ups over fuzzylite. Every figure comes from the
+header's and the batch's speed-ups over fuzzylite, and the share of an
+example's header time its C library calls take where they are timed alone. Every figure comes from the
 same run of the same binary; with repetitions (interleaved at random) each is
 the median.
 
@@ -25,11 +26,14 @@ def fmt_time(ns):
 def main(path):
     with open(path) as f:
         run = json.load(f)
-    times = {}
+    times, libm = {}, {}
     for b in run["benchmarks"]:
         if b.get("run_type") == "aggregate":
             continue
-        _, example, who = b["name"].split("/")[:3]
+        kind, example, who = b["name"].split("/")[:3]
+        if kind == "libm":
+            libm.setdefault(example, []).append(1e9 / b["items_per_second"])
+            continue
         times.setdefault(example, {}).setdefault(who, []).append(1e9 / b["items_per_second"])
     ctx = run["context"]
     print(f"{ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
@@ -45,6 +49,9 @@ def main(path):
         print(f"| {example} | {cells} | {header_ratios[-1]:.1f}× | {batch_ratios[-1]:.1f}× |")
     print(f"\nheader: slowest {min(header_ratios):.1f}×, median {statistics.median(header_ratios):.1f}× fuzzylite; "
           f"batch: slowest {min(batch_ratios):.1f}×, median {statistics.median(batch_ratios):.1f}×")
+    for example, runs in sorted(libm.items()):
+        calls, header = statistics.median(runs), statistics.median(times[example]["header"])
+        print(f"{example}: its C library calls alone take {fmt_time(calls)}, {100 * calls / header:.0f}% of its header's {fmt_time(header)}")
 
 
 if __name__ == "__main__":

@@ -42,17 +42,26 @@ if(text MATCHES "// It calls the C library for ([a-z0-9, ]+[a-z0-9]) \\(")
   string(REPLACE ", " ";" libm "${CMAKE_MATCH_1}")
 endif()
 # The sample counts, for a compiler that unrolls an odd count by two and leaves the loop
-# from its middle (`cmp $count, %reg` then a jump forwards: the loop's own exit).
+# from its middle (`cmp $count, %reg` then a jump forwards: the loop's own exit); also the
+# samples in whole vectors of two and of four lanes (SSE2's doubles and floats), as many
+# as a scan's loop over vectors runs.
 string(REGEX MATCHALL "constexpr std::size_t samples = [0-9]+" counts "${text}")
 set(trip_counts "")
 foreach(entry IN LISTS counts)
   string(REGEX MATCH "[0-9]+" n "${entry}")
-  math(EXPR bytes "${n} * 8")
-  list(APPEND trip_counts ${n} ${bytes})
+  math(EXPR pairs "${n} / 2 * 2")
+  math(EXPR quads "${n} / 4 * 4")
+  foreach(count IN ITEMS ${n} ${pairs} ${quads})
+    math(EXPR bytes "${count} * 8")
+    math(EXPR float_bytes "${count} * 4")
+    list(APPEND trip_counts ${count} ${bytes} ${float_bytes})
+  endforeach()
 endforeach()
 # The loops over an output's samples: the defuzzifier's (two outputs scanned side by side
-# have one more, for the batch), and the one that fills the set a vector of samples at a time.
-file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = 0; i < [0-9]+; i \\+= W::width\\)")
+# have one more, for the batch), the one that fills the set a vector of samples at a time,
+# and the scans' over whole vectors of samples (each vector's lanes are stepped through
+# unrolled).
+file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = 0; i < ([0-9]+|whole); i \\+= W::width\\)")
 list(LENGTH loops loop_count)
 
 string(REGEX MATCHALL "\n[ \t]*[0-9a-f]+:[ \t]+[a-z][^\n]*(\n[ \t]+[0-9a-f]+: R_[^\n]*)?" instructions "${body}")
