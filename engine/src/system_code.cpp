@@ -116,36 +116,37 @@ FUZZC_INLINE T spike(T x, scalar center, scalar width, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * O::exp(-O::fabs(10.0 / width * (x - center))));
 })", "exp fabs"},
     TermCode{"Trapezoid", R"(template <class O, class T, class P>
-FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h) noexcept {
+FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c,
+                         const near<P>& at_d) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
   // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c). P is
   // scalar, or a vector of two terms' numbers (then each ?: on them picks lane by lane).
-  const auto rising = O::lt(x, O::splat(b));
+  const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
   const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
   const T ratio = O::pick(rising, rise_numerator, fall_numerator) /
                   O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), d == inf ? O::splat(1.0) : O::splat(d - c));
   const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = d == inf ? O::splat(h * 1.0) : O::splat(h * 0.0);
-  r = O::pick(O::lt(x, O::splat(d)), ratio, r);
-  r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
+  r = O::pick(x <= O::splat(at_d.below), ratio, r);  // lt(x, d)
+  r = O::pick(x <= O::splat(at_c.high), O::splat(h * 1.0), r);  // le(x, c), x a number (NaN is picked last)
   r = O::pick(rising, rise, r);
-  r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(d))), O::splat(h * 0.0), r);
+  r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_d.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, d)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true},
+})", "", true, true},
     TermCode{"Triangle", R"(template <class O, class T, class P>
-FUZZC_INLINE T triangle(T x, P a, P b, P c, P h) noexcept {
+FUZZC_INLINE T triangle(T x, P a, P b, P c, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers (an
   // infinite foot's side is h * 1.0 / 1.0, exact). P as for the trapezoid.
-  const auto rising = O::lt(x, O::splat(b));
+  const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(h * 1.0) : h * (x - a);
   const T fall_numerator = c == inf ? O::splat(h * 1.0) : h * (c - x);
   T r = O::pick(rising, rise_numerator, fall_numerator) /
         O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), c == inf ? O::splat(1.0) : O::splat(c - b));
-  r = O::pick(O::eq(x, O::splat(b)), O::splat(h * 1.0), r);
-  r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(c))), O::splat(h * 0.0), r);
+  r = O::pick(O::both(x >= O::splat(at_b.low), x <= O::splat(at_b.high)), O::splat(h * 1.0), r);  // eq(x, b)
+  r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_c.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, c)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true},
+})", "", true, true},
     TermCode{"ZShape", R"(template <class O, class T>
 FUZZC_INLINE T zshape(T x, scalar start, scalar end, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * z_curve<O>(x, start, end));

@@ -20,6 +20,10 @@ struct TermCode {
   /// The parameters may be vectors (template parameter P): one evaluation computes two terms
   /// of one input in one call, a term in each lane.
   bool lane_parameters = false;
+  /// After h it takes, for each parameter b, `near<P>{below, low, high, above}`: the x that
+  /// the comparisons through the tolerance call lt(x, b) (x <= below), eq (low <= x <= high)
+  /// and gt (x >= above), computed by the generator, so that each test is one comparison.
+  bool near_parameters = false;
 };
 [[nodiscard]] std::optional<TermCode> term_code(std::string_view keyword);
 

@@ -6,7 +6,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -38,6 +42,48 @@ std::string literal(double v, bool single) {
   std::string text = single ? fmt::format("{}", static_cast<float>(v)) : shortest(v);
   if (text.find_first_of(".e") == std::string::npos) text += ".0";
   return single ? text + "f" : text;
+}
+
+/// For a term's number b, the numbers a `near<P>` holds: the x that the header's comparisons
+/// with b (in its scalar F, through tolerance e: fuzzylite's fl(b - x) >= e for lt, or exact
+/// where e is 0) call lt, eq and gt, as bounds. Each comparison's x form a run of the ordered
+/// numbers (lt those up to `below`, gt those from `above`, eq those from `low` to `high`; NaN
+/// where there are none), found by bisection over the numbers' order-preserving integer keys.
+template <class F>
+std::array<double, 4> near_numbers(F b, F e) {
+  using Bits = std::conditional_t<sizeof(F) == 8, std::int64_t, std::int32_t>;
+  constexpr Bits magnitude = std::numeric_limits<Bits>::max();
+  const auto key = [](F v) { const Bits bits = std::bit_cast<Bits>(v); return bits ^ ((bits >> (8 * sizeof(F) - 1)) & magnitude); };
+  const auto number = [&](Bits k) { return std::bit_cast<F>(static_cast<Bits>(k ^ ((k >> (8 * sizeof(F) - 1)) & magnitude))); };
+  const F inf = std::numeric_limits<F>::infinity(), nan = std::numeric_limits<F>::quiet_NaN();
+  const auto lt = [&](F x) { return e > 0 ? F(b - x) >= e : x < b; };
+  const auto gt = [&](F x) { return e > 0 ? F(x - b) >= e : x > b; };
+  const auto eq = [&](F x) { return x == b || (e > 0 && std::fabs(F(x - b)) < e); };
+  using Unsigned = std::make_unsigned_t<Bits>;
+  // Over the keys from `low` to `high`: the last where `holds`, it holding from `low` on up to
+  // some key (a prefix), and the first, it holding from some key to `high` (a suffix).
+  const auto last = [&](Bits low, Bits high, auto holds) {
+    while (low < high) {
+      const Bits middle = static_cast<Bits>(static_cast<Unsigned>(low) + (static_cast<Unsigned>(high) - static_cast<Unsigned>(low) + 1) / 2);
+      if (holds(number(middle))) low = middle;
+      else high = middle - 1;
+    }
+    return number(low);
+  };
+  const auto first = [&](Bits low, Bits high, auto holds) {
+    while (low < high) {
+      const Bits middle = static_cast<Bits>(static_cast<Unsigned>(low) + (static_cast<Unsigned>(high) - static_cast<Unsigned>(low)) / 2);
+      if (holds(number(middle))) high = middle;
+      else low = middle + 1;
+    }
+    return number(high);
+  };
+  if (std::isnan(b)) return {nan, nan, nan, nan};
+  const Bits lowest = key(-inf), highest = key(inf);
+  const F below = lt(-inf) ? last(lowest, highest, lt) : nan;
+  const F above = gt(inf) ? first(lowest, highest, gt) : nan;
+  const F low = first(lowest, key(b), eq), high = last(key(b), highest, eq);
+  return {below, low, high, above};
 }
 
 std::string list(const std::vector<double>& values, bool single) {
@@ -482,7 +528,20 @@ class SystemWriter {
     }
     if (spec.keyword == "Constant") return fmt::format("O::splat({})", lit(t.parameters[0]));
     helpers_.insert(std::string(spec.keyword));
-    return fmt::format("{}<O>({}, {}, {})", lower(spec.keyword), x, parameters(t), lit(t.height));
+    std::string nears;
+    if (code->near_parameters)
+      for (const double v : t.parameters) nears += fmt::format(", near<scalar>{{{}}}", near_list(v));
+    return fmt::format("{}<O>({}, {}, {}{})", lower(spec.keyword), x, parameters(t), lit(t.height), nears);
+  }
+
+  /// A number's near<P> numbers (see near_numbers), in the header's scalar.
+  std::array<double, 4> near_of(double v) const {
+    if (single_) return near_numbers<float>(static_cast<float>(v), static_cast<float>(p_.tolerance.epsilon));
+    return near_numbers<double>(v, p_.tolerance.epsilon);
+  }
+  std::string near_list(double v) const {
+    const std::array<double, 4> n = near_of(v);
+    return fmt::format("{}, {}, {}, {}", lit(n[0]), lit(n[1]), lit(n[2]), lit(n[3]));
   }
 
   /// Two terms of one class in one call, their numbers as vectors: the first's in lane 0.
@@ -493,6 +552,12 @@ class SystemWriter {
       const double b = i < second.parameters.size() ? second.parameters[i] : second.height;
       numbers += fmt::format(", T{{{}, {}}}", lit(a), lit(b));
     }
+    if (system_code::term_code(term_specs()[first.spec].keyword)->near_parameters)
+      for (std::size_t i = 0; i < first.parameters.size(); ++i) {
+        const std::array<double, 4> a = near_of(first.parameters[i]), b = near_of(second.parameters[i]);
+        numbers += fmt::format(", near<T>{{T{{{}, {}}}, T{{{}, {}}}, T{{{}, {}}}, T{{{}, {}}}}}", lit(a[0]), lit(b[0]), lit(a[1]), lit(b[1]), lit(a[2]),
+                               lit(b[2]), lit(a[3]), lit(b[3]));
+      }
     return fmt::format("{}<O>({}{})", lower(term_specs()[first.spec].keyword), x, numbers);
   }
 
@@ -1232,6 +1297,16 @@ class SystemWriter {
       line("  r = O::pick(O::le(x, O::splat(0.5 * (start + end))), 1.0 - 2.0 * (rising * rising), r);");
       line("  return O::pick(O::le(x, O::splat(start)), O::splat(1.0), r);");
       line("}}");
+      line("");
+    }
+    if (std::any_of(helpers_.begin(), helpers_.end(), [](const std::string& k) { return system_code::term_code(k)->near_parameters; })) {
+      line("/// For a term's number b, the x that fuzzylite's comparisons through the tolerance call");
+      line("/// lt(x, b) (x <= below), eq(x, b) (low <= x <= high) and gt(x, b) (x >= above), NaN where no");
+      line("/// x is: fuzzc computes them, so each test is one comparison rather than a subtraction and one.");
+      line("template <class P>");
+      line("struct near {{");
+      line("  P below, low, high, above;");
+      line("}};");
       line("");
     }
     for (const auto& keyword : helpers_) {

@@ -15,7 +15,7 @@
 
 namespace conformance {
 
-/// Inside, beyond, exactly at and within the tolerance of every input term's
+/// Inside, beyond, exactly at, within and at the edge of the tolerance of every input term's
 /// numbers, and NaN; the inputs drawn independently.
 inline std::vector<std::vector<double>> probe_points(const fuzzy::System& system, std::size_t count, std::mt19937& rng) {
   std::vector<std::vector<double>> candidates(system.inputs.size());
@@ -24,7 +24,13 @@ inline std::vector<std::vector<double>> probe_points(const fuzzy::System& system
     auto& c = candidates[i];
     for (const auto& t : in.terms)
       for (const double p : t.parameters)
-        if (std::isfinite(p)) c.insert(c.end(), {p, p - 5e-7, p + 5e-7, p - 1e-3, p + 1e-3});
+        if (std::isfinite(p)) {
+          c.insert(c.end(), {p, p - 5e-7, p + 5e-7, p - 1e-3, p + 1e-3});
+          // Where fuzzylite's tolerance (1e-6) stops calling x equal to p, and the numbers either side.
+          for (const double edge : {p - 1e-6, p + 1e-6})
+            c.insert(c.end(), {edge, std::nextafter(edge, -INFINITY), std::nextafter(edge, INFINITY),
+                               std::nextafter(std::nextafter(edge, -INFINITY), -INFINITY), std::nextafter(std::nextafter(edge, INFINITY), INFINITY)});
+        }
     const double low = std::isfinite(in.low) ? in.low : -10, high = std::isfinite(in.high) ? in.high : 10;
     c.insert(c.end(), {low, high, low - (high - low), high + (high - low), std::nan("")});
     std::uniform_real_distribution<double> inside(low, high);

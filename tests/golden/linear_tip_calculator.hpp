@@ -244,22 +244,31 @@ struct vector_ops {
   }
 };
 
+/// For a term's number b, the x that fuzzylite's comparisons through the tolerance call
+/// lt(x, b) (x <= below), eq(x, b) (low <= x <= high) and gt(x, b) (x >= above), NaN where no
+/// x is: fuzzc computes them, so each test is one comparison rather than a subtraction and one.
+template <class P>
+struct near {
+  P below, low, high, above;
+};
+
 template <class O, class T, class P>
-FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h) noexcept {
+FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c,
+                         const near<P>& at_d) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
   // rise min(1, (x - a) / (b - a)) under the height, the fall h * (d - x) / (d - c). P is
   // scalar, or a vector of two terms' numbers (then each ?: on them picks lane by lane).
-  const auto rising = O::lt(x, O::splat(b));
+  const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
   const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
   const T ratio = O::pick(rising, rise_numerator, fall_numerator) /
                   O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), d == inf ? O::splat(1.0) : O::splat(d - c));
   const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = d == inf ? O::splat(h * 1.0) : O::splat(h * 0.0);
-  r = O::pick(O::lt(x, O::splat(d)), ratio, r);
-  r = O::pick(O::le(x, O::splat(c)), O::splat(h * 1.0), r);
+  r = O::pick(x <= O::splat(at_d.below), ratio, r);  // lt(x, d)
+  r = O::pick(x <= O::splat(at_c.high), O::splat(h * 1.0), r);  // le(x, c), x a number (NaN is picked last)
   r = O::pick(rising, rise, r);
-  r = O::pick(O::either(O::lt(x, O::splat(a)), O::gt(x, O::splat(d))), O::splat(h * 0.0), r);
+  r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_d.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, d)
   return O::pick(O::isnan(x), O::splat(nan), r);
 }
 
@@ -281,17 +290,17 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   const T s0 = O::splat(0.0);
   const T s2 = in.FoodQuality;
   const T s3 = in.Service;
-  const T s4_s12 = O::width == 1 ? trapezoid<O>(s2, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}) : T{};  // Bad and Good
-  const T s4 = O::width == 1 ? s4_s12 : trapezoid<O>(s2, 0.0, 1.0, 3.0, 7.0, 1.0);  // FoodQuality is Bad
-  const T s5_s8 = O::width == 1 ? trapezoid<O>(s3, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}) : T{};  // Bad and Good
-  const T s5 = O::width == 1 ? s5_s8 : trapezoid<O>(s3, 0.0, 1.0, 3.0, 7.0, 1.0);  // Service is Bad
+  const T s4_s12 = O::width == 1 ? trapezoid<O>(s2, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
+  const T s4 = O::width == 1 ? s4_s12 : trapezoid<O>(s2, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // FoodQuality is Bad
+  const T s5_s8 = O::width == 1 ? trapezoid<O>(s3, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
+  const T s5 = O::width == 1 ? s5_s8 : trapezoid<O>(s3, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // Service is Bad
   const T s6 = O::min_skip_nan(s4, s5);
   const M s7 = O::gt(s6, O::splat(0.0));  // linear_tip_calculator.fll:31 fires: if FoodQuality is Bad and Service is Bad then Tip is TenPercent
-  const T s8 = O::width == 1 ? O::second(s5_s8) : trapezoid<O>(s3, 3.0, 7.0, 10.0, 11.0, 1.0);  // Service is Good
+  const T s8 = O::width == 1 ? O::second(s5_s8) : trapezoid<O>(s3, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // Service is Good
   const T s9 = O::min_skip_nan(s4, s8);
   const M s10 = O::gt(s9, O::splat(0.0));  // linear_tip_calculator.fll:32 fires: if FoodQuality is Bad and Service is Good then Tip is FifteenPercent
   const M s11 = O::either(s7, s10);
-  const T s12 = O::width == 1 ? O::second(s4_s12) : trapezoid<O>(s2, 3.0, 7.0, 10.0, 11.0, 1.0);  // FoodQuality is Good
+  const T s12 = O::width == 1 ? O::second(s4_s12) : trapezoid<O>(s2, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // FoodQuality is Good
   const T s13 = O::min_skip_nan(s12, s5);
   const M s14 = O::gt(s13, O::splat(0.0));  // linear_tip_calculator.fll:33 fires: if FoodQuality is Good and Service is Bad then Tip is FifteenPercent
   const M s15 = O::either(s11, s14);
