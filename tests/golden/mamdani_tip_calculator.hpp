@@ -126,41 +126,32 @@ struct vector_ops {
     return r;
   }
   static FUZZC_INLINE mask never() noexcept { return V{} != V{}; }
-  /// a where m holds, +0.0 elsewhere: an and (the mask hidden as in pick).
+  /// m hidden from the optimiser by an empty asm, for the selects over it to stay selects (GCC may
+  /// lower a ?: over a computed mask lane by lane, with jumps; clang turns a select it recognises
+  /// into a jump where an operand is a load).
+  static FUZZC_INLINE mask hidden(mask m) noexcept {
+    __asm__("" : "+x"(m));
+    return m;
+  }
+  /// a where m holds, +0.0 elsewhere: an and.
   static FUZZC_INLINE V keep(mask m, V a) noexcept {
 #if defined(__SSE2__)
-    if constexpr (sizeof(V) == 16) {
-      __m128d bits = (__m128d)m;
-      __asm__("" : "+x"(bits));
-      return (V)_mm_and_pd(bits, (__m128d)a);
-    }
+    if constexpr (sizeof(V) == 16) return (V)_mm_and_pd((__m128d)hidden(m), (__m128d)a);
 #endif
 #if defined(__AVX__)
-    if constexpr (sizeof(V) == 32) {
-      __m256d bits = (__m256d)m;
-      __asm__("" : "+x"(bits));
-      return (V)_mm256_and_pd(bits, (__m256d)a);
-    }
+    if constexpr (sizeof(V) == 32) return (V)_mm256_and_pd((__m256d)hidden(m), (__m256d)a);
 #endif
     return (V)(m & (mask)a);
   }
-  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {
-    // As and/andnot/or (GCC may lower a ?: over a computed mask lane by lane, with jumps), the
-    // mask hidden from the optimiser by an empty asm (clang turns a select it recognises into
-    // a jump where an operand is a load).
+  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {  // as and/andnot/or, or a blend
 #if defined(__SSE2__)
     if constexpr (sizeof(V) == 16) {
-      __m128d bits = (__m128d)m;
-      __asm__("" : "+x"(bits));
+      const __m128d bits = (__m128d)hidden(m);
       return (V)_mm_or_pd(_mm_and_pd(bits, (__m128d)a), _mm_andnot_pd(bits, (__m128d)b));
     }
 #endif
 #if defined(__AVX__)
-    if constexpr (sizeof(V) == 32) {
-      __m256d bits = (__m256d)m;
-      __asm__("" : "+x"(bits));
-      return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, bits);
-    }
+    if constexpr (sizeof(V) == 32) return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, (__m256d)hidden(m));
 #endif
     return m ? a : b;
   }
