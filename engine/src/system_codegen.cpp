@@ -10,10 +10,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <cstring>
 #include <filesystem>
-#include <functional>
+#include <limits>
 #include <regex>
 #include <set>
 
@@ -706,22 +705,26 @@ class SystemWriter {
   /// from set[] for one evaluation, folded here for the batch.
   void set_at(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& index, bool gathered,
               bool high) {
-    const FoldPlan fold_plan = plan(out);
     const std::string array = fmt::format("{}{}", high ? "set_high" : "set", o);
     body_line(body, "      T {};", y);
     body_line(body, "      if constexpr (O::width == 1) {{");
     body_line(body, "        {} = {};", y, gathered ? fmt::format("O::gather({}, {})", array, index) : fmt::format("O::broadcast({} + {})", array, index));
     body_line(body, "      }} else {{");
     body_line(body, "        {} = O::splat(0.0);", y);
-    const auto degree = [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); };
-    const auto fired = [&](std::size_t k) { return name(out.activations[k].fired); };
-    fold(body, out, o, y, "O", "T", "        ",
-         [&](const std::string& table) {
-           const std::string at = fmt::format("{}{}", table, high ? " + samples" : "");
-           return gathered ? fmt::format("O::gather({}, {})", at, index) : fmt::format("O::broadcast({} + {})", at, index);
-         },
-         degree, fired);
+    lane_fold(body, out, o, y, "        ", [&](const std::string& table) {
+      const std::string at = fmt::format("{}{}", table, high ? " + samples" : "");
+      return gathered ? fmt::format("O::gather({}, {})", at, index) : fmt::format("O::broadcast({} + {})", at, index);
+    });
     body_line(body, "      }}");
+  }
+
+  /// `y` folded in O (its lanes states), `sample(table)` reading each table at the sample.
+  template <class Sample>
+  void lane_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view indent, Sample sample) {
+    const FoldPlan fold_plan = plan(out);
+    fold(body, out, o, y, "O", "T", indent, sample,
+         [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); },
+         [&](std::size_t k) { return name(out.activations[k].fired); });
   }
 
   /// The defuzzifiers that scan the samples once in order, reading each sample's value and x.
@@ -730,12 +733,12 @@ class SystemWriter {
   }
 
   /// A sequential scan in code: its running values' declarations, the step at one sample
-  /// (reading `y`, the set there, and `x`, the sample's x) and the result into `r`. `low`
-  /// and `high` are the range's ends in T.
+  /// (reading `y`, the set there, and `x`, the sample's x) and the result.
   struct ScanCode {
     std::string start, step, result;
   };
 
+  /// The scan `keyword` does, its result into `r`; `low` and `high` are the range's ends in T.
   ScanCode scan(std::string_view keyword, bool finite, const std::string& low, const std::string& high, const std::string& r) {
     ScanCode c;
     if (keyword == "Centroid") {
@@ -817,13 +820,10 @@ class SystemWriter {
 
   /// The batch's scan of one output: its lanes are states, so the set is folded sample by sample.
   void scan_samples(std::string& body, const SystemProgram::Output& out, std::size_t o, const ScanCode& code) {
-    const FoldPlan fold_plan = plan(out);
     indented(body, code.start, "    ");
     body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
     body_line(body, "      T y = O::splat(0.0);");
-    fold(body, out, o, "y", "O", "T", "      ", [&](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); },
-         [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); },
-         [&](std::size_t k) { return name(out.activations[k].fired); });
+    lane_fold(body, out, o, "y", "      ", [](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); });
     body_line(body, "      const T x = O::broadcast(x{} + i);", o);
     indented(body, code.step, "      ");
     body_line(body, "    }}");
