@@ -9,6 +9,8 @@ namespace {
 // states) and the term's numbers as scalars; branches on those numbers are on
 // constants and fold away once inlined. O::lt and the like are fuzzylite's
 // comparisons through the tolerance; c_lt and the like the same on scalars.
+constexpr Width trapezoid_widths[] = {{0, 1, true}, {2, 3, false}};
+constexpr Width triangle_widths[] = {{0, 1, true}, {1, 2, false}};
 constexpr std::array terms{
     TermCode{"Bell", R"(template <class O, class T>
 FUZZC_INLINE T bell(T x, scalar center, scalar width, scalar slope, scalar h) noexcept {
@@ -115,7 +117,7 @@ FUZZC_INLINE T sigmoidproduct(T x, scalar left, scalar rising, scalar falling, s
 FUZZC_INLINE T spike(T x, scalar center, scalar width, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * O::exp(-O::fabs(10.0 / width * (x - center))));
 })", "exp fabs"},
-    TermCode{"Trapezoid", R"(template <class O, class T, class P>
+    TermCode{"Trapezoid", R"(template <class O, divisor D, class T, class P>
 FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c,
                          const near<P>& at_d) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
@@ -124,8 +126,8 @@ FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, cons
   const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
   const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
-  const T ratio = O::pick(rising, rise_numerator, fall_numerator) /
-                  O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), d == inf ? O::splat(1.0) : O::splat(d - c));
+  const T ratio = over_width<O, D>(O::pick(rising, rise_numerator, fall_numerator), rising, a == -inf ? O::splat(1.0) : O::splat(b - a),
+                                   d == inf ? O::splat(1.0) : O::splat(d - c));
   const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = d == inf ? O::splat(h * 1.0) : O::splat(h * 0.0);
   r = O::pick(x <= O::splat(at_d.below), ratio, r);  // lt(x, d)
@@ -133,20 +135,20 @@ FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, cons
   r = O::pick(rising, rise, r);
   r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_d.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, d)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true, true},
-    TermCode{"Triangle", R"(template <class O, class T, class P>
+})", "", true, true, trapezoid_widths},
+    TermCode{"Triangle", R"(template <class O, divisor D, class T, class P>
 FUZZC_INLINE T triangle(T x, P a, P b, P c, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers (an
   // infinite foot's side is h * 1.0 / 1.0, exact). P as for the trapezoid.
   const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(h * 1.0) : h * (x - a);
   const T fall_numerator = c == inf ? O::splat(h * 1.0) : h * (c - x);
-  T r = O::pick(rising, rise_numerator, fall_numerator) /
-        O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), c == inf ? O::splat(1.0) : O::splat(c - b));
+  T r = over_width<O, D>(O::pick(rising, rise_numerator, fall_numerator), rising, a == -inf ? O::splat(1.0) : O::splat(b - a),
+                         c == inf ? O::splat(1.0) : O::splat(c - b));
   r = O::pick(O::both(x >= O::splat(at_b.low), x <= O::splat(at_b.high)), O::splat(h * 1.0), r);  // eq(x, b)
   r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_c.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, c)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true, true},
+})", "", true, true, triangle_widths},
     TermCode{"ZShape", R"(template <class O, class T>
 FUZZC_INLINE T zshape(T x, scalar start, scalar end, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * z_curve<O>(x, start, end));

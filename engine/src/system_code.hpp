@@ -7,9 +7,18 @@
 // generator stop with a CodegenError naming it.
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace fuzzy::system_code {
+
+/// A width a term's helper divides by: its numbers[high] - numbers[low], or 1 where its foot
+/// is infinite, as the helper has it: the foot is numbers[low] (-inf) for a rise, numbers[high]
+/// (+inf) for a fall.
+struct Width {
+  int low, high;
+  bool rise;
+};
 
 /// A term class's helper: a function template `NAME<O>(x, parameters..., h)`
 /// (Discrete: `discrete<O, N>(x, xs, ys, h)`), and the libm functions it calls.
@@ -24,7 +33,11 @@ struct TermCode {
   /// the comparisons through the tolerance call lt(x, b) (x <= below), eq (low <= x <= high)
   /// and gt (x >= above), computed by the generator, so that each test is one comparison.
   bool near_parameters = false;
+  /// The widths it divides by. After O it takes a `divisor` (how the generator found them), so
+  /// that a division by a power of two is a multiplication by its reciprocal, the same bits.
+  std::span<const Width> widths{};
 };
+
 [[nodiscard]] std::optional<TermCode> term_code(std::string_view keyword);
 
 /// A term's Tsukamoto inverse, `NAME_tsukamoto<O>(w, parameters..., h, low, high)`.

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <limits>
 #include <regex>
+#include <initializer_list>
 #include <set>
 
 #include "codegen_common.hpp"
@@ -530,7 +531,34 @@ class SystemWriter {
     std::string nears;
     if (code->near_parameters)
       for (const double v : t.parameters) nears += fmt::format(", near<scalar>{{{}}}", near_list(v));
-    return fmt::format("{}<O>({}, {}, {}{})", lower(spec.keyword), x, parameters(t), lit(t.height), nears);
+    return fmt::format("{}<O{}>({}, {}, {}{})", lower(spec.keyword), divisor({&t}), x, parameters(t), lit(t.height), nears);
+  }
+
+  /// How the terms of one call divide by their widths, as the helper's `divisor` argument
+  /// (empty for a helper that takes none): by nothing where every width is 1, by multiplying
+  /// with the reciprocal where every width is a power of two whose reciprocal is a number of the
+  /// header's scalar (x / w and x * (1 / w) are then one rounding of one quotient), else dividing.
+  std::string divisor(std::initializer_list<const Term*> terms) const {
+    const auto widths = system_code::term_code(term_specs()[(*terms.begin())->spec].keyword)->widths;
+    if (widths.empty()) return "";
+    bool ones = true, powers = true;
+    for (const Term* t : terms)
+      for (const system_code::Width& w : widths) {
+        const auto [one, power] = single_ ? width_kind<float>(*t, w) : width_kind<double>(*t, w);
+        ones = ones && one;
+        powers = powers && power;
+      }
+    return ones ? ", divisor::one" : powers ? ", divisor::power_of_two" : ", divisor::any";
+  }
+  /// Whether a term's width, in F as the header computes it, is 1, and whether it is a power of two with an exact reciprocal.
+  template <class F>
+  static std::pair<bool, bool> width_kind(const Term& t, const system_code::Width& w) {
+    const F low = static_cast<F>(t.parameters[w.low]), high = static_cast<F>(t.parameters[w.high]);
+    const F inf = std::numeric_limits<F>::infinity();
+    const F width = (w.rise ? low == -inf : high == inf) ? F(1) : F(high - low);
+    int exponent = 0;
+    const bool power = std::isfinite(width) && std::fabs(std::frexp(width, &exponent)) == F(0.5) && F(F(1) / width) * width == F(1);
+    return {width == F(1), power};
   }
 
   /// A number's near<P> numbers (see near_numbers), in the header's scalar.
@@ -557,7 +585,7 @@ class SystemWriter {
         numbers += fmt::format(", near<T>{{T{{{}, {}}}, T{{{}, {}}}, T{{{}, {}}}, T{{{}, {}}}}}", lit(a[0]), lit(b[0]), lit(a[1]), lit(b[1]), lit(a[2]),
                                lit(b[2]), lit(a[3]), lit(b[3]));
       }
-    return fmt::format("{}<O>({}{})", lower(term_specs()[first.spec].keyword), x, numbers);
+    return fmt::format("{}<O{}>({}{})", lower(term_specs()[first.spec].keyword), divisor({&first, &second}), x, numbers);
   }
 
   /// The postfix formula as one expression; an output reads its value as it stands at this point.
@@ -633,9 +661,11 @@ class SystemWriter {
   void fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view ops,
             std::string_view value, std::string_view indent, Sample sample, Degree degree, Fired fired) {
     const FoldPlan fold_plan = plan(out);
-    const auto in = [&](std::string text) {  // the spec's code spelled for `ops`
-      for (std::size_t at = 0; (at = text.find("O::", at)) != std::string::npos; at += ops.size() + 2) text.replace(at, 1, ops);
-      return text;
+    const auto in = [&](const std::string& text) {  // the spec's code spelled for `ops`
+      std::string spelled;
+      std::size_t from = 0;
+      for (std::size_t at; (at = text.find("O::", from)) != std::string::npos; from = at + 1) spelled.append(text, from, at - from).append(ops);
+      return spelled.append(text, from);
     };
     const auto aggregate = system_code::snorm_code(snorm_specs()[out.aggregation].keyword);
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
@@ -1297,6 +1327,19 @@ class SystemWriter {
       line("struct near {{");
       line("  P below, low, high, above;");
       line("}};");
+      line("");
+    }
+    if (std::any_of(helpers_.begin(), helpers_.end(), [](const std::string& k) { return !system_code::term_code(k)->widths.empty(); })) {
+      line("/// How a term divides by its widths (a triangle's b - a and c - b, ...), as fuzzc found them:");
+      line("/// where each is a power of two, x / w is x * (1 / w), the same rounding of the same quotient.");
+      line("enum class divisor {{ any, power_of_two, one }};");
+      line("/// numerator / (rising ? rise : fall): the rise's and fall's widths picked, or their reciprocals.");
+      line("template <class O, divisor D, class T>");
+      line("FUZZC_INLINE T over_width(T numerator, typename O::mask rising, T rise, T fall) noexcept {{");
+      line("  if constexpr (D == divisor::one) return numerator;");
+      line("  else if constexpr (D == divisor::power_of_two) return numerator * O::pick(rising, scalar(1) / rise, scalar(1) / fall);");
+      line("  else return numerator / O::pick(rising, rise, fall);");
+      line("}}");
       line("");
     }
     for (const auto& keyword : helpers_) {

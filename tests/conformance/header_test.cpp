@@ -12,12 +12,15 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <sstream>
 
 #include "engines.hpp"
 #include "examples.hpp"
 #include "fld_grid.hpp"
-#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/dsl/fis.hpp"
+#include "fuzzy/engine/codegen.hpp"
+#include "fuzzy/engine/inference.hpp"
+#include "fuzzy/engine/system_program.hpp"
 #include "header_cases.hpp"
 
 namespace conformance {
@@ -148,6 +151,41 @@ TEST_CASE("the header fuzzc compiles from engines written for one construct each
       CHECK(finite > outputs / 2);
     }
   }
+}
+
+// The header test above checks that these terms' bits are fuzzylite's; this one that the
+// cheaper forms are taken where they are exact, so that a check that misses them fails.
+TEST_CASE("a triangle or trapezoid multiplies by its widths' reciprocals only where they are powers of two, and drops widths of 1",
+          "[conformance][header]") {
+  const fuzzy::System system = conformance::read_system(std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / "term_widths.fll");
+  const auto scalar = GENERATE(as<std::string>{}, "double", "float");
+  const std::string header = fuzzy::generate_header(fuzzy::compile(system), fuzzy::CodegenOptions{"", scalar, "test"});
+  // The term (one call) or the two terms side by side (one evaluation), as the call's comment names them.
+  const auto [terms, divisor] = GENERATE(table<std::string, std::string>({
+      {"X is unit", "one"},                          // 1 and 1
+      {"X is halves", "power_of_two"},               // 0.5 and 2
+      {"unit and halves", "power_of_two"},
+      {"X is open_left", "one"},                     // an infinite foot's side is 1 / 1
+      {"X is uneven", "any"},                        // 1 and 3
+      {"open_left and uneven", "any"},
+      {"X is eighth", "power_of_two"},               // 1 and 0.125
+      {"X is open_right", "power_of_two"},           // 2 and the infinite foot's 1
+      {"X is quarter", "power_of_two"},              // 0.25 and 1
+      {"open_right and quarter", "power_of_two"},
+      {"X is unit_sides", "one"},
+      {"X is thirds", "any"},
+      {"unit_sides and thirds", "any"},
+      {"X is flat_left", "any"},                     // a width of 0
+  }));
+  INFO(scalar << ": " << terms);
+  std::size_t calls = 0;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.ends_with("  // " + terms)) continue;
+    ++calls;
+    CHECK_THAT(line, Catch::Matchers::Contains(fmt::format("<O, divisor::{}>(", divisor)));
+  }
+  CHECK(calls == 1);
 }
 
 TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fis) gives the interpreter's outputs bit for bit",

@@ -255,7 +255,18 @@ struct near {
   P below, low, high, above;
 };
 
-template <class O, class T, class P>
+/// How a term divides by its widths (a triangle's b - a and c - b, ...), as fuzzc found them:
+/// where each is a power of two, x / w is x * (1 / w), the same rounding of the same quotient.
+enum class divisor { any, power_of_two, one };
+/// numerator / (rising ? rise : fall): the rise's and fall's widths picked, or their reciprocals.
+template <class O, divisor D, class T>
+FUZZC_INLINE T over_width(T numerator, typename O::mask rising, T rise, T fall) noexcept {
+  if constexpr (D == divisor::one) return numerator;
+  else if constexpr (D == divisor::power_of_two) return numerator * O::pick(rising, scalar(1) / rise, scalar(1) / fall);
+  else return numerator / O::pick(rising, rise, fall);
+}
+
+template <class O, divisor D, class T, class P>
 FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c,
                          const near<P>& at_d) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers, the
@@ -264,8 +275,8 @@ FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, cons
   const auto rising = x <= O::splat(at_b.below);  // lt(x, b)
   const T rise_numerator = a == -inf ? O::splat(1.0) : x - a;
   const T fall_numerator = d == inf ? O::splat(h * 1.0) : h * (d - x);
-  const T ratio = O::pick(rising, rise_numerator, fall_numerator) /
-                  O::pick(rising, a == -inf ? O::splat(1.0) : O::splat(b - a), d == inf ? O::splat(1.0) : O::splat(d - c));
+  const T ratio = over_width<O, D>(O::pick(rising, rise_numerator, fall_numerator), rising, a == -inf ? O::splat(1.0) : O::splat(b - a),
+                                   d == inf ? O::splat(1.0) : O::splat(d - c));
   const T rise = a == -inf ? O::splat(h * 1.0) : h * O::min_skip_nan(O::splat(1.0), ratio);
   T r = d == inf ? O::splat(h * 1.0) : O::splat(h * 0.0);
   r = O::pick(x <= O::splat(at_d.below), ratio, r);  // lt(x, d)
@@ -511,17 +522,17 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   using M = typename O::mask;
   const T s2 = in.FoodQuality;
   const T s3 = in.Service;
-  const T s4_s12 = O::width == 1 ? trapezoid<O>(s2, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
-  const T s4 = O::width == 1 ? s4_s12 : trapezoid<O>(s2, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // FoodQuality is Bad
-  const T s5_s8 = O::width == 1 ? trapezoid<O>(s3, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
-  const T s5 = O::width == 1 ? s5_s8 : trapezoid<O>(s3, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // Service is Bad
+  const T s4_s12 = O::width == 1 ? trapezoid<O, divisor::power_of_two>(s2, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
+  const T s4 = O::width == 1 ? s4_s12 : trapezoid<O, divisor::power_of_two>(s2, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // FoodQuality is Bad
+  const T s5_s8 = O::width == 1 ? trapezoid<O, divisor::power_of_two>(s3, T{0.0, 3.0}, T{1.0, 7.0}, T{3.0, 10.0}, T{7.0, 11.0}, T{1.0, 1.0}, near<T>{T{-1e-06, 2.999999}, T{-9.999999999999997e-07, 2.9999990000000003}, T{9.999999999999997e-07, 3.0000009999999997}, T{1e-06, 3.000001}}, near<T>{T{0.999999, 6.999999}, T{0.9999990000000001, 6.999999000000001}, T{1.000001, 7.000000999999999}, T{1.0000010000000001, 7.000001}}, near<T>{T{2.999999, 9.999998999999999}, T{2.9999990000000003, 9.999999}, T{3.0000009999999997, 10.000001}, T{3.000001, 10.000001000000001}}, near<T>{T{6.999999, 10.999998999999999}, T{6.999999000000001, 10.999999}, T{7.000000999999999, 11.000001}, T{7.000001, 11.000001000000001}}) : T{};  // Bad and Good
+  const T s5 = O::width == 1 ? s5_s8 : trapezoid<O, divisor::power_of_two>(s3, 0.0, 1.0, 3.0, 7.0, 1.0, near<scalar>{-1e-06, -9.999999999999997e-07, 9.999999999999997e-07, 1e-06}, near<scalar>{0.999999, 0.9999990000000001, 1.000001, 1.0000010000000001}, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001});  // Service is Bad
   const T s6 = s4 * s5;
   const M s7 = O::gt(s6, O::splat(0.0));  // mamdani_tip_calculator.fll:42 fires: if FoodQuality is Bad and Service is Bad then Tip is AboutTenPercent and CheckPlusTip is PlusAboutTenPercent
-  const T s8 = O::width == 1 ? O::second(s5_s8) : trapezoid<O>(s3, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // Service is Good
+  const T s8 = O::width == 1 ? O::second(s5_s8) : trapezoid<O, divisor::power_of_two>(s3, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // Service is Good
   const T s9 = s4 * s8;
   const M s10 = O::gt(s9, O::splat(0.0));  // mamdani_tip_calculator.fll:43 fires: if FoodQuality is Bad and Service is Good then Tip is AboutFifteenPercent and CheckPlusTip is PlusAboutFifteenPercent
   const M s11 = O::either(s7, s10);
-  const T s12 = O::width == 1 ? O::second(s4_s12) : trapezoid<O>(s2, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // FoodQuality is Good
+  const T s12 = O::width == 1 ? O::second(s4_s12) : trapezoid<O, divisor::power_of_two>(s2, 3.0, 7.0, 10.0, 11.0, 1.0, near<scalar>{2.999999, 2.9999990000000003, 3.0000009999999997, 3.000001}, near<scalar>{6.999999, 6.999999000000001, 7.000000999999999, 7.000001}, near<scalar>{9.999998999999999, 9.999999, 10.000001, 10.000001000000001}, near<scalar>{10.999998999999999, 10.999999, 11.000001, 11.000001000000001});  // FoodQuality is Good
   const T s13 = s12 * s5;
   const M s14 = O::gt(s13, O::splat(0.0));  // mamdani_tip_calculator.fll:44 fires: if FoodQuality is Good and Service is Bad then Tip is AboutFifteenPercent and CheckPlusTip is PlusAboutFifteenPercent
   const M s15 = O::either(s11, s14);
