@@ -769,9 +769,15 @@ class SystemWriter {
   };
 
   /// The scan `keyword` does, its result into `r`; `low` and `high` are the range's ends in T.
-  ScanCode scan(std::string_view keyword, bool finite, const std::string& low, const std::string& high, const std::string& r) {
+  /// `lanes_free`: one output in one evaluation, whose second lane the centroid may use.
+  ScanCode scan(std::string_view keyword, bool finite, const std::string& low, const std::string& high, const std::string& r,
+                bool lanes_free = false) {
     ScanCode c;
-    if (keyword == "Centroid") {
+    if (keyword == "Centroid" && lanes_free) {  // the same two sums, one vector addition a sample (y * 1.0 is y)
+      body_line(c.start, "T sums = O::splat(0.0);  // the moment in the first lane, the area in the second");
+      body_line(c.step, "sums = sums + y * T{{x[0], 1.0}};");
+      body_line(c.result, "{} = T{{sums[0] / sums[1]}};", r);
+    } else if (keyword == "Centroid") {
       body_line(c.start, "T area = O::splat(0.0), moment = O::splat(0.0);");
       body_line(c.step, "moment = moment + y * x;");
       body_line(c.step, "area = area + y;");
@@ -861,11 +867,12 @@ class SystemWriter {
 
   /// A sequential scan of one output.
   void scan_one(std::string& body, const SystemProgram::Output& out, std::size_t o, std::string_view keyword, const std::string& r) {
-    const ScanCode code = scan(keyword, finite_set(out), fmt::format("O::splat({})", lit(out.low)), fmt::format("O::splat({})", lit(out.high)), r);
+    const std::string low = fmt::format("O::splat({})", lit(out.low)), high = fmt::format("O::splat({})", lit(out.high));
+    const ScanCode code = scan(keyword, finite_set(out), low, high, r), one = scan(keyword, finite_set(out), low, high, r, true);
     degrees(body, out, o);
     body_line(body, "    if constexpr (O::width == 1) {{");
-    scan_vectors(body, {o}, code);
-    indented(body, code.result, "      ");
+    scan_vectors(body, {o}, one);
+    indented(body, one.result, "      ");
     body_line(body, "    }} else {{");
     std::string samples;
     scan_samples(samples, out, o, code);
