@@ -210,8 +210,11 @@ constexpr std::array snorms{
     ExpressionCode{"AlgebraicSum", "{a} + {b} - ({a} * {b})", ""},
     ExpressionCode{"BoundedSum", "O::min_skip_nan(O::splat(1.0), {a} + {b})", ""},
     ExpressionCode{"DrasticSum", "O::pick(O::eq(O::min_skip_nan({a}, {b}), O::splat(0.0)), O::max_skip_nan({a}, {b}), O::splat(1.0))", ""},
-    ExpressionCode{"EinsteinSum", "({a} + {b}) / (1.0 + {a} * {b})", ""},
-    ExpressionCode{"HamacherSum", "O::pick(O::eq({a} * {b}, O::splat(1.0)), O::splat(1.0), ({a} + {b} - 2.0 * {a} * {b}) / (1.0 - {a} * {b}))", ""},
+    // From +0 both are (0 + b) / 1 for finite b (0 * b is a zero, 0 + b never -0) and NaN for
+    // infinite or NaN b (0 * b is NaN): (0 + b) + 0 * b, without the division.
+    ExpressionCode{"EinsteinSum", "({a} + {b}) / (1.0 + {a} * {b})", "", "(0.0 + {b}) + 0.0 * {b}"},
+    ExpressionCode{"HamacherSum", "O::pick(O::eq({a} * {b}, O::splat(1.0)), O::splat(1.0), ({a} + {b} - 2.0 * {a} * {b}) / (1.0 - {a} * {b}))", "",
+                   "(0.0 + {b}) + 0.0 * {b}"},
     ExpressionCode{"Maximum", "O::max_skip_nan({a}, {b})", ""},
     ExpressionCode{"NilpotentMaximum", "O::pick(O::lt({a} + {b}, O::splat(1.0)), O::max_skip_nan({a}, {b}), O::splat(1.0))", ""},
     ExpressionCode{"NormalizedSum", "({a} + {b}) / O::max_skip_nan(O::splat(1.0), {a} + {b})", ""},

@@ -48,6 +48,9 @@ struct ExpressionCode {
   std::string_view keyword;
   std::string_view expression;
   std::string_view calls;
+  /// An s-norm's expression with {a} = +0 (an output's set before its first term), where a
+  /// shorter one gives the same bits for every {b}; empty where none does.
+  std::string_view from_zero = "";
 };
 [[nodiscard]] std::optional<ExpressionCode> hedge_code(std::string_view keyword);
 [[nodiscard]] std::optional<ExpressionCode> tnorm_code(std::string_view keyword);

@@ -675,7 +675,8 @@ class SystemWriter {
       const std::string implication = fold_plan.plain_min[k] ? fmt::format("{}::min({}, {})", ops, t, degree(k))
                                                              : in(expand(system_code::tnorm_code(tnorm_specs()[a.implication].keyword)->expression, t, degree(k)));
       body_line(body, "{}const {} {} = {};  // {}", indent, value, implied, implication, p_.terms[a.term].name);
-      const std::string combined = fold_plan.plain_max ? fmt::format("{}::max({}, {})", ops, y, implied) : in(expand(aggregate->expression, y, implied));
+      const std::string_view aggregation = k == 0 && !aggregate->from_zero.empty() ? aggregate->from_zero : aggregate->expression;
+      const std::string combined = fold_plan.plain_max ? fmt::format("{}::max({}, {})", ops, y, implied) : in(expand(aggregation, y, implied));
       if (fold_plan.zero_degree)
         body_line(body, "{}{} = {};", indent, y, combined);
       else
