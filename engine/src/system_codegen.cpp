@@ -795,27 +795,30 @@ class SystemWriter {
       body_line(c.result, "{} = x_at;", r);
     } else {  // MeanOfMaximum
       body_line(c.start, "T y_max = O::splat(-1.0), x_smallest = {}, x_largest = {};", low, high);
+      std::string moves, plateau;  // where x_largest moves to x; same_plateau's next value
       if (finite) {
         // The set is a finite number at every sample, so with d = y - y_max computed once
-        // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive.
+        // fuzzylite's three tests are d >= e (gt), |d| < e (eq) and d <= -e (lt), exclusive
+        // (an infinite d is gt or lt). Then the plateau goes on where gt, or where it was on
+        // and not lt (d > -e), and ends where lt: it is on exactly where fuzzylite moves x_largest.
         body_line(c.start, "M same_plateau = O::never();  // on the first plateau at the maximum");
         body_line(c.step, "const T d = y - y_max;");
         body_line(c.step, "const M higher = d >= O::splat(tolerance);");
-        body_line(c.step, "const M level = O::both(same_plateau, O::fabs(d) < O::splat(tolerance));");
-        body_line(c.step, "const M lower = d <= O::splat(-tolerance);");
+        body_line(c.step, "const M on = O::either(higher, O::both(same_plateau, d > O::splat(-tolerance)));");
+        moves = "on";
+        plateau = "on";
       } else {
         body_line(c.start, "T same_plateau = O::splat(0.0);  // 1 while on the first plateau at the maximum (a value: GCC splits loop-carried masks)");
         body_line(c.step, "const M higher = O::gt(y, y_max);");
         body_line(c.step, "const M level = O::both(O::negate(higher), O::both(same_plateau > O::splat(0.5), O::eq(y, y_max)));");
         body_line(c.step, "const M lower = O::both(O::negate(O::either(higher, level)), O::lt(y, y_max));");
+        moves = "O::either(higher, level)";
+        plateau = "O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau))";
       }
       body_line(c.step, "x_smallest = O::pick(higher, x, x_smallest);");
-      body_line(c.step, "x_largest = O::pick(O::either(higher, level), x, x_largest);");
+      body_line(c.step, "x_largest = O::pick({}, x, x_largest);", moves);
       body_line(c.step, "y_max = O::pick(higher, y, y_max);");
-      if (finite)
-        body_line(c.step, "same_plateau = O::either(higher, O::both(same_plateau, O::negate(lower)));");
-      else
-        body_line(c.step, "same_plateau = O::pick(higher, O::splat(1.0), O::pick(lower, O::splat(0.0), same_plateau));");
+      body_line(c.step, "same_plateau = {};", plateau);
       body_line(c.result, "{} = 0.5 * (x_largest + x_smallest);", r);
     }
     return c;
