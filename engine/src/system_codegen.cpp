@@ -12,10 +12,11 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <regex>
-#include <initializer_list>
 #include <set>
+#include <utility>
 
 #include "codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
@@ -1463,6 +1464,19 @@ class SystemWriter {
     for (const auto& v : p_.outputs) line("  scalar* {};", v.name);
     line("}};");
     line("");
+    if (state) {
+      line("namespace detail {{");
+      line("/// A field of the states from `states` on, one a lane. Filled in a vector of its own: GCC 12");
+      line("/// at -O3 warns that lane writes into a member of a value-initialised struct read it first.");
+      line("template <class S, class F>");
+      line("FUZZC_INLINE wide lanes_of(const S* states, F field) noexcept {{");
+      line("  wide v{{}};");
+      line("  for (std::size_t j = 0; j < sizeof(wide) / sizeof(scalar); ++j) v[j] = field(states[j]);");
+      line("  return v;");
+      line("}}");
+      line("}}  // namespace detail");
+      line("");
+    }
     line("/// out[i] = evaluate(in[i]{}) for i < n, FUZZC_BATCH_BYTES of states at a time, each element", state ? ", states[i]" : "");
     line("/// equal to evaluate()'s{}.", state ? " (one State per stream)" : "");
     line("inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n{}) noexcept {{", state ? ", State* states" : "");
@@ -1470,14 +1484,14 @@ class SystemWriter {
     line("  std::size_t i = 0;");
     line("  for (; i + width <= n; i += width) {{");
     line("    detail::In<detail::wide> x{{}};");
-    if (state) line("    detail::Memory<detail::wide> memory{{}};");
+    if (state) {
+      line("    detail::Memory<detail::wide> memory{{}};");
+      for (const auto& v : p_.outputs)
+        for (const std::string_view part : {"value", "last_finite"})
+          line("    memory.{0}.{1} = detail::lanes_of(states + i, [](const State& s) {{ return s.{0}.{1}; }});", part, v.name);
+    }
     line("    for (std::size_t j = 0; j < width; ++j) {{");
     for (const auto& v : p_.inputs) line("      x.{0}[j] = in.{0}[i + j];", v.name);
-    if (state)
-      for (const auto& v : p_.outputs) {
-        line("      memory.value.{0}[j] = states[i + j].value.{0};", v.name);
-        line("      memory.last_finite.{0}[j] = states[i + j].last_finite.{0};", v.name);
-      }
     line("    }}");
     line("    const detail::Out<detail::wide> y = detail::evaluate<detail::vector_ops<detail::wide>>(x{});", state ? ", memory" : "");
     line("    for (std::size_t j = 0; j < width; ++j) {{");
