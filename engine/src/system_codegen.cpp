@@ -38,6 +38,7 @@ std::string lower(std::string_view s) {
 /// v as a C++ literal of the header's scalar: double, or float (v rounded to float first,
 /// then its shortest digits, suffixed f).
 std::string literal(double v, bool single) {
+  if (single) v = static_cast<float>(v);  // beyond float's range: an infinity
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   std::string text = single ? fmt::format("{}", static_cast<float>(v)) : shortest(v);

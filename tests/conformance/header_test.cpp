@@ -158,34 +158,40 @@ TEST_CASE("the header fuzzc compiles from engines written for one construct each
 TEST_CASE("a triangle or trapezoid multiplies by its widths' reciprocals only where they are powers of two, and drops widths of 1",
           "[conformance][header]") {
   const fuzzy::System system = conformance::read_system(std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / "term_widths.fll");
-  const auto scalar = GENERATE(as<std::string>{}, "double", "float");
-  const std::string header = fuzzy::generate_header(fuzzy::compile(system), fuzzy::CodegenOptions{"", scalar, "test"});
-  // The term (one call) or the two terms side by side (one evaluation), as the call's comment names them.
-  const auto [terms, divisor] = GENERATE(table<std::string, std::string>({
-      {"X is unit", "one"},                          // 1 and 1
-      {"X is halves", "power_of_two"},               // 0.5 and 2
-      {"unit and halves", "power_of_two"},
-      {"X is open_left", "one"},                     // an infinite foot's side is 1 / 1
-      {"X is uneven", "any"},                        // 1 and 3
-      {"open_left and uneven", "any"},
-      {"X is eighth", "power_of_two"},               // 1 and 0.125
-      {"X is open_right", "power_of_two"},           // 2 and the infinite foot's 1
-      {"X is quarter", "power_of_two"},              // 0.25 and 1
-      {"open_right and quarter", "power_of_two"},
-      {"X is unit_sides", "one"},
-      {"X is thirds", "any"},
-      {"unit_sides and thirds", "any"},
-      {"X is flat_left", "any"},                     // a width of 0
+  // The term (one call) or the two terms side by side (one evaluation), as the call's comment
+  // names them, and the form in a double header and in a float header.
+  const auto [terms, in_double, in_float] = GENERATE(table<std::string, std::string, std::string>({
+      {"X is unit", "one", "one"},                          // 1 and 1
+      {"X is halves", "power_of_two", "power_of_two"},      // 0.5 and 2
+      {"unit and halves", "power_of_two", "power_of_two"},
+      {"X is open_left", "one", "one"},                     // an infinite foot's side is 1 / 1
+      {"X is uneven", "any", "any"},                        // 1 and 3
+      {"open_left and uneven", "any", "any"},
+      {"X is eighth", "power_of_two", "power_of_two"},      // 1 and 0.125
+      {"X is huge_foot", "any", "power_of_two"},            // 1e39 and 2; in float -inf's 1 and 2
+      {"eighth and huge_foot", "any", "power_of_two"},
+      {"X is open_right", "power_of_two", "power_of_two"},  // 2 and the infinite foot's 1
+      {"X is quarter", "power_of_two", "power_of_two"},     // 0.25 and 1
+      {"open_right and quarter", "power_of_two", "power_of_two"},
+      {"X is unit_sides", "one", "one"},
+      {"X is thirds", "any", "any"},
+      {"unit_sides and thirds", "any", "any"},
+      {"X is flat_left", "any", "any"},                     // a width of 0
   }));
-  INFO(scalar << ": " << terms);
-  std::size_t calls = 0;
-  std::istringstream lines(header);
-  for (std::string line; std::getline(lines, line);) {
-    if (!line.ends_with("  // " + terms)) continue;
-    ++calls;
-    CHECK_THAT(line, Catch::Matchers::Contains(fmt::format("<O, divisor::{}>(", divisor)));
+  for (const std::string scalar : {"double", "float"}) {
+    const std::string header = fuzzy::generate_header(fuzzy::compile(system), fuzzy::CodegenOptions{"", scalar, "test"});
+    const std::string& divisor = scalar == "double" ? in_double : in_float;
+    INFO(scalar << ": " << terms);
+    std::size_t calls = 0;
+    std::istringstream lines(header);
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.ends_with("  // " + terms)) continue;
+      ++calls;
+      CHECK_THAT(line, Catch::Matchers::Contains(fmt::format("<O, divisor::{}>(", divisor)));
+      CHECK_THAT(line, !Catch::Matchers::Contains("inf.0"));  // a number beyond float's range is written -inf
+    }
+    CHECK(calls == 1);
   }
-  CHECK(calls == 1);
 }
 
 TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fis) gives the interpreter's outputs bit for bit",
