@@ -14,6 +14,7 @@ add_library(fuzzc_engine
   src/system_program.cpp
   src/system_program_eval.cpp
   src/fis_names.cpp
+  src/mirror.cpp
 )
 add_library(fuzzc::engine ALIAS fuzzc_engine)
 target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

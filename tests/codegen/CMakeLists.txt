@@ -11,7 +11,7 @@ fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q31 SCALAR q31 LANG c)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/generated_models)
 
-add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp c_header_test.cpp c_evaluate.c c_fixed.c)
+add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp mirror_test.cpp c_header_test.cpp c_evaluate.c c_fixed.c)
 target_link_libraries(codegen_tests PRIVATE catch_main generated_models fuzzc::dsl fuzzc::engine anexo_b_oracle fmt::fmt)
 target_compile_definitions(codegen_tests PRIVATE FUZZC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(codegen_tests)
