@@ -9,6 +9,7 @@
 #include <set>
 
 #include "codegen_common.hpp"
+#include "fuzzy/engine/mirror.hpp"
 
 namespace fuzzy {
 namespace {
@@ -165,6 +166,8 @@ class Writer : codegen_detail::Emitter {
     line("}};");
     line("");
     evaluate_template();
+    const auto mirror = find_mirrored_outputs(p_);
+    if (mirror) evaluate_mirrored(*mirror);
     line("}}  // namespace detail");
     line("");
     std::string fields, results;
@@ -172,6 +175,14 @@ class Writer : codegen_detail::Emitter {
     for (const auto& v : p_.outputs) results += fmt::format("{}r.{}", results.empty() ? "" : ", ", v.name);
     line("/// The outputs at `in`; an output none of whose rules fire takes its default.");
     line("constexpr Outputs evaluate(const Inputs& in) noexcept {{");
+    if (mirror) {
+      line("#if defined(FUZZC_VECTORS)");
+      line("  if (!__builtin_is_constant_evaluated()) {{");
+      line("    const detail::Out<scalar> r = detail::evaluate_mirrored(detail::In<scalar>{{{}}});", fields);
+      line("    return Outputs{{{}}};", results);
+      line("  }}");
+      line("#endif");
+    }
     line("  const detail::Out<scalar> r = detail::evaluate<detail::lanes>(detail::In<scalar>{{{}}});", fields);
     line("  return Outputs{{{}}};", results);
     line("}}");
@@ -191,20 +202,123 @@ class Writer : codegen_detail::Emitter {
     for (std::size_t s = 0; s < p_.steps.size(); ++s) line("  const T {} = {};", names_[p_.step_slot(s)], step(p_.steps[s], "Ops::lo", "Ops::hi"));
     line("");
     line("  Out<T> out{{}};");
-    const auto finish = defuzzifier_specs[p_.operators.defuzzifier].code;
     for (const auto& output : p_.outputs) {
       line("  {{  // {}: {}", output.name, defuzzifier_specs[p_.operators.defuzzifier].meaning);
       term_comments(output, "    ", "//", "");
-      line("    const T num = {};", numerator(output, "Ops::splat(0)"));
-      line("    const T den = {};", denominator(output, "Ops::splat(0)"));
-      line("    out.{} = Ops::fired_or(den, {}, Ops::splat({}));", output.name,
-           fmt::format(fmt::runtime(finish), fmt::arg("num", "num"), fmt::arg("den", "den"), fmt::arg("hi", "Ops::hi"),
-                       fmt::arg("tiny", "Ops::splat(std::numeric_limits<scalar>::denorm_min())")),
-           number(output.default_value));
+      defuzzify(output, "T", "Ops", names_, fmt::format("out.{} =", output.name));
       line("  }}");
     }
     line("  return out;");
     line("}}");
+    line("");
+  }
+
+  /// num, den and `assign` the defuzzified value, over type T with arithmetic Ops.
+  void defuzzify(const Program::Output& output, std::string_view type, std::string_view ops, const std::vector<std::string>& names,
+                 std::string_view assign) {
+    const auto zero = fmt::format("{}::splat(0)", ops);
+    line("    const {} num = {};", type, numerator(output, zero, names));
+    line("    const {} den = {};", type, denominator(output, zero, names));
+    line("    {} {}::fired_or(den, {}, {}::splat({}));", assign, ops,
+         fmt::format(fmt::runtime(defuzzifier_specs[p_.operators.defuzzifier].code), fmt::arg("num", "num"), fmt::arg("den", "den"),
+                     fmt::arg("hi", fmt::format("{}::hi", ops)),
+                     fmt::arg("tiny", fmt::format("{}::splat(std::numeric_limits<scalar>::denorm_min())", ops))),
+         ops, number(output.default_value));
+  }
+
+  /// Per slot: whether the activations of `outputs` read it (directly or through other steps).
+  [[nodiscard]] std::vector<bool> slots_read(const std::vector<std::size_t>& outputs) const {
+    std::vector<bool> read(p_.slot_count(), false);
+    for (const auto o : outputs)
+      for (const auto& term : p_.outputs[o].terms) read[term.activation] = true;
+    for (std::size_t s = p_.steps.size(); s-- > 0;)
+      if (read[p_.step_slot(s)]) read[p_.steps[s].a] = read[p_.steps[s].b] = true;
+    return read;
+  }
+
+  /// The single evaluation of a system with mirrored outputs (fuzzy::find_mirrored_outputs):
+  /// the first one's steps run on pairs of memberships, so each min or max
+  /// instruction computes both outputs' — the same operations on each lane.
+  void evaluate_mirrored(const MirroredOutputs& mirror) {
+    const auto& first = p_.outputs[mirror.first];
+    const auto& second = p_.outputs[mirror.second];
+    const auto paired = slots_read({mirror.first});
+    std::vector<std::size_t> others;
+    for (std::size_t o = 0; o < p_.outputs.size(); ++o)
+      if (o != mirror.first && o != mirror.second) others.push_back(o);
+    const auto unpaired = slots_read(others);
+    std::vector<bool> computed(p_.slot_count(), false);  // the scalar memberships needed
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
+      const auto slot = Program::membership_slot(m);
+      if (paired[slot]) computed[slot] = computed[mirror.partner[slot]] = true;
+      if (unpaired[slot]) computed[slot] = true;
+    }
+    std::vector<std::string> pair_names(p_.slot_count());
+    pair_names[Program::zero_slot] = "pairs::splat(0)";
+    pair_names[Program::one_slot] = "pairs::splat(1)";
+    std::vector<std::string> renamed;
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
+      const auto slot = Program::membership_slot(m);
+      const auto partner = mirror.partner[slot];
+      pair_names[slot] = partner == slot ? names_[slot] + "_both" : fmt::format("{}_and_{}", names_[slot], names_[partner]);
+      if (paired[slot] && partner != slot) renamed.push_back(fmt::format("{} -> {}", names_[slot], names_[partner]));
+    }
+    for (std::size_t s = 0; s < p_.steps.size(); ++s) pair_names[p_.step_slot(s)] = fmt::format("p{}", s);
+
+    line("#if defined(FUZZC_VECTORS)");
+    line("// {} is {}'s function of other memberships: fuzzc checked that each of its", second.name, first.name);
+    line("// terms' activations is the same min/max polynomial of them, renamed so:");
+    std::string row;
+    for (const auto& pair : renamed) {
+      if (!row.empty() && row.size() + pair.size() > 84) {
+        line("//  {},", row);
+        row.clear();
+      }
+      row += (row.empty() ? " " : ", ") + pair;
+    }
+    line("//  {}.", row);
+    line("// So one evaluation runs {}'s steps on pairs of memberships, {} in lane 0", first.name, first.name);
+    line("// and {} in lane 1: each lane does what evaluate<lanes> does for its output.", second.name);
+    if (single_) {
+      line("// Lanes 2 and 3 repeat them: with zeros there, den's floor would be a denormal,");
+      line("// and x86 divides by a denormal in microcode, many times slower.");
+    }
+    line("typedef scalar pair __attribute__((vector_size(16)));");
+    line("using pairs = vector_ops<pair>;");
+    line("");
+    line("FUZZC_INLINE Out<scalar> evaluate_mirrored(const In<scalar>& in) noexcept {{");
+    line("  using Ops = lanes;");
+    line("  using T = scalar;");
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m)
+      if (computed[Program::membership_slot(m)])
+        line("  const T {} = {};", names_[Program::membership_slot(m)],
+             membership(m, fmt::format("in.{}", p_.inputs[p_.memberships[m].input].name), "Ops::lo", "Ops::mu"));
+    line("");
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
+      const auto slot = Program::membership_slot(m);
+      const auto lanes = fmt::format("{}, {}", names_[slot], names_[mirror.partner[slot]]);
+      if (paired[slot]) line("  const pair {} = pair{{{}}};", pair_names[slot], single_ ? fmt::format("{}, {}", lanes, lanes) : lanes);
+    }
+    line("");
+    for (std::size_t s = 0; s < p_.steps.size(); ++s)
+      if (paired[p_.step_slot(s)]) line("  const pair {} = {};", pair_names[p_.step_slot(s)], step(p_.steps[s], "pairs::lo", "pairs::hi", pair_names));
+    for (std::size_t s = 0; s < p_.steps.size(); ++s)
+      if (unpaired[p_.step_slot(s)]) line("  const T {} = {};", names_[p_.step_slot(s)], step(p_.steps[s], "Ops::lo", "Ops::hi"));
+    line("");
+    line("  Out<scalar> out{{}};");
+    line("  {{  // {} and {}", first.name, second.name);
+    defuzzify(first, "pair", "pairs", pair_names, "const pair both =");
+    line("    out.{} = both[0];", first.name);
+    line("    out.{} = both[1];", second.name);
+    line("  }}");
+    for (const auto o : others) {
+      line("  {{  // {}", p_.outputs[o].name);
+      defuzzify(p_.outputs[o], "T", "Ops", names_, fmt::format("out.{} =", p_.outputs[o].name));
+      line("  }}");
+    }
+    line("  return out;");
+    line("}}");
+    line("#endif");
     line("");
   }
 

@@ -80,10 +80,10 @@ std::string Emitter::membership(std::size_t m, const std::string& x, std::string
   return fmt::format("{}({})", mu, one_edge ? ramp(r[0], x) : fmt::format("{}({}, {})", lo, ramp(r[0], x), ramp(r[1], x)));
 }
 
-std::string Emitter::step(const Program::Step& s, std::string_view lo, std::string_view hi) const {
+std::string Emitter::step(const Program::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const {
   const auto code = s.kind == Program::StepKind::conjoin ? conjunction_specs[p_.operators.conjunction].code
                                                          : aggregation_specs[p_.operators.aggregation].code;
-  return fmt::format(fmt::runtime(code), fmt::arg("a", names_[s.a]), fmt::arg("b", names_[s.b]), fmt::arg("lo", lo), fmt::arg("hi", hi));
+  return fmt::format(fmt::runtime(code), fmt::arg("a", names[s.a]), fmt::arg("b", names[s.b]), fmt::arg("lo", lo), fmt::arg("hi", hi));
 }
 
 void Emitter::term_comments(const Program::Output& output, std::string_view indent, std::string_view open, std::string_view close) {
@@ -94,16 +94,16 @@ void Emitter::term_comments(const Program::Output& output, std::string_view inde
   }
 }
 
-std::string Emitter::numerator(const Program::Output& output, const std::string& zero) const {
+std::string Emitter::numerator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
   std::vector<std::string> products;  // summed pairwise, as every fuzzc evaluator does
   for (const auto& term : output.terms)
-    if (term.value != 0.0) products.push_back(fmt::format("{} * {}", names_[term.activation], number(term.value)));
+    if (term.value != 0.0) products.push_back(fmt::format("{} * {}", names[term.activation], number(term.value)));
   return pairwise_sum_text(products, zero);
 }
 
-std::string Emitter::denominator(const Program::Output& output, const std::string& zero) const {
+std::string Emitter::denominator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
   std::vector<std::string> activations;
-  for (const auto& term : output.terms) activations.push_back(names_[term.activation]);
+  for (const auto& term : output.terms) activations.push_back(names[term.activation]);
   return pairwise_sum_text(activations, zero);
 }
 

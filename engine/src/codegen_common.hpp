@@ -39,12 +39,16 @@ class Emitter {
   /// The membership of slot m's term of `x`, with `lo` and `mu` naming the arithmetic.
   [[nodiscard]] std::string membership(std::size_t m, const std::string& x, std::string_view lo, std::string_view mu) const;
   /// One step's expression, with `lo` and `hi` naming the header's min and max.
-  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi) const;
+  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi) const { return step(s, lo, hi, names_); }
+  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const;
   /// The rules that conclude each term, as comments; and the pairwise sums of
   /// Σ act·value and Σ act of `output`.
   void term_comments(const Program::Output& output, std::string_view indent, std::string_view open, std::string_view close);
-  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero) const;
-  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero) const;
+  /// Both over names_ unless given the slots' names.
+  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero) const { return numerator(output, zero, names_); }
+  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
+  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero) const { return denominator(output, zero, names_); }
+  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
   [[nodiscard]] std::string source_file() const;
 
   const Program& p_;

@@ -518,10 +518,161 @@ FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {
   return out;
 }
 
+#if defined(FUZZC_VECTORS)
+// e_left is e_right's function of other memberships: fuzzc checked that each of its
+// terms' activations is the same min/max polynomial of them, renamed so:
+//   vel_right_N -> vel_left_N, vel_right_Z -> vel_left_Z, vel_right_P -> vel_left_P,
+//   curv_N -> curv_P, curv_P -> curv_N.
+// So one evaluation runs e_right's steps on pairs of memberships, e_right in lane 0
+// and e_left in lane 1: each lane does what evaluate<lanes> does for its output.
+typedef scalar pair __attribute__((vector_size(16)));
+using pairs = vector_ops<pair>;
+
+FUZZC_INLINE Out<scalar> evaluate_mirrored(const In<scalar>& in) noexcept {
+  using Ops = lanes;
+  using T = scalar;
+  const T phi3_N = Ops::mu((0.0 - in.phi3) * 90.90909090909092);
+  const T phi3_Z = Ops::mu(Ops::lo((in.phi3 + 0.011) * 90.90909090909092, (0.011 - in.phi3) * 90.90909090909092));
+  const T phi3_P = Ops::mu(in.phi3 * 90.90909090909092);
+  const T phi3_dot_N = Ops::mu((0.0 - in.phi3_dot) * 12.5);
+  const T phi3_dot_Z = Ops::mu(Ops::lo((in.phi3_dot + 0.08) * 12.5, (0.08 - in.phi3_dot) * 12.5));
+  const T phi3_dot_P = Ops::mu(in.phi3_dot * 12.5);
+  const T vel_right_N = Ops::mu((0.0 - in.vel_right) * 1.1111111111111112);
+  const T vel_right_Z = Ops::mu(Ops::lo((in.vel_right + 0.9) * 1.1111111111111112, (0.9 - in.vel_right) * 1.1111111111111112));
+  const T vel_right_P = Ops::mu(in.vel_right * 1.1111111111111112);
+  const T vel_left_N = Ops::mu((0.0 - in.vel_left) * 1.1111111111111112);
+  const T vel_left_Z = Ops::mu(Ops::lo((in.vel_left + 0.9) * 1.1111111111111112, (0.9 - in.vel_left) * 1.1111111111111112));
+  const T vel_left_P = Ops::mu(in.vel_left * 1.1111111111111112);
+  const T curv_N = Ops::mu((0.0 - in.curv) * 3.3333333333333335);
+  const T curv_Z = Ops::mu(Ops::lo((in.curv + 0.3) * 3.3333333333333335, (0.3 - in.curv) * 3.3333333333333335));
+  const T curv_P = Ops::mu(in.curv * 3.3333333333333335);
+
+  const pair phi3_N_both = pair{phi3_N, phi3_N};
+  const pair phi3_Z_both = pair{phi3_Z, phi3_Z};
+  const pair phi3_P_both = pair{phi3_P, phi3_P};
+  const pair phi3_dot_N_both = pair{phi3_dot_N, phi3_dot_N};
+  const pair phi3_dot_Z_both = pair{phi3_dot_Z, phi3_dot_Z};
+  const pair phi3_dot_P_both = pair{phi3_dot_P, phi3_dot_P};
+  const pair vel_right_N_and_vel_left_N = pair{vel_right_N, vel_left_N};
+  const pair vel_right_Z_and_vel_left_Z = pair{vel_right_Z, vel_left_Z};
+  const pair vel_right_P_and_vel_left_P = pair{vel_right_P, vel_left_P};
+  const pair curv_N_and_curv_P = pair{curv_N, curv_P};
+  const pair curv_Z_both = pair{curv_Z, curv_Z};
+  const pair curv_P_and_curv_N = pair{curv_P, curv_N};
+
+  const pair p0 = pairs::hi(curv_Z_both, curv_P_and_curv_N);
+  const pair p1 = pairs::lo(phi3_dot_N_both, p0);
+  const pair p2 = pairs::lo(phi3_dot_Z_both, curv_P_and_curv_N);
+  const pair p3 = pairs::hi(p1, p2);
+  const pair p4 = pairs::lo(vel_right_N_and_vel_left_N, p3);
+  const pair p5 = pairs::lo(phi3_N_both, p4);
+  const pair p6 = pairs::lo(vel_right_Z_and_vel_left_Z, p0);
+  const pair p7 = pairs::lo(vel_right_N_and_vel_left_N, curv_N_and_curv_P);
+  const pair p8 = pairs::hi(p6, p7);
+  const pair p9 = pairs::lo(phi3_dot_N_both, p8);
+  const pair p10 = pairs::lo(vel_right_N_and_vel_left_N, curv_Z_both);
+  const pair p11 = pairs::lo(vel_right_Z_and_vel_left_Z, curv_P_and_curv_N);
+  const pair p12 = pairs::hi(p10, p11);
+  const pair p13 = pairs::lo(phi3_dot_Z_both, p12);
+  const pair p14 = pairs::lo(phi3_dot_P_both, vel_right_N_and_vel_left_N);
+  const pair p15 = pairs::lo(curv_P_and_curv_N, p14);
+  const pair p16 = pairs::hi(p13, p15);
+  const pair p17 = pairs::hi(p9, p16);
+  const pair p18 = pairs::lo(phi3_N_both, p17);
+  const pair p19 = pairs::lo(phi3_Z_both, p4);
+  const pair p20 = pairs::hi(p18, p19);
+  const pair p21 = pairs::lo(vel_right_P_and_vel_left_P, p0);
+  const pair p22 = pairs::lo(vel_right_Z_and_vel_left_Z, curv_N_and_curv_P);
+  const pair p23 = pairs::hi(p21, p22);
+  const pair p24 = pairs::lo(phi3_dot_N_both, p23);
+  const pair p25 = pairs::lo(vel_right_Z_and_vel_left_Z, curv_Z_both);
+  const pair p26 = pairs::lo(vel_right_P_and_vel_left_P, curv_P_and_curv_N);
+  const pair p27 = pairs::hi(p7, p25);
+  const pair p28 = pairs::hi(p26, p27);
+  const pair p29 = pairs::lo(phi3_dot_Z_both, p28);
+  const pair p30 = pairs::hi(curv_N_and_curv_P, curv_Z_both);
+  const pair p31 = pairs::lo(vel_right_N_and_vel_left_N, p30);
+  const pair p32 = pairs::hi(p11, p31);
+  const pair p33 = pairs::lo(phi3_dot_P_both, p32);
+  const pair p34 = pairs::hi(p29, p33);
+  const pair p35 = pairs::hi(p24, p34);
+  const pair p36 = pairs::lo(phi3_N_both, p35);
+  const pair p37 = pairs::lo(phi3_Z_both, p17);
+  const pair p38 = pairs::lo(phi3_P_both, p4);
+  const pair p39 = pairs::hi(p37, p38);
+  const pair p40 = pairs::hi(p36, p39);
+  const pair p41 = pairs::lo(phi3_Z_both, phi3_dot_Z_both);
+  const pair p42 = pairs::lo(vel_right_P_and_vel_left_P, p41);
+  const pair p43 = pairs::lo(curv_P_and_curv_N, p42);
+  const pair p44 = pairs::lo(phi3_dot_P_both, p30);
+  const pair p45 = pairs::lo(phi3_dot_Z_both, curv_N_and_curv_P);
+  const pair p46 = pairs::hi(p44, p45);
+  const pair p47 = pairs::lo(phi3_N_both, p46);
+  const pair p48 = pairs::lo(phi3_dot_N_both, curv_N_and_curv_P);
+  const pair p49 = pairs::lo(phi3_dot_Z_both, curv_Z_both);
+  const pair p50 = pairs::lo(phi3_dot_P_both, curv_P_and_curv_N);
+  const pair p51 = pairs::hi(p48, p49);
+  const pair p52 = pairs::hi(p50, p51);
+  const pair p53 = pairs::lo(phi3_Z_both, p52);
+  const pair p54 = pairs::lo(phi3_P_both, p3);
+  const pair p55 = pairs::hi(p53, p54);
+  const pair p56 = pairs::hi(p47, p55);
+  const pair p57 = pairs::lo(vel_right_Z_and_vel_left_Z, p56);
+  const pair p58 = pairs::lo(phi3_P_both, p52);
+  const pair p59 = pairs::lo(phi3_Z_both, p44);
+  const pair p60 = pairs::hi(p58, p59);
+  const pair p61 = pairs::lo(vel_right_N_and_vel_left_N, p60);
+  const pair p62 = pairs::lo(phi3_N_both, p52);
+  const pair p63 = pairs::lo(phi3_Z_both, p1);
+  const pair p64 = pairs::hi(p62, p63);
+  const pair p65 = pairs::lo(vel_right_P_and_vel_left_P, p64);
+  const pair p66 = pairs::hi(p61, p65);
+  const pair p67 = pairs::hi(p57, p66);
+  const pair p68 = pairs::lo(vel_right_N_and_vel_left_N, p41);
+  const pair p69 = pairs::lo(curv_N_and_curv_P, p68);
+  const pair p70 = pairs::lo(phi3_P_both, p35);
+  const pair p71 = pairs::lo(vel_right_Z_and_vel_left_Z, p30);
+  const pair p72 = pairs::hi(p26, p71);
+  const pair p73 = pairs::lo(phi3_dot_P_both, p72);
+  const pair p74 = pairs::lo(vel_right_P_and_vel_left_P, curv_Z_both);
+  const pair p75 = pairs::hi(p22, p74);
+  const pair p76 = pairs::lo(phi3_dot_Z_both, p75);
+  const pair p77 = pairs::lo(phi3_dot_N_both, vel_right_P_and_vel_left_P);
+  const pair p78 = pairs::lo(curv_N_and_curv_P, p77);
+  const pair p79 = pairs::hi(p76, p78);
+  const pair p80 = pairs::hi(p73, p79);
+  const pair p81 = pairs::lo(phi3_Z_both, p80);
+  const pair p82 = pairs::lo(vel_right_P_and_vel_left_P, p46);
+  const pair p83 = pairs::lo(phi3_N_both, p82);
+  const pair p84 = pairs::hi(p81, p83);
+  const pair p85 = pairs::hi(p70, p84);
+  const pair p86 = pairs::lo(phi3_P_both, p80);
+  const pair p87 = pairs::lo(phi3_Z_both, p82);
+  const pair p88 = pairs::hi(p86, p87);
+  const pair p89 = pairs::lo(phi3_P_both, p82);
+
+  Out<scalar> out{};
+  {  // e_right and e_left
+    const pair num = ((p5 * -24.0 + p20 * -18.0) + (p40 * -12.0 + p43 * -1.0)) + ((p69 * 1.0 + p85 * 12.0) + (p88 * 18.0 + p89 * 24.0));
+    const pair den = (((p5 + p20) + (p40 + p43)) + ((p67 + p69) + (p85 + p88))) + p89;
+    const pair both = pairs::fired_or(den, num / pairs::hi(den, pairs::splat(std::numeric_limits<scalar>::denorm_min())), pairs::splat(std::numeric_limits<scalar>::quiet_NaN()));
+    out.e_right = both[0];
+    out.e_left = both[1];
+  }
+  return out;
+}
+#endif
+
 }  // namespace detail
 
 /// The outputs at `in`; an output none of whose rules fire takes its default.
 constexpr Outputs evaluate(const Inputs& in) noexcept {
+#if defined(FUZZC_VECTORS)
+  if (!__builtin_is_constant_evaluated()) {
+    const detail::Out<scalar> r = detail::evaluate_mirrored(detail::In<scalar>{in.phi3, in.phi3_dot, in.vel_right, in.vel_left, in.curv});
+    return Outputs{r.e_right, r.e_left};
+  }
+#endif
   const detail::Out<scalar> r = detail::evaluate<detail::lanes>(detail::In<scalar>{in.phi3, in.phi3_dot, in.vel_right, in.vel_left, in.curv});
   return Outputs{r.e_right, r.e_left};
 }
