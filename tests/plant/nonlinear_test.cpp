@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 
@@ -41,6 +43,22 @@ TEST_CASE("the mass matrix is symmetric and positive definite everywhere", "[non
     CHECK((e.M - e.M.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * e.M.cwiseAbs().maxCoeff());
     CHECK(Eigen::SelfAdjointEigenSolver<Matrix4>(e.M).eigenvalues().minCoeff() > 0);
   }
+}
+
+TEST_CASE("the 3 x 3 positive definite solve gives Eigen's LLT's bits", "[nonlinear]") {
+  // Entries over nine decades, as the mass matrix's (1e-3 .. 1e2) and more.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int differing = 0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 9; ++i) R(i) = unit(rng) * std::pow(10.0, 3 * unit(rng));
+    const Eigen::Matrix3d A = R * R.transpose() + 1e-3 * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d b(100 * unit(rng), unit(rng), 1e-3 * unit(rng));
+    const Eigen::Vector3d ours = solve_positive_definite(A, b), eigens = A.llt().solve(b);
+    for (int i = 0; i < 3; ++i) differing += std::bit_cast<std::uint64_t>(ours[i]) != std::bit_cast<std::uint64_t>(eigens[i]);
+  }
+  CHECK(differing == 0);
 }
 
 TEST_CASE("with no friction, open-circuit motors and no torque, T + V is kept", "[nonlinear]") {

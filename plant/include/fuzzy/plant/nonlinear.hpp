@@ -47,6 +47,10 @@ struct EquationsOfMotion {
 /// ẋ with the currents given instead of the voltages.
 [[nodiscard]] Vector6 state_derivative_with_currents(const Parameters& p, const Vector6& x, double iD, double iE, double M1);
 
+/// A z = b for a symmetric positive definite A by Cholesky, A = L Lᵀ: what
+/// A.llt().solve(b) gives, to the bit (tested), several times faster.
+[[nodiscard]] Eigen::Vector3d solve_positive_definite(const Eigen::Matrix3d& A, const Eigen::Vector3d& b);
+
 /// T + V (kinetic and potential energy, J), V = 0 upright at rest.
 [[nodiscard]] double mechanical_energy(const Parameters& p, const Vector6& x);
 
