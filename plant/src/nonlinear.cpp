@@ -76,25 +76,6 @@ Matrix4 mass_matrix(const Parameters& p, const Angles& a) {
 
 }  // namespace
 
-// Eigen's LLT::compute (unblocked below 32 × 32) and its two triangular solves
-// (completely unrolled below 9 unknowns, as dot products), one operation each,
-// in their order: it keeps their bits and drops their loops and the L1 norm
-// kept for rcond(), which took a fifth of a nonlinear run's time.
-Eigen::Vector3d solve_positive_definite(const Eigen::Matrix3d& A, const Eigen::Vector3d& b) {
-  const double l00 = std::sqrt(A(0, 0));
-  const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
-  const double l11 = std::sqrt(A(1, 1) - l10 * l10);
-  const double l21 = (A(2, 1) - l20 * l10) / l11;
-  const double l22 = std::sqrt(A(2, 2) - (l20 * l20 + l21 * l21));
-  const double y0 = b[0] / l00;  // L y = b
-  const double y1 = (b[1] - l10 * y0) / l11;
-  const double y2 = (b[2] - (l20 * y0 + l21 * y1)) / l22;
-  const double x2 = y2 / l22;  // Lᵀ x = y
-  const double x1 = (y1 - l21 * x2) / l11;
-  const double x0 = (y0 - (l10 * x1 + l20 * x2)) / l00;
-  return {x0, x1, x2};
-}
-
 std::array<double, 2> motor_currents(const Parameters& p, const Vector6& x, double eD, double eE) {
   return {(eD - p.K * (p.r * x[4] - x[3])) / p.Rd, (eE - p.K * (p.r * x[5] - x[3])) / p.Rd};
 }

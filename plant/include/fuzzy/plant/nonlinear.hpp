@@ -20,6 +20,7 @@
 // f, so the state stays the linear model's: x = [φ1, φ̇1, φ3, φ̇3, α̇D, α̇E].
 
 #include <array>
+#include <cmath>
 
 #include "fuzzy/plant/model.hpp"
 
@@ -47,9 +48,26 @@ struct EquationsOfMotion {
 /// ẋ with the currents given instead of the voltages.
 [[nodiscard]] Vector6 state_derivative_with_currents(const Parameters& p, const Vector6& x, double iD, double iE, double M1);
 
-/// A z = b for a symmetric positive definite A by Cholesky, A = L Lᵀ: what
-/// A.llt().solve(b) gives, to the bit (tested), several times faster.
-[[nodiscard]] Eigen::Vector3d solve_positive_definite(const Eigen::Matrix3d& A, const Eigen::Vector3d& b);
+/// A z = b for a symmetric positive definite 3 × 3 A by Cholesky, A = L Lᵀ:
+/// what A.llt().solve(b) gives, to the bit (tested). It is Eigen's
+/// LLT::compute (unblocked below 32 × 32) and its two triangular solves
+/// (completely unrolled below 9 unknowns, as dot products), one operation
+/// each in their order, without their loops and the L1 norm kept for rcond(),
+/// which took a fifth of a nonlinear run's time.
+[[nodiscard]] inline Eigen::Vector3d solve_positive_definite(const Eigen::Matrix3d& A, const Eigen::Vector3d& b) {
+  const double l00 = std::sqrt(A(0, 0));
+  const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const double l11 = std::sqrt(A(1, 1) - l10 * l10);
+  const double l21 = (A(2, 1) - l20 * l10) / l11;
+  const double l22 = std::sqrt(A(2, 2) - (l20 * l20 + l21 * l21));
+  const double y0 = b[0] / l00;  // L y = b
+  const double y1 = (b[1] - l10 * y0) / l11;
+  const double y2 = (b[2] - (l20 * y0 + l21 * y1)) / l22;
+  const double x2 = y2 / l22;  // Lᵀ x = y
+  const double x1 = (y1 - l21 * x2) / l11;
+  const double x0 = (y0 - (l10 * x1 + l20 * x2)) / l00;
+  return {x0, x1, x2};
+}
 
 /// T + V (kinetic and potential energy, J), V = 0 upright at rest.
 [[nodiscard]] double mechanical_energy(const Parameters& p, const Vector6& x);
