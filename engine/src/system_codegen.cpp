@@ -1465,19 +1465,18 @@ class SystemWriter {
     for (const auto& v : p_.outputs) line("  scalar* {};", v.name);
     line("}};");
     line("");
-    if (state) {
-      line("namespace detail {{");
-      line("/// A field of the states from `states` on, one a lane. Filled in a vector of its own: GCC 12");
-      line("/// at -O3 warns that lane writes into a member of a value-initialised struct read it first.");
-      line("template <class S, class F>");
-      line("FUZZC_INLINE wide lanes_of(const S* states, F field) noexcept {{");
-      line("  wide v{{}};");
-      line("  for (std::size_t j = 0; j < sizeof(wide) / sizeof(scalar); ++j) v[j] = field(states[j]);");
-      line("  return v;");
-      line("}}");
-      line("}}  // namespace detail");
-      line("");
-    }
+    line("namespace detail {{");
+    line("/// field(p[j]) in lane j: an input's values or a field of the states from p on. Filled in a");
+    line("/// vector of its own: GCC 12 warns that lane writes into a member of a value-initialised");
+    line("/// struct may read it uninitialised.");
+    line("template <class S, class F>");
+    line("FUZZC_INLINE wide lanes_of(const S* p, F field) noexcept {{");
+    line("  wide v{{}};");
+    line("  for (std::size_t j = 0; j < sizeof(wide) / sizeof(scalar); ++j) v[j] = field(p[j]);");
+    line("  return v;");
+    line("}}");
+    line("}}  // namespace detail");
+    line("");
     line("/// out[i] = evaluate(in[i]{}) for i < n, FUZZC_BATCH_BYTES of states at a time, each element", state ? ", states[i]" : "");
     line("/// equal to evaluate()'s{}.", state ? " (one State per stream)" : "");
     line("inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n{}) noexcept {{", state ? ", State* states" : "");
@@ -1491,9 +1490,7 @@ class SystemWriter {
         for (const std::string_view part : {"value", "last_finite"})
           line("    memory.{0}.{1} = detail::lanes_of(states + i, [](const State& s) {{ return s.{0}.{1}; }});", part, v.name);
     }
-    line("    for (std::size_t j = 0; j < width; ++j) {{");
-    for (const auto& v : p_.inputs) line("      x.{0}[j] = in.{0}[i + j];", v.name);
-    line("    }}");
+    for (const auto& v : p_.inputs) line("    x.{0} = detail::lanes_of(in.{0} + i, [](scalar v) {{ return v; }});", v.name);
     line("    const detail::Out<detail::wide> y = detail::evaluate<detail::vector_ops<detail::wide>>(x{});", state ? ", memory" : "");
     line("    for (std::size_t j = 0; j < width; ++j) {{");
     for (const auto& v : p_.outputs) line("      out.{0}[i + j] = y.{0}[j];", v.name);

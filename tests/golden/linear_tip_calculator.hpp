@@ -351,6 +351,18 @@ struct OutputArrays {
   scalar* Tip;
 };
 
+namespace detail {
+/// field(p[j]) in lane j: an input's values or a field of the states from p on. Filled in a
+/// vector of its own: GCC 12 warns that lane writes into a member of a value-initialised
+/// struct may read it uninitialised.
+template <class S, class F>
+FUZZC_INLINE wide lanes_of(const S* p, F field) noexcept {
+  wide v{};
+  for (std::size_t j = 0; j < sizeof(wide) / sizeof(scalar); ++j) v[j] = field(p[j]);
+  return v;
+}
+}  // namespace detail
+
 /// out[i] = evaluate(in[i]) for i < n, FUZZC_BATCH_BYTES of states at a time, each element
 /// equal to evaluate()'s.
 inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n) noexcept {
@@ -358,10 +370,8 @@ inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t
   std::size_t i = 0;
   for (; i + width <= n; i += width) {
     detail::In<detail::wide> x{};
-    for (std::size_t j = 0; j < width; ++j) {
-      x.FoodQuality[j] = in.FoodQuality[i + j];
-      x.Service[j] = in.Service[i + j];
-    }
+    x.FoodQuality = detail::lanes_of(in.FoodQuality + i, [](scalar v) { return v; });
+    x.Service = detail::lanes_of(in.Service + i, [](scalar v) { return v; });
     const detail::Out<detail::wide> y = detail::evaluate<detail::vector_ops<detail::wide>>(x);
     for (std::size_t j = 0; j < width; ++j) {
       out.Tip[i + j] = y.Tip[j];
