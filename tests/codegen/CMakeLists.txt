@@ -3,7 +3,8 @@ set(cases ${PROJECT_SOURCE_DIR}/tests/dsl/cases/good)
 
 add_library(generated_models INTERFACE)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy
-                                             ${cases}/everything.fuzzy ${cases}/thesis_like.fuzzy ${cases}/partial.fuzzy)
+                                             ${cases}/everything.fuzzy ${cases}/thesis_like.fuzzy ${cases}/partial.fuzzy
+                                             ${cases}/mirrored.fuzzy)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy LANG c)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float LANG c)

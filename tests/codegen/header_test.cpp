@@ -12,6 +12,7 @@
 #include "everything.hpp"
 #include "fuzzy/engine/evaluator.hpp"
 #include "fuzzy/engine/interpreter.hpp"
+#include "mirrored.hpp"
 #include "partial.hpp"
 #include "segway.hpp"
 #include "segway_float.hpp"
@@ -146,6 +147,13 @@ TEST_CASE("generated headers equal the interpreter for every operator choice", "
   SECTION("a map with a when clause and a plain rule") {
     check_model("thesis_like.fuzzy", [](const std::vector<double>& x) {
       return std::vector{thesis_like::evaluate(thesis_like::Inputs{x[0], x[1], x[2]}).u};
+    });
+  }
+  SECTION("mirrored outputs, one a lane of the other's evaluation, with holes in each") {
+    (void)&mirrored::detail::evaluate_mirrored;  // fuzzc found the mirror: this compiles only if so
+    check_model("mirrored.fuzzy", [](const std::vector<double>& x) {
+      const auto y = mirrored::evaluate(mirrored::Inputs{x[0], x[1], x[2], x[3]});
+      return std::vector{y.u_right, y.u_left};
     });
   }
   SECTION("uncovered combinations: no rule fires, NaN") {
