@@ -194,9 +194,7 @@ class Writer : codegen_detail::Emitter {
     line("template <class Ops, class T = typename Ops::value>");
     line("FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {{");
     line("  // Memberships");
-    for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      line("  const T {} = {};", names_[Program::membership_slot(m)],
-           membership(m, fmt::format("in.{}", p_.inputs[p_.memberships[m].input].name), "Ops::lo", "Ops::mu"));
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m) membership_line(m);
     line("");
     line("  // Rule strengths and activations, factored and shared (lo = and, hi = or for min/max)");
     for (std::size_t s = 0; s < p_.steps.size(); ++s) line("  const T {} = {};", names_[p_.step_slot(s)], step(p_.steps[s], "Ops::lo", "Ops::hi"));
@@ -211,6 +209,12 @@ class Writer : codegen_detail::Emitter {
     line("  return out;");
     line("}}");
     line("");
+  }
+
+  /// `const T name = ...;` for membership m, over the arithmetic Ops.
+  void membership_line(std::size_t m) {
+    line("  const T {} = {};", names_[Program::membership_slot(m)],
+         membership(m, fmt::format("in.{}", p_.inputs[p_.memberships[m].input].name), "Ops::lo", "Ops::mu"));
   }
 
   /// num, den and `assign` the defuzzified value, over type T with arithmetic Ops.
@@ -290,9 +294,7 @@ class Writer : codegen_detail::Emitter {
     line("  using Ops = lanes;");
     line("  using T = scalar;");
     for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      if (computed[Program::membership_slot(m)])
-        line("  const T {} = {};", names_[Program::membership_slot(m)],
-             membership(m, fmt::format("in.{}", p_.inputs[p_.memberships[m].input].name), "Ops::lo", "Ops::mu"));
+      if (computed[Program::membership_slot(m)]) membership_line(m);
     line("");
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
       const auto slot = Program::membership_slot(m);
