@@ -194,7 +194,9 @@ class Writer : codegen_detail::Emitter {
     line("template <class Ops, class T = typename Ops::value>");
     line("FUZZC_INLINE constexpr Out<T> evaluate(const In<T>& in) noexcept {{");
     line("  // Memberships");
-    for (std::size_t m = 0; m < p_.memberships.size(); ++m) membership_line(m);
+    const auto read = slots_read();
+    for (std::size_t m = 0; m < p_.memberships.size(); ++m)
+      if (read[Program::membership_slot(m)]) membership_line(m);
     line("");
     line("  // Rule strengths and activations, factored and shared (lo = and, hi = or for min/max)");
     for (std::size_t s = 0; s < p_.steps.size(); ++s) line("  const T {} = {};", names_[p_.step_slot(s)], step(p_.steps[s], "Ops::lo", "Ops::hi"));
@@ -228,16 +230,6 @@ class Writer : codegen_detail::Emitter {
                      fmt::arg("hi", fmt::format("{}::hi", ops)),
                      fmt::arg("tiny", fmt::format("{}::splat(std::numeric_limits<scalar>::denorm_min())", ops))),
          ops, number(output.default_value));
-  }
-
-  /// Per slot: whether the activations of `outputs` read it (directly or through other steps).
-  [[nodiscard]] std::vector<bool> slots_read(const std::vector<std::size_t>& outputs) const {
-    std::vector<bool> read(p_.slot_count(), false);
-    for (const auto o : outputs)
-      for (const auto& term : p_.outputs[o].terms) read[term.activation] = true;
-    for (std::size_t s = p_.steps.size(); s-- > 0;)
-      if (read[p_.step_slot(s)]) read[p_.steps[s].a] = read[p_.steps[s].b] = true;
-    return read;
   }
 
   /// The single evaluation of a system with mirrored outputs (fuzzy::find_mirrored_outputs):

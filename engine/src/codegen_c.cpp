@@ -226,7 +226,9 @@ class CWriter : codegen_detail::Emitter {
     line("static inline {0}_outputs {0}_evaluate(const {0}_inputs* in) {{", x_);
     line("  {}_outputs out;", x_);
     line("  /* Memberships */");
+    const auto read = slots_read();
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
+      if (!read[Program::membership_slot(m)]) continue;
       const auto& mu = p_.memberships[m];
       const auto& input = p_.inputs[mu.input];
       const std::string x = "in->" + input.name;
@@ -388,9 +390,11 @@ class CWriter : codegen_detail::Emitter {
     line("static inline {0}_outputs {0}_evaluate(const {0}_inputs* in) {{", x_);
     line("  {}_outputs out;", x_);
     line("  /* Memberships */");
+    const auto read = slots_read();
     for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      line("  const {} {} = {};", s, names_[Program::membership_slot(m)],
-           membership(m, fmt::format("in->{}", p_.inputs[p_.memberships[m].input].name), lo, x_ + "_mu_"));
+      if (read[Program::membership_slot(m)])
+        line("  const {} {} = {};", s, names_[Program::membership_slot(m)],
+             membership(m, fmt::format("in->{}", p_.inputs[p_.memberships[m].input].name), lo, x_ + "_mu_"));
     line("");
     line("  /* Rule strengths and activations, factored and shared (lo = and, hi = or for min/max) */");
     for (std::size_t k = 0; k < p_.steps.size(); ++k) line("  const {} {} = {};", s, names_[p_.step_slot(k)], step(p_.steps[k], lo, hi));

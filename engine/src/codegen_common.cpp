@@ -109,4 +109,19 @@ std::string Emitter::denominator(const Program::Output& output, const std::strin
 
 std::string Emitter::source_file() const { return std::filesystem::path(p_.source).filename().string(); }
 
+std::vector<bool> Emitter::slots_read(const std::vector<std::size_t>& outputs) const {
+  std::vector<bool> read(p_.slot_count(), false);
+  for (const auto o : outputs)
+    for (const auto& term : p_.outputs[o].terms) read[term.activation] = true;
+  for (std::size_t s = p_.steps.size(); s-- > 0;)
+    if (read[p_.step_slot(s)]) read[p_.steps[s].a] = read[p_.steps[s].b] = true;
+  return read;
+}
+
+std::vector<bool> Emitter::slots_read() const {
+  std::vector<std::size_t> all(p_.outputs.size());
+  for (std::size_t o = 0; o < all.size(); ++o) all[o] = o;
+  return slots_read(all);
+}
+
 }  // namespace fuzzy::codegen_detail

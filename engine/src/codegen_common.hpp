@@ -50,6 +50,11 @@ class Emitter {
   [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero) const { return denominator(output, zero, names_); }
   [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
   [[nodiscard]] std::string source_file() const;
+  /// Per slot: whether the activations of `outputs` read it (directly or through other steps).
+  [[nodiscard]] std::vector<bool> slots_read(const std::vector<std::size_t>& outputs) const;
+  /// Per slot: whether any output reads it. A term no rule tests keeps its membership in the
+  /// IR but gets no line in a header (it would be an unused variable).
+  [[nodiscard]] std::vector<bool> slots_read() const;
 
   const Program& p_;
   const CodegenOptions& o_;

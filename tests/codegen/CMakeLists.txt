@@ -10,6 +10,8 @@ fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_float SCALAR float LANG c)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q15 SCALAR q15 LANG c)
 fuzzc_generate(TARGET generated_models RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy NAMESPACE segway_q31 SCALAR q31 LANG c)
+# A map with holes and a term no rule tests: its headers must compile as strictly.
+fuzzc_generate(TARGET generated_models RULES ${cases}/partial.fuzzy LANG c)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/generated_models)
 
 add_executable(codegen_tests header_test.cpp evaluator_test.cpp program_test.cpp mirror_test.cpp c_header_test.cpp c_evaluate.c c_fixed.c)
@@ -34,7 +36,7 @@ endif()
 foreach(lang c++ c)
   set(extension hpp)
   set(source strict.cpp)
-  set(headers segway segway_float)
+  set(headers segway segway_float partial)
   if(lang STREQUAL "c")
     set(extension h)
     set(source strict.c)
@@ -47,9 +49,16 @@ foreach(lang c++ c)
         continue()
       endif()
       set(object ${CMAKE_CURRENT_BINARY_DIR}/${compiler}_${header}.${extension})
+      set(thesis "")
+      if(header MATCHES "^segway")
+        set(thesis -DTHESIS_TABLES)  # strict.cpp checks one entry of Table 6 at compile time
+      endif()
       add_test(NAME codegen.strict_${compiler}.${header}.${extension}
-               COMMAND ${cc} ${strict_${lang}} -O2 -DHEADER="${header}.${extension}" -DNS=${header} -I${generated}
+               COMMAND ${cc} ${strict_${lang}} -O2 -DHEADER="${header}.${extension}" -DNS=${header} ${thesis} -I${generated}
                        -c ${CMAKE_CURRENT_SOURCE_DIR}/${source} -o ${object}.strict.o)
+      if(header STREQUAL "partial")
+        continue()  # too small for the disassembly test's floor of 100 instructions
+      endif()
       add_test(NAME codegen.branch_free_${compiler}.${header}.${extension}
                COMMAND ${CMAKE_COMMAND} -DCXX=${cc} -DLANG=${lang} -DHEADER=${header}.${extension} -DINCLUDE=${generated}
                        -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/${source} -DOBJECT=${object}.probe.o

@@ -19,5 +19,7 @@ Scalar probe_scalar() { return &NS::evaluate; }
 ArrayOfStructs probe_array_of_structs() { return &NS::evaluate; }
 StructOfArrays probe_struct_of_arrays() { return &NS::evaluate; }
 
+#ifdef THESIS_TABLES
 // evaluate() is constexpr. phi3 far beyond its limit is P alone; the rest at 0 is Z: Table 6, row Z, column P is PS, 12 V.
 static_assert(NS::evaluate(NS::Inputs{1, 0, 0, 0, 0}).e_right == 12, "constant evaluation");
+#endif
