@@ -70,7 +70,7 @@ TEST_CASE("the float header stays within 2e-5 V of the interpreter", "[codegen][
     const auto f = segway_float::evaluate(segway_float::Inputs{static_cast<float>(x[0]), static_cast<float>(x[1]),
                                                                static_cast<float>(x[2]), static_cast<float>(x[3]),
                                                                static_cast<float>(x[4])});
-    for (const auto [ours, reference] : {std::pair{f.e_right, trace.outputs[0]}, std::pair{f.e_left, trace.outputs[1]}}) {
+    for (const auto& [ours, reference] : {std::pair{f.e_right, trace.outputs[0]}, std::pair{f.e_left, trace.outputs[1]}}) {
       if (std::isnan(reference)) {
         CHECK(std::isnan(ours));
         continue;
@@ -149,11 +149,11 @@ TEST_CASE("generated headers equal the interpreter for every operator choice", "
       return std::vector{thesis_like::evaluate(thesis_like::Inputs{x[0], x[1], x[2]}).u};
     });
   }
-  SECTION("mirrored outputs, one a lane of the other's evaluation, with holes in each") {
+  SECTION("mirrored outputs, one a lane of the other's evaluation, with holes in each, and a third beside them") {
     (void)&mirrored::detail::evaluate_mirrored;  // fuzzc found the mirror: this compiles only if so
     check_model("mirrored.fuzzy", [](const std::vector<double>& x) {
       const auto y = mirrored::evaluate(mirrored::Inputs{x[0], x[1], x[2], x[3]});
-      return std::vector{y.u_right, y.u_left};
+      return std::vector{y.u_right, y.u_left, y.brake};
     });
   }
   SECTION("uncovered combinations: no rule fires, NaN") {
