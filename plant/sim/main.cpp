@@ -282,8 +282,9 @@ std::string trajectory_csv(const Trajectory& t, const Scenario& s) {
   std::string out = "t,phi1,phi1_dot,phi3,phi3_dot,alphaD_dot,alphaE_dot,e_right,e_left,M1,h,f\n";
   for (std::size_t k = 0; k < t.x.size(); ++k) {
     out += fuzzy::csv::format_number(static_cast<double>(k) * sample_time);
-    for (int i = 0; i < 6; ++i) out += "," + fuzzy::csv::format_number(t.x[k][i]);
-    for (const double v : {t.u[k][0], t.u[k][1], s.M1[k], s.h[k], s.f[k]}) out += "," + fuzzy::csv::format_number(v);
+    const auto field = [&out](double v) { (out += ',') += fuzzy::csv::format_number(v); };
+    for (int i = 0; i < 6; ++i) field(t.x[k][i]);
+    for (const double v : {t.u[k][0], t.u[k][1], s.M1[k], s.h[k], s.f[k]}) field(v);
     out += '\n';
   }
   return out;
