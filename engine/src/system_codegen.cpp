@@ -860,6 +860,90 @@ class SystemWriter {
     }
   }
 
+  /// One evaluation's smallest, largest or mean of maximum over finite sets (`outs` = {o}, or
+  /// two side by side in the two lanes), into `r`, on thresholds: over a maximum of minimums
+  /// from +0 (a number >= -0.0 at every sample) fuzzylite's gt(y, y_max) is y >= above_max,
+  /// the least value gt of y_max, and gt(y_max, y) is y_max >= above, y's own (O::gt_from,
+  /// computed a vector of samples at a time beside the scan). So the chain from one sample to
+  /// the next is a comparison and a select, where with d = y - y_max it was a subtraction more.
+  /// The scan carries only the maximum (and its threshold) and `last`, the last sample where it
+  /// moved: that is where x_smallest moves, and the largest of maximum's x_largest. For the
+  /// mean, x_largest then runs on over the plateau from `last` up to the first sample lt the
+  /// maximum, and that one is found afterwards from the thresholds kept in `above_at`.
+  void maximum_vectors(std::string& body, const std::vector<std::size_t>& outs, std::string_view keyword, const std::string& r) {
+    const bool mean = keyword == "MeanOfMaximum", largest = keyword == "LargestOfMaximum";
+    thresholds_ = true;
+    body_line(body, "      using W = vector_ops<wide>;");
+    for (const std::size_t o : outs) wide_degrees(body, p_.outputs[o], o);
+    if (largest)
+      body_line(body, "      T y_max = O::splat(-1.0), last = O::splat(0.0);  // last: the last sample where ge(y, y_max)");
+    else
+      body_line(body, "      T above_max = O::splat({}), y_max = O::splat(-1.0), last = O::splat(0.0);  // the least value gt(value, y_max); the last sample where gt(y, y_max)",
+                lit(near_of(-1.0)[3]));
+    body_line(body, "      T sample = O::splat(0.0);  // the sample's number, counted beside the scan");
+    for (const std::size_t o : outs) {  // read back a sample at a time: loads, where taking lanes out of vectors took shuffles
+      body_line(body, "      scalar set_at{}[samples + W::width];", o);
+      body_line(body, "      scalar above_at{}[samples + W::width];  // each sample's least value gt(value, y)", o);
+    }
+    body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
+    for (const bool rest : {false, true}) {
+      if (rest) {
+        body_line(body, "      if constexpr (whole < samples) {{");
+        body_line(body, "        constexpr std::size_t i = whole;");
+      } else {
+        body_line(body, "      for (std::size_t i = 0; i < whole; i += W::width) {{");
+      }
+      for (const std::size_t o : outs) {
+        wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
+        body_line(body, "        W::store(set_at{0} + i, set{0});", o);
+        body_line(body, "        W::store(above_at{0} + i, W::gt_from(set{0}));", o);
+      }
+      body_line(body, "#pragma GCC unroll 16");
+      body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
+      if (outs.size() == 1)
+        body_line(body, "          const T y = O::splat(set_at{0}[i + j]), above = O::splat(above_at{0}[i + j]);", outs[0]);
+      else
+        body_line(body, "          const T y = O::pair(set_at{0} + i + j, set_at{1} + i + j), above = O::pair(above_at{0} + i + j, above_at{1} + i + j);", outs[0], outs[1]);
+      if (largest) {
+        body_line(body, "          const M higher = y_max < above;");
+      } else {
+        body_line(body, "          const M higher = y >= above_max;");
+        body_line(body, "          above_max = O::pick(higher, above, above_max);");
+      }
+      body_line(body, "          y_max = O::pick(higher, y, y_max);");
+      body_line(body, "          last = O::pick(higher, sample, last);");
+      body_line(body, "          sample = sample + O::splat(1.0);");
+      body_line(body, "        }}");
+      body_line(body, "      }}");
+    }
+    std::vector<std::string> smallest, largest_x;
+    for (std::size_t k = 0; k < outs.size(); ++k) {
+      const std::size_t o = outs[k];
+      smallest.push_back(fmt::format("x{}[std::ptrdiff_t(last[{}])]", o, k));  // (a signed conversion: no branch)
+      if (!mean) continue;
+      // The plateau's end: the first sample after `last` that is lt(y, y_max), or past the last.
+      body_line(body, "      std::ptrdiff_t end{} = samples;", o);
+      body_line(body, "      {{");
+      body_line(body, "        const typename W::value top = W::splat(y_max[{0}]), from = W::splat(last[{0}]), none = W::splat(scalar(samples));", k);
+      body_line(body, "        typename W::value first = none, at = W::load(lane_numbers);  // a lane past the samples reads as samples or more");
+      body_line(body, "        for (std::size_t i = 0; i < samples; i += W::width) {{");
+      body_line(body, "          first = W::min(first, W::pick(W::both(at > from, top >= W::load(above_at{} + i)), at, none));", o);
+      body_line(body, "          at = at + W::splat(scalar(W::width));");
+      body_line(body, "        }}");
+      body_line(body, "        scalar lowest = first[0];");
+      body_line(body, "        for (std::size_t k = 1; k < W::width; ++k) lowest = lowest < first[k] ? lowest : first[k];");
+      body_line(body, "        end{} = std::ptrdiff_t(lowest);", o);
+      body_line(body, "      }}");
+      largest_x.push_back(fmt::format("x{}[end{} - 1]", o, o));
+    }
+    if (mean) {
+      lane_numbers_ = true;
+      body_line(body, "      {} = 0.5 * (T{{{}}} + T{{{}}});", r, fmt::join(largest_x, ", "), fmt::join(smallest, ", "));
+    } else {
+      body_line(body, "      {} = T{{{}}};", r, fmt::join(smallest, ", "));
+    }
+  }
+
   /// The batch's scan of one output: its lanes are states, so the set is folded sample by sample.
   void scan_samples(std::string& body, const SystemProgram::Output& out, std::size_t o, const ScanCode& code) {
     indented(body, code.start, "    ");
@@ -876,7 +960,13 @@ class SystemWriter {
     const std::string low = fmt::format("O::splat({})", lit(out.low)), high = fmt::format("O::splat({})", lit(out.high));
     const ScanCode code = scan(keyword, finite_set(out), low, high, r), one = scan(keyword, finite_set(out), low, high, r, true);
     degrees(body, out, o);
-    body_line(body, "    if constexpr (O::width == 1) {{");
+    if (thresholds(keyword, out)) {
+      body_line(body, "    if constexpr (O::width == 1 && vector_ops<wide>::width >= 4) {{  // on thresholds (see below)");
+      maximum_vectors(body, {o}, keyword, r);
+      body_line(body, "    }} else if constexpr (O::width == 1) {{");
+    } else {
+      body_line(body, "    if constexpr (O::width == 1) {{");
+    }
     scan_vectors(body, {o}, one);
     indented(body, one.result, "      ");
     body_line(body, "    }} else {{");
@@ -924,6 +1014,14 @@ class SystemWriter {
   /// The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
   bool finite_set(const SystemProgram::Output& out) const { return plan(out).plain_max && p_.tolerance.epsilon > 0; }
 
+  /// Whether one evaluation scans for the maximum on thresholds (maximum_vectors) where the
+  /// vectors are wide: it takes more operations a sample than the plain scan but fewer on its
+  /// chain, which pays with four lanes or more (Laundry 16% faster with AVX-512) and not with
+  /// SSE2's two (22% slower), which keep the plain scan.
+  bool thresholds(std::string_view keyword, const SystemProgram::Output& out) const {
+    return finite_set(out) && (keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum");
+  }
+
   /// Two outputs' integrals: one evaluation scans both at once, the first in lane 0 and the
   /// second in lane 1 (every operation is lane by lane, so each lane's bits are as if alone);
   /// the batch, whose lanes are states, scans them one after the other.
@@ -938,9 +1036,18 @@ class SystemWriter {
     body_line(body, "    constexpr std::size_t samples = {};", out.defuzzifier.resolution);
     degrees(body, out, o);
     degrees(body, other, q);
-    body_line(body, "    if constexpr (O::width == 1) {{  // {} in the first lane, {} in the second", out.name, other.name);
     const ScanCode both = scan(keyword, finite_set(out), fmt::format("T{{{}, {}}}", lit(out.low), lit(other.low)),
                                fmt::format("T{{{}, {}}}", lit(out.high), lit(other.high)), "const T side_by_side");
+    if (thresholds(keyword, out)) {
+      body_line(body, "    if constexpr (O::width == 1 && vector_ops<wide>::width >= 4) {{  // on thresholds: {} in the first lane, {} in the second",
+                out.name, other.name);
+      maximum_vectors(body, {o, q}, keyword, "const T side_by_side");
+      body_line(body, "      {} = side_by_side;", name(first));
+      body_line(body, "      {} = T{{side_by_side[1]}};", name(second));
+      body_line(body, "    }} else if constexpr (O::width == 1) {{");
+    } else {
+      body_line(body, "    if constexpr (O::width == 1) {{  // {} in the first lane, {} in the second", out.name, other.name);
+    }
     scan_vectors(body, {o, q}, both);
     indented(body, both.result, "      ");
     body_line(body, "      {} = side_by_side;", name(first));
@@ -1381,6 +1488,17 @@ class SystemWriter {
       line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return (b - a) >= splat(tolerance); }}");
       line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return both(negate(gt(a, b)), negate(differ(a != a, b != b))); }}");
       line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return both(negate(lt(a, b)), negate(differ(a != a, b != b))); }}");
+      if (thresholds_) {
+        line("  /// The least x that gt(x, y) holds for, each y a number >= -0.0: fl(x - y) >= tolerance holds");
+        line("  /// from some x on, and that x is s = y + tolerance or a neighbour of s (each of the sum's and");
+        line("  /// the difference's roundings is within half a step), the first of the three it holds for:");
+        line("  /// s's bits + 1, less one for each of s and the number below it that gt holds for (a true");
+        line("  /// mask lane is -1; s >= tolerance > 0, so its neighbours are its bits -1 and +1).");
+        line("  static FUZZC_INLINE V gt_from(V y) noexcept {{");
+        line("    const V s = y + splat(tolerance), down = (V)((mask)s - 1);");
+        line("    return (V)((mask)s + 1 + gt(s, y) + gt(down, y));");
+        line("  }}");
+      }
     } else {  // MATLAB's: exact, NaN equal to NaN only
       line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{ return either(a == b, both(a != a, b != b)); }}");
       line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return a > b; }}");
@@ -1395,6 +1513,11 @@ class SystemWriter {
 
   void tables() {
     tables_ = true;  // numbers already in the scalar: nothing to rewrite
+    if (lane_numbers_) {
+      std::vector<double> numbers(pad_lanes());
+      for (std::size_t k = 0; k < numbers.size(); ++k) numbers[k] = static_cast<double>(k);
+      line("constexpr scalar lane_numbers[] = {{{}}};  // each lane's place in a vector of samples", lst(numbers));
+    }
     const auto with_ends_repeated = [](std::vector<double> v) {  // the first and the last once more (see discrete)
       v.insert(v.begin(), v.front());
       v.push_back(v.back());
@@ -1529,6 +1652,8 @@ class SystemWriter {
   bool tables_ = false;             // writing the tables (their numbers are literals of the scalar)
   bool paired_ = false;        // two outputs share one evaluation's lanes somewhere: vector_ops needs pair()
   bool paired_terms_ = false;  // and two terms: vector_ops needs second()
+  bool thresholds_ = false;    // a scan reads each sample's gt threshold: vector_ops needs gt_from()
+  bool lane_numbers_ = false;  // a scan counts samples a vector at a time: lane_numbers[]
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;
 };
 

@@ -99,7 +99,11 @@ foreach(fll IN LISTS written_flls)
 endforeach()
 
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp float_header_test.cpp examples.cpp
-                                 ${header_cases})
+                                 scan_threshold_test.cpp ${header_cases})
+target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_HEADER="${header_of_mamdani_Laundry}")
+if(header_of_float_mamdani_Laundry)
+  target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_FLOAT_HEADER="${header_of_float_mamdani_Laundry}")
+endif()
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
 target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
