@@ -8,8 +8,9 @@ set(FUZZYLITE_EXAMPLES_DIR /usr/share/doc/fuzzylite/examples CACHE PATH "fuzzyli
 # One header case: RULES compiled to a header at build time (in SCALAR, double
 # unless given), named EXAMPLE in the runner registry (header_case.cpp.in), and
 # listed for the test binary and the branch-free tests.
+# WIDE: the case is for the binary compiled for four lanes or more (below) instead.
 function(add_header_case EXAMPLE NAMESPACE RULES)
-  cmake_parse_arguments(ARG "" "SCALAR" "" ${ARGN})
+  cmake_parse_arguments(ARG "WIDE" "SCALAR" "" ${ARGN})
   if(NOT ARG_SCALAR)
     set(ARG_SCALAR double)
   endif()
@@ -21,10 +22,15 @@ function(add_header_case EXAMPLE NAMESPACE RULES)
     set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}_${ARG_SCALAR}.hpp)
   endif()
   configure_file(header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp @ONLY)
+  set(header_of_${NAMESPACE} ${HEADER} PARENT_SCOPE)
+  if(ARG_WIDE)
+    set(wide_cases ${wide_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
+    set(wide_targets ${wide_targets} header_${NAMESPACE} PARENT_SCOPE)
+    return()
+  endif()
   set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
   set(header_targets ${header_targets} header_${NAMESPACE} PARENT_SCOPE)
   set(header_namespaces ${header_namespaces} ${NAMESPACE} PARENT_SCOPE)
-  set(header_of_${NAMESPACE} ${HEADER} PARENT_SCOPE)
 endfunction()
 
 # Each shipped example compiled to a header at build time, put behind one
@@ -98,11 +104,12 @@ foreach(fll IN LISTS written_flls)
   add_header_case(${EXAMPLE} ${NAMESPACE} ${fll})
 endforeach()
 
-add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp float_header_test.cpp examples.cpp
-                                 scan_threshold_test.cpp ${header_cases})
-target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_HEADER="${header_of_mamdani_Laundry}")
+add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp header_check.cpp float_header_test.cpp
+                                 examples.cpp scan_threshold_test.cpp ${header_cases})
+target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_HEADER="${header_of_mamdani_Laundry}" FUZZC_THRESHOLD_NAMESPACE=mamdani_Laundry)
 if(header_of_float_mamdani_Laundry)
-  target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_FLOAT_HEADER="${header_of_float_mamdani_Laundry}")
+  target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_FLOAT_HEADER="${header_of_float_mamdani_Laundry}"
+                                                     FUZZC_THRESHOLD_FLOAT_NAMESPACE=float_mamdani_Laundry)
 endif()
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(conformance_tests PRIVATE ${header_targets})
@@ -115,6 +122,30 @@ target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${F
                                                    FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count}
                                                    FUZZC_FLOAT_HEADERS=${float_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
+
+# One evaluation scans for a maximum on thresholds only where the vectors have four lanes
+# or more, which this build's baseline (SSE2) does not: the headers that do it, compiled
+# with -mavx2 into a binary of their own, on a CPU that runs AVX2.
+set(wide_cases "")
+set(wide_targets "")
+add_header_case(wide/mamdani/Laundry.fll wide_mamdani_Laundry ${FUZZYLITE_EXAMPLES_DIR}/mamdani/Laundry.fll WIDE)
+add_header_case(wide/written/maxima_near_ties.fll wide_written_maxima_near_ties ${CMAKE_CURRENT_SOURCE_DIR}/engines/maxima_near_ties.fll WIDE)
+add_executable(conformance_wide_tests wide_header_test.cpp header_check.cpp examples.cpp scan_threshold_test.cpp ${wide_cases})
+target_compile_options(conformance_wide_tests PRIVATE -mavx2)
+target_include_directories(conformance_wide_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${FUZZYLITE_INCLUDE_DIR})
+target_link_libraries(conformance_wide_tests PRIVATE ${wide_targets} catch_main fuzzc::dsl fuzzc::engine ${FUZZYLITE_LIBRARY} fmt::fmt)
+target_compile_definitions(conformance_wide_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
+                                                        FUZZC_WRITTEN_ENGINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/engines"
+                                                        FUZZC_THRESHOLD_HEADER="${header_of_wide_mamdani_Laundry}" FUZZC_THRESHOLD_NAMESPACE=wide_mamdani_Laundry)
+set(cpu_flags "")
+if(EXISTS /proc/cpuinfo)
+  file(STRINGS /proc/cpuinfo cpu_flags REGEX "^flags" LIMIT_COUNT 1)
+endif()
+if(cpu_flags MATCHES " avx2( |$)")
+  catch_discover_tests(conformance_wide_tests TEST_PREFIX "conformance.wide.")
+else()
+  message(STATUS "conformance_wide_tests: not run, this CPU has no AVX2")
+endif()
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its
 # evaluate() holds no conditional jump but loop latches and the guards of the

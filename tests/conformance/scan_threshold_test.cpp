@@ -3,8 +3,8 @@
 // fuzzylite's gt calls greater than y (fl(x - y) >= tolerance). The header tests check whole
 // scans against the interpreter; this one checks the threshold against its definition where
 // the roundings of y + tolerance and x - y meet: next to powers of two, where the sum lands on
-// one, at the ends of the range and on random numbers. Laundry's header (double and float)
-// carries the function.
+// one, at the ends of the range and on random numbers. Laundry's header (double and float;
+// in the wide tests' binary, compiled with -mavx2) carries the function.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -75,11 +75,11 @@ void check_thresholds(F tolerance) {
 }  // namespace
 
 TEST_CASE("a scan's threshold is the least value fuzzylite's gt calls greater than the sample", "[conformance][header]") {
-  namespace detail = mamdani_Laundry::detail;
+  namespace detail = FUZZC_THRESHOLD_NAMESPACE::detail;
   SECTION("in double, one evaluation's lanes") { check_thresholds<detail::vector_ops<detail::lane>>(detail::tolerance); }
   SECTION("in double, the batch's lanes") { check_thresholds<detail::vector_ops<detail::wide>>(detail::tolerance); }
 #ifdef FUZZC_THRESHOLD_FLOAT_HEADER
-  namespace single = float_mamdani_Laundry::detail;
+  namespace single = FUZZC_THRESHOLD_FLOAT_NAMESPACE::detail;
   SECTION("in float, one evaluation's lanes") { check_thresholds<single::vector_ops<single::lane>>(single::tolerance); }
   SECTION("in float, the batch's lanes") { check_thresholds<single::vector_ops<single::wide>>(single::tolerance); }
 #endif
