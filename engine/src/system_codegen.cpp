@@ -838,6 +838,23 @@ class SystemWriter {
     body_line(body, "      using W = vector_ops<wide>;");
     for (const std::size_t o : outs) wide_degrees(body, p_.outputs[o], o);
     indented(body, code.start, "      ");
+    vectors_then_samples(
+        body, [&] { for (const std::size_t o : outs) wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), ""); },
+        [&] {
+          if (outs.size() == 1) {
+            body_line(body, "          const T y = O::splat(set{}[j]), x = O::broadcast(x{} + i + j);", outs[0], outs[0]);
+          } else {
+            body_line(body, "          const T y{{set{}[j], set{}[j]}}, x = O::pair(x{} + i + j, x{} + i + j);", outs[0], outs[1], outs[0], outs[1]);
+          }
+          indented(body, code.step, "          ");
+        });
+  }
+
+  /// The samples W::width at a time: whole vectors from i, then the rest (if any) at i = whole.
+  /// For each vector `fold` writes its code, then `step` that of each of its samples, i + j, in
+  /// order (unrolled).
+  template <class Fold, class Step>
+  void vectors_then_samples(std::string& body, Fold fold, Step step) {
     body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
     for (const bool rest : {false, true}) {
       if (rest) {
@@ -846,15 +863,10 @@ class SystemWriter {
       } else {
         body_line(body, "      for (std::size_t i = 0; i < whole; i += W::width) {{");
       }
-      for (const std::size_t o : outs) wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
+      fold();
       body_line(body, "#pragma GCC unroll 16");
       body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
-      if (outs.size() == 1) {
-        body_line(body, "          const T y = O::splat(set{}[j]), x = O::broadcast(x{} + i + j);", outs[0], outs[0]);
-      } else {
-        body_line(body, "          const T y{{set{}[j], set{}[j]}}, x = O::pair(x{} + i + j, x{} + i + j);", outs[0], outs[1], outs[0], outs[1]);
-      }
-      indented(body, code.step, "          ");
+      step();
       body_line(body, "        }}");
       body_line(body, "      }}");
     }
@@ -885,37 +897,31 @@ class SystemWriter {
       body_line(body, "      scalar set_at{}[samples + W::width];", o);
       body_line(body, "      scalar above_at{}[samples + W::width];  // each sample's least value gt(value, y)", o);
     }
-    body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
-    for (const bool rest : {false, true}) {
-      if (rest) {
-        body_line(body, "      if constexpr (whole < samples) {{");
-        body_line(body, "        constexpr std::size_t i = whole;");
-      } else {
-        body_line(body, "      for (std::size_t i = 0; i < whole; i += W::width) {{");
-      }
-      for (const std::size_t o : outs) {
-        wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
-        body_line(body, "        W::store(set_at{0} + i, set{0});", o);
-        body_line(body, "        W::store(above_at{0} + i, W::gt_from(set{0}));", o);
-      }
-      body_line(body, "#pragma GCC unroll 16");
-      body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
-      if (outs.size() == 1)
-        body_line(body, "          const T y = O::splat(set_at{0}[i + j]), above = O::splat(above_at{0}[i + j]);", outs[0]);
-      else
-        body_line(body, "          const T y = O::pair(set_at{0} + i + j, set_at{1} + i + j), above = O::pair(above_at{0} + i + j, above_at{1} + i + j);", outs[0], outs[1]);
-      if (largest) {
-        body_line(body, "          const M higher = y_max < above;");
-      } else {
-        body_line(body, "          const M higher = y >= above_max;");
-        body_line(body, "          above_max = O::pick(higher, above, above_max);");
-      }
-      body_line(body, "          y_max = O::pick(higher, y, y_max);");
-      body_line(body, "          last = O::pick(higher, sample, last);");
-      body_line(body, "          sample = sample + O::splat(1.0);");
-      body_line(body, "        }}");
-      body_line(body, "      }}");
-    }
+    vectors_then_samples(
+        body,
+        [&] {
+          for (const std::size_t o : outs) {
+            wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
+            body_line(body, "        W::store(set_at{0} + i, set{0});", o);
+            body_line(body, "        W::store(above_at{0} + i, W::gt_from(set{0}));", o);
+          }
+        },
+        [&] {
+          if (outs.size() == 1)
+            body_line(body, "          const T y = O::splat(set_at{0}[i + j]), above = O::splat(above_at{0}[i + j]);", outs[0]);
+          else
+            body_line(body, "          const T y = O::pair(set_at{0} + i + j, set_at{1} + i + j), above = O::pair(above_at{0} + i + j, above_at{1} + i + j);", outs[0],
+                      outs[1]);
+          if (largest) {
+            body_line(body, "          const M higher = y_max < above;");
+          } else {
+            body_line(body, "          const M higher = y >= above_max;");
+            body_line(body, "          above_max = O::pick(higher, above, above_max);");
+          }
+          body_line(body, "          y_max = O::pick(higher, y, y_max);");
+          body_line(body, "          last = O::pick(higher, sample, last);");
+          body_line(body, "          sample = sample + O::splat(1.0);");
+        });
     std::vector<std::string> smallest, largest_x;
     for (std::size_t k = 0; k < outs.size(); ++k) {
       const std::size_t o = outs[k];
