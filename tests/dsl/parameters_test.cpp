@@ -72,7 +72,7 @@ TEST_CASE("the file rewritten with new numbers keeps every other byte", "[parame
   CHECK(fuzzy::dsl::with_numbers(source, s, texts) == text);
 
   for (const std::size_t i : fuzzy::dsl::sites_named(s, "a")) texts[i] = fuzzy::dsl::rounded_text(s[i].number.value * 0.25, 3);
-  texts[7] = "3";
+  texts[7] = std::string("3");  // (not the char*: GCC 12 warns, wrongly, in its replace)
   const std::string tuned = fuzzy::dsl::with_numbers(source, s, texts);
   CHECK(tuned.find("input a range -0.25 .. 0.25 {  # the range counts\n  N = shoulder_left(-0.25, 0)\n") != std::string::npos);
   CHECK(tuned.find("output y { lo = -2  hi = 3 }") != std::string::npos);
