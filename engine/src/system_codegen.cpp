@@ -890,8 +890,8 @@ class SystemWriter {
     if (largest)
       body_line(body, "      T y_max = O::splat(-1.0), last = O::splat(0.0);  // last: the last sample where ge(y, y_max)");
     else
-      body_line(body, "      T above_max = O::splat({}), y_max = O::splat(-1.0), last = O::splat(0.0);  // the least value gt(value, y_max); the last sample where gt(y, y_max)",
-                lit(near_of(-1.0)[3]));
+      body_line(body, "      T above_max = O::splat({}), {}last = O::splat(0.0);  // the least value gt(value, y_max); the last sample where gt(y, y_max)",
+                lit(near_of(-1.0)[3]), mean ? "y_max = O::splat(-1.0), " : "");
     body_line(body, "      T sample = O::splat(0.0);  // the sample's number, counted beside the scan");
     for (const std::size_t o : outs) {  // read back a sample at a time: loads, where taking lanes out of vectors took shuffles
       body_line(body, "      scalar set_at{}[samples + W::width];", o);
@@ -918,7 +918,7 @@ class SystemWriter {
             body_line(body, "          const M higher = y >= above_max;");
             body_line(body, "          above_max = O::pick(higher, above, above_max);");
           }
-          body_line(body, "          y_max = O::pick(higher, y, y_max);");
+          if (largest || mean) body_line(body, "          y_max = O::pick(higher, y, y_max);");  // the smallest needs only `last`
           body_line(body, "          last = O::pick(higher, sample, last);");
           body_line(body, "          sample = sample + O::splat(1.0);");
         });
@@ -967,7 +967,7 @@ class SystemWriter {
     const ScanCode code = scan(keyword, finite_set(out), low, high, r), one = scan(keyword, finite_set(out), low, high, r, true);
     degrees(body, out, o);
     if (thresholds(keyword, out)) {
-      body_line(body, "    if constexpr (O::width == 1 && vector_ops<wide>::width >= 4) {{  // on thresholds (see below)");
+      body_line(body, "    if constexpr (O::width == 1 && vector_ops<wide>::width >= 4) {{  // on thresholds (gt_from); with two lanes the plain scan");
       maximum_vectors(body, {o}, keyword, r);
       body_line(body, "    }} else if constexpr (O::width == 1) {{");
     } else {
