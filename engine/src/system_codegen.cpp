@@ -1022,10 +1022,10 @@ class SystemWriter {
 
   /// Whether one evaluation scans for the maximum on thresholds (maximum_vectors) where the
   /// vectors are wide: it takes more operations a sample than the plain scan but fewer on its
-  /// chain, which pays with four lanes or more (Laundry 16% faster with AVX-512) and not with
+  /// chain, which pays with four lanes or more (Laundry 12-16% faster with AVX-512) and not with
   /// SSE2's two (22% slower), which keep the plain scan.
   bool thresholds(std::string_view keyword, const SystemProgram::Output& out) const {
-    return finite_set(out) && (keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum");
+    return finite_set(out) && sequential_scan(keyword) && keyword != "Centroid";
   }
 
   /// Two outputs' integrals: one evaluation scans both at once, the first in lane 0 and the

@@ -6,11 +6,8 @@
 // probe points at and around every number of its terms.
 
 #include <catch2/catch.hpp>
-#include <fl/Headers.h>
 #include <fmt/format.h>
 
-#include <cmath>
-#include <cstring>
 #include <memory>
 #include <sstream>
 
