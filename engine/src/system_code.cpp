@@ -169,7 +169,10 @@ FUZZC_INLINE T sshape_tsukamoto(T w, scalar start, scalar end, scalar h, scalar,
   const scalar difference = end - start;
   const T a = start + O::sqrt(0.5 * w * difference * difference);
   const T b = end + O::sqrt(-0.5 * (w - 1.0) * difference * difference);
-  return O::pick(O::fabs(w - sshape<O>(a, start, end, h)) < O::fabs(w - sshape<O>(b, start, end, h)), a, b);
+  // b is end plus a square root: end or above, or NaN. Where fuzzylite's comparisons call every
+  // such x above the middle (end - middle >= tolerance), the curve is 1 there: sshape(b) is h.
+  const T at_b = !c_le(end, 0.5 * (start + end)) ? O::pick(O::isnan(b), O::splat(nan), O::splat(h * 1.0)) : sshape<O>(b, start, end, h);
+  return O::pick(O::fabs(w - sshape<O>(a, start, end, h)) < O::fabs(w - at_b), a, b);
 })", "sqrt fabs"},
     TermCode{"Sigmoid", R"(template <class O, class T>
 FUZZC_INLINE T sigmoid_tsukamoto(T w, scalar inflection, scalar slope, scalar, scalar low, scalar high) noexcept {
@@ -182,7 +185,9 @@ FUZZC_INLINE T zshape_tsukamoto(T w, scalar start, scalar end, scalar h, scalar,
   const scalar difference = end - start;
   const T a = start + O::sqrt(-0.5 * (w - 1.0) * difference * difference);
   const T b = end + O::sqrt(0.5 * w * difference * difference);
-  return O::pick(O::fabs(w - zshape<O>(a, start, end, h)) < O::fabs(w - zshape<O>(b, start, end, h)), a, b);
+  // As for the SShape: past the middle by the tolerance, the curve is 0 from end on.
+  const T at_b = !c_le(end, 0.5 * (start + end)) ? O::pick(O::isnan(b), O::splat(nan), O::splat(h * 0.0)) : zshape<O>(b, start, end, h);
+  return O::pick(O::fabs(w - zshape<O>(a, start, end, h)) < O::fabs(w - at_b), a, b);
 })", "sqrt fabs"},
 };
 
