@@ -322,7 +322,10 @@ class Writer : codegen_detail::Emitter {
     line("  std::size_t i = 0;");
     line("#if defined(FUZZC_VECTORS)");
     line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
-    line("  for (; i + width <= n; i += width) {{");
+    // Not i + width <= n: inlined with a constant n, GCC's -O3 then warns of the tail loop's
+    // overflow (-Waggressive-loop-optimizations) though it never runs past n.
+    line("  const std::size_t whole = n - n % width;  // the states that fill whole vectors");
+    line("  for (; i < whole; i += width) {{");
     line("    detail::In<detail::wide> x{{}};");
     line("    for (std::size_t j = 0; j < width; ++j) {{");
     for (const auto& v : p_.inputs) line("      x.{} = {};", fmt::format("{}[j]", v.name), fmt::format(fmt::runtime(load), v.name));

@@ -1613,8 +1613,11 @@ class SystemWriter {
     line("/// equal to evaluate()'s{}.", state ? " (one State per stream)" : "");
     line("inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n{}) noexcept {{", state ? ", State* states" : "");
     line("  constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);");
+    // Not i + width <= n: inlined with a constant n, GCC's -O3 then warns of the tail loop's
+    // overflow (-Waggressive-loop-optimizations) though it never runs past n.
+    line("  const std::size_t whole = n - n % width;  // the states that fill whole vectors");
     line("  std::size_t i = 0;");
-    line("  for (; i + width <= n; i += width) {{");
+    line("  for (; i < whole; i += width) {{");
     line("    detail::In<detail::wide> x{{}};");
     if (state) {
       line("    detail::Memory<detail::wide> memory{{}};");

@@ -208,3 +208,20 @@ check_evaluate("")
 if(text MATCHES "vector_ops<wide>::width >= 4")
   check_evaluate("-mavx2")
 endif()
+
+# The batch form inlined with a constant count, as a user's loop over a fixed buffer calls it,
+# at -O3 with AVX-512's eight lanes, where GCC once warned that its one-by-one tail overflows
+# (-Waggressive-loop-optimizations): no warning either. (GCC's warning: clang is not asked.)
+if(CXX MATCHES "clang")
+  return()
+endif()
+set(batch_source ${OBJECT}.batch.cpp)
+file(WRITE ${batch_source} "#include \"${HEADER}\"\n"
+                           "void probe(const ${NS}::InputArrays& in, const ${NS}::OutputArrays& out, ${NS}::State* states) {\n"
+                           "  ${NS}::evaluate(in, out, 1024, states);\n"
+                           "}\n")
+execute_process(COMMAND ${CXX} -std=c++17 -O3 -mavx512f -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
+                        -c ${batch_source} -o ${OBJECT}.batch.o RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "compiling ${HEADER}'s batch form at -O3 -mavx512f with a constant count failed:\n${err}")
+endif()

@@ -367,8 +367,9 @@ FUZZC_INLINE wide lanes_of(const S* p, F field) noexcept {
 /// equal to evaluate()'s.
 inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t n) noexcept {
   constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);
+  const std::size_t whole = n - n % width;  // the states that fill whole vectors
   std::size_t i = 0;
-  for (; i + width <= n; i += width) {
+  for (; i < whole; i += width) {
     detail::In<detail::wide> x{};
     x.FoodQuality = detail::lanes_of(in.FoodQuality + i, [](scalar v) { return v; });
     x.Service = detail::lanes_of(in.Service + i, [](scalar v) { return v; });

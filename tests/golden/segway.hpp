@@ -685,7 +685,8 @@ inline void evaluate(const Inputs* in, Outputs* out, std::size_t n) noexcept {
   std::size_t i = 0;
 #if defined(FUZZC_VECTORS)
   constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);
-  for (; i + width <= n; i += width) {
+  const std::size_t whole = n - n % width;  // the states that fill whole vectors
+  for (; i < whole; i += width) {
     detail::In<detail::wide> x{};
     for (std::size_t j = 0; j < width; ++j) {
       x.phi3[j] = in[i + j].phi3;
@@ -721,7 +722,8 @@ inline void evaluate(const InputArrays& in, const OutputArrays& out, std::size_t
   std::size_t i = 0;
 #if defined(FUZZC_VECTORS)
   constexpr std::size_t width = sizeof(detail::wide) / sizeof(scalar);
-  for (; i + width <= n; i += width) {
+  const std::size_t whole = n - n % width;  // the states that fill whole vectors
+  for (; i < whole; i += width) {
     detail::In<detail::wide> x{};
     for (std::size_t j = 0; j < width; ++j) {
       x.phi3[j] = in.phi3[i + j];
