@@ -1,7 +1,8 @@
 // Writes a SystemProgram as a standalone C++17 header: one `const` per slot,
 // in the IR's order, every select a vector select (GCC and clang never turn
 // those into jumps), the integral defuzzifiers as loops of a fixed trip count
-// over constant tables. Reads the IR only.
+// over constant tables. Reads the IR only. The vector arithmetic and helpers the
+// body runs on are system_support.cpp's.
 
 #include <fmt/format.h>
 
@@ -20,30 +21,22 @@
 
 #include "codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
-#include "fuzzy/engine/shortest.hpp"
 #include "system_code.hpp"
+#include "system_support.hpp"
 
 namespace fuzzy {
 namespace {
 
 using Op = SystemProgram::Op;
 using Slot = SystemProgram::Slot;
+using system_code::literal;
+using system_code::support_code;
+using system_code::SupportNeeds;
 
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
-}
-
-/// v as a C++ literal of the header's scalar: double, or float (v rounded to float first,
-/// then its shortest digits, suffixed f).
-std::string literal(double v, bool single) {
-  if (single) v = static_cast<float>(v);  // beyond float's range: an infinity
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::string text = single ? fmt::format("{}", static_cast<float>(v)) : shortest(v);
-  if (text.find_first_of(".e") == std::string::npos) text += ".0";
-  return single ? text + "f" : text;
 }
 
 /// For a term's number b, the numbers a `near<P>` holds: the x that the header's comparisons
@@ -1229,292 +1222,19 @@ class SystemWriter {
     line("");
   }
 
+  /// The support code in detail:: that the body (written first) found it needs.
   void helpers() {
-    line("#define FUZZC_INLINE __attribute__((always_inline)) inline");
-    line("#ifndef FUZZC_BATCH_BYTES  // the widest vectors the target has");
-    line("#if defined(__AVX512F__)");
-    line("#define FUZZC_BATCH_BYTES 64");
-    line("#elif defined(__AVX__)");
-    line("#define FUZZC_BATCH_BYTES 32");
-    line("#else");
-    line("#define FUZZC_BATCH_BYTES 16");
-    line("#endif");
-    line("#endif");
-    line("// One evaluation runs in a vector of two lanes (compilers scalarise one-lane vectors and may");
-    line("// then turn their selects into jumps, never those of two); the first holds the result, the");
-    line("// second a second term's membership or output's scan where two go side by side. The C");
-    line("// library is called for the first lane only.");
-    if (single_) line("// In float the vector has four lanes (16 bytes, an SSE register); the last two are idle.");
-    line("typedef scalar lane __attribute__((vector_size({} * sizeof(scalar))));", single_ ? 4 : 2);
-    line("typedef scalar wide __attribute__((vector_size(FUZZC_BATCH_BYTES)));");
-    line("");
-    line("// fuzzylite's comparisons on the terms' numbers, folded at compile time.");
-    line("constexpr bool c_eq(scalar a, scalar b) noexcept {{ return a == b || (a < b ? b - a : a - b) < tolerance || (a != a && b != b); }}");
-    line("constexpr bool c_lt(scalar a, scalar b) noexcept {{ return !c_eq(a, b) && a < b; }}");
-    line("constexpr bool c_le(scalar a, scalar b) noexcept {{ return c_eq(a, b) || a < b; }}");
-    line("constexpr bool c_ge(scalar a, scalar b) noexcept {{ return c_eq(a, b) || a > b; }}");
-    line("constexpr scalar pi = {};  // 4 atan(1), as fuzzylite computes it", lit(4.0 * std::atan(1.0)));
-    line("");
-    line("/// The arithmetic on V, one lane or a vector of them: a mask per lane, and selects");
-    line("/// (pick) that the compilers turn into blends, never into jumps.");
-    line("template <class V, std::size_t Live = sizeof(V) / sizeof(scalar)>");
-    line("struct vector_ops {{");
-    line("  using value = V;");
-    line("  using mask = decltype(V{{}} < V{{}});");
-    line("  static constexpr std::size_t width = Live;  // the lanes that hold states");
-    line("  static FUZZC_INLINE V splat(scalar x) noexcept {{  // x in every lane (-0.0 stays -0.0: not V{{}} + x)");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_set1_pd(x);");
-    line("#endif");
-    line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_set1_pd(x);");
-    line("#endif");
-    line("#if defined(__AVX512F__)  // (GCC writes the loop below as a masked broadcast per lane)");
-    line("    if constexpr (sizeof(V) == 64) return (V)_mm512_set1_pd(x);");
-    line("#endif");
-    line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < sizeof(V) / sizeof(scalar); ++k) r[k] = x;");
-    line("    return r;");
-    line("  }}");
-    line("  static FUZZC_INLINE V splat(V x) noexcept {{ return x; }}  // a term's numbers that are already a vector");
-    if (paired_terms_) {
-      line("  /// The second lane in both: the second of two terms computed side by side.");
-      line("  static FUZZC_INLINE V second(V v) noexcept {{");
-      line("#if defined(__SSE2__)");
-      if (single_)
-        line("    if constexpr (sizeof(V) == 16) return (V)_mm_shuffle_ps((__m128)v, (__m128)v, 0x55);");
-      else
-        line("    if constexpr (sizeof(V) == 16) return (V)_mm_unpackhi_pd((__m128d)v, (__m128d)v);");
-      line("#endif");
-      line("    return splat(v[1]);");
-      line("  }}");
-    }
-    if (paired_) {
-      line("  /// *a in the first lane, *b in the second: two outputs scanned side by side.");
-      line("  static FUZZC_INLINE V pair(const scalar* a, const scalar* b) noexcept {{");
-      line("#if defined(__SSE2__)");
-      if (single_)
-        line("    if constexpr (sizeof(V) == 16) return (V)_mm_unpacklo_ps(_mm_load_ss(a), _mm_load_ss(b));");
-      else
-        line("    if constexpr (sizeof(V) == 16) return (V)_mm_loadh_pd(_mm_load_sd(a), b);");
-      line("#endif");
-      line("    V r{{}};");
-      line("    r[0] = *a;");
-      line("    r[1] = *b;");
-      line("    return r;");
-      line("  }}");
-    }
-    line("  /// *p in the lanes that hold states: for one evaluation a load into the first lane alone.");
-    line("  static FUZZC_INLINE V broadcast(const scalar* p) noexcept {{");
-    line("    if constexpr (Live > 1) return splat(*p);");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_load_sd(p);");
-    line("#endif");
-    line("    V r{{}};");
-    line("    r[0] = *p;");
-    line("    return r;");
-    line("  }}");
-    line("  static FUZZC_INLINE mask never() noexcept {{ return V{{}} != V{{}}; }}");
-    line("  /// m hidden from the optimiser by an empty asm, for the selects over it to stay selects (GCC may");
-    line("  /// lower a ?: over a computed mask lane by lane, with jumps; clang turns a select it recognises");
-    line("  /// into a jump where an operand is a load).");
-    line("  static FUZZC_INLINE mask hidden(mask m) noexcept {{");
-    line("    __asm__(\"\" : \"+x\"(m));");
-    line("    return m;");
-    line("  }}");
-    line("  /// a where m holds, +0.0 elsewhere: an and.");
-    line("  static FUZZC_INLINE V keep(mask m, V a) noexcept {{");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_and_pd((__m128d)hidden(m), (__m128d)a);");
-    line("#endif");
-    line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_and_pd((__m256d)hidden(m), (__m256d)a);");
-    line("#endif");
-    line("    return (V)(m & (mask)a);");
-    line("  }}");
-    line("  static FUZZC_INLINE V pick(mask m, V a, V b) noexcept {{  // as and/andnot/or, or a blend");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) {{");
-    line("      const __m128d bits = (__m128d)hidden(m);");
-    line("      return (V)_mm_or_pd(_mm_and_pd(bits, (__m128d)a), _mm_andnot_pd(bits, (__m128d)b));");
-    line("    }}");
-    line("#endif");
-    line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_blendv_pd((__m256d)b, (__m256d)a, (__m256d)hidden(m));");
-    line("#endif");
-    line("    return m ? a : b;");
-    line("  }}");
-    line("  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.");
-    line("  static FUZZC_INLINE V min(V a, V b) noexcept {{");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);");
-    line("#endif");
-    line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_min_pd((__m256d)a, (__m256d)b);");
-    line("#endif");
-    line("    return a < b ? a : b;");
-    line("  }}");
-    line("  static FUZZC_INLINE V max(V a, V b) noexcept {{");
-    line("#if defined(__SSE2__)");
-    line("    if constexpr (sizeof(V) == 16) return (V)_mm_max_pd((__m128d)a, (__m128d)b);");
-    line("#endif");
-    line("#if defined(__AVX__)");
-    line("    if constexpr (sizeof(V) == 32) return (V)_mm256_max_pd((__m256d)a, (__m256d)b);");
-    line("#endif");
-    line("    return a > b ? a : b;");
-    line("  }}");
-    line("  static FUZZC_INLINE V load(const scalar* p) noexcept {{");
-    line("    V r;");
-    line("    __builtin_memcpy(&r, p, sizeof r);");
-    line("    return r;");
-    line("  }}");
-    line("  static FUZZC_INLINE void store(scalar* p, V v) noexcept {{ __builtin_memcpy(p, &v, sizeof v); }}");
-    line("  // Masks combine through the intrinsics: GCC lowers | and & of two comparisons by moving");
-    line("  // each lane through a general register and back.");
-    struct MaskOp {
-      const char *name, *intrinsic, *op;
-    };
-    for (const MaskOp& m : {MaskOp{"both", "and", "&"}, MaskOp{"either", "or", "|"}, MaskOp{"differ", "xor", "^"}}) {
-      line("  static FUZZC_INLINE mask {}(mask a, mask b) noexcept {{", m.name);
-      line("#if defined(__SSE2__)");
-      line("    if constexpr (sizeof(V) == 16) return (mask)_mm_{}_pd((__m128d)a, (__m128d)b);", m.intrinsic);
-      line("#endif");
-      line("#if defined(__AVX__)");
-      line("    if constexpr (sizeof(V) == 32) return (mask)_mm256_{}_pd((__m256d)a, (__m256d)b);", m.intrinsic);
-      line("#endif");
-      line("    return a {} b;", m.op);
-      line("  }}");
-    }
-    line("  static FUZZC_INLINE mask negate(mask a) noexcept {{ return differ(a, mask{{}} - 1); }}");
-    line("  static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept {{ return either(both(m, a), both(negate(m), b)); }}");
-    line("  static FUZZC_INLINE mask isnan(V a) noexcept {{ return a != a; }}");
-    line("  static FUZZC_INLINE mask isfinite(V a) noexcept {{ return (a - a) == splat(0.0); }}");
-    line("  template <class F>");
-    line("  static FUZZC_INLINE V map(V a, F f) noexcept {{");
-    line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k]);");
-    line("    return r;");
-    line("  }}");
-    line("  template <class F>");
-    line("  static FUZZC_INLINE V map(V a, V b, F f) noexcept {{");
-    line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k], b[k]);");
-    line("    return r;");
-    line("  }}");
-    line("  static FUZZC_INLINE V fabs(V a) noexcept {{ return (V)((mask)a & (mask{{}} + {})); }}  // the sign bit cleared",
-         single_ ? "0x7fffffff" : "0x7fffffffffffffff");
-    for (const std::string& f : libm_) {
-      if (f == "fabs") continue;
-      const auto code = system_code::libm_code(f);
-      if (!code) throw CodegenError(fmt::format("no C library call for {}", f));
-      if (code->arity == 1)
-        line("  static FUZZC_INLINE V {}(V a) noexcept {{ return map(a, [](scalar v) {{ return {}; }}); }}", f, code->call);
-      else
-        line("  static FUZZC_INLINE V {}(V a, V b) noexcept {{ return map(a, b, [](scalar v, scalar w) {{ return {}; }}); }}", f, code->call);
-    }
-    comparisons();
-    line("  // fuzzylite's Op::min and Op::max: a NaN argument is skipped (both NaN: NaN)");
-    line("  static FUZZC_INLINE V min_skip_nan(V a, V b) noexcept {{ return pick(b != b, a, pick(a < b, a, b)); }}");
-    line("  static FUZZC_INLINE V max_skip_nan(V a, V b) noexcept {{ return pick(b != b, a, pick(a > b, a, b)); }}");
-    line("  static FUZZC_INLINE V lock(V v, scalar low, scalar high) noexcept {{");
-    line("    return pick(v > splat(high), splat(high), pick(v < splat(low), splat(low), v));");
-    line("  }}");
-    line("  /// table[index] in each lane (an integer index counted from masks, always within the table).");
-    line("  static FUZZC_INLINE V gather(const scalar* table, mask index) noexcept {{");
-    line("    V r{{}};");
-    line("    for (std::size_t k = 0; k < width; ++k) r[k] = table[index[k]];");
-    line("    return r;");
-    line("  }}");
-    line("}};");
-    line("");
-    if (helpers_.count("SShape") || helpers_.count("ZShape") || helpers_.count("PiShape")) {
-      line("// fuzzylite's SShape and ZShape halves; pow(q, 2) is q·q, as the compiler computes it. The");
-      line("// half x is in picks the numerator before the one division: (x - start) or (x - end) / (end - start).");
-      line("template <class O, class T>");
-      line("FUZZC_INLINE T s_curve(T x, scalar start, scalar end) noexcept {{");
-      line("  const auto first_half = O::le(x, O::splat(0.5 * (start + end)));");
-      line("  const T q = O::pick(first_half, x - start, x - end) / (end - start);");
-      line("  T r = O::pick(O::lt(x, O::splat(end)), 1.0 - 2.0 * (q * q), O::splat(1.0));");
-      line("  r = O::pick(first_half, 2.0 * (q * q), r);");
-      line("  return O::pick(O::le(x, O::splat(start)), O::splat(0.0), r);");
-      line("}}");
-      line("template <class O, class T>");
-      line("FUZZC_INLINE T z_curve(T x, scalar start, scalar end) noexcept {{");
-      line("  const auto first_half = O::le(x, O::splat(0.5 * (start + end)));");
-      line("  const T q = O::pick(first_half, x - start, x - end) / (end - start);");
-      line("  T r = O::pick(O::lt(x, O::splat(end)), 2.0 * (q * q), O::splat(0.0));");
-      line("  r = O::pick(first_half, 1.0 - 2.0 * (q * q), r);");
-      line("  return O::pick(O::le(x, O::splat(start)), O::splat(1.0), r);");
-      line("}}");
-      line("");
-    }
-    if (std::any_of(helpers_.begin(), helpers_.end(), [](const std::string& k) { return system_code::term_code(k)->near_parameters; })) {
-      line("/// For a term's number b, the x that fuzzylite's comparisons through the tolerance call");
-      line("/// lt(x, b) (x <= below), eq(x, b) (low <= x <= high) and gt(x, b) (x >= above), NaN where no");
-      line("/// x is: fuzzc computes them, so each test is one comparison rather than a subtraction and one.");
-      line("template <class P>");
-      line("struct near {{");
-      line("  P below, low, high, above;");
-      line("}};");
-      line("");
-    }
-    if (std::any_of(helpers_.begin(), helpers_.end(), [](const std::string& k) { return !system_code::term_code(k)->widths.empty(); })) {
-      line("/// How a term divides by its widths (a triangle's b - a and c - b, ...), as fuzzc found them:");
-      line("/// where each is a power of two, x / w is x * (1 / w), the same rounding of the same quotient.");
-      line("enum class divisor {{ any, power_of_two, one }};");
-      line("/// numerator / (rising ? rise : fall): the rise's and fall's widths picked, or their reciprocals.");
-      line("template <class O, divisor D, class T>");
-      line("FUZZC_INLINE T over_width(T numerator, typename O::mask rising, T rise, T fall) noexcept {{");
-      line("  if constexpr (D == divisor::one) return numerator;");
-      line("  else if constexpr (D == divisor::power_of_two) return numerator * O::pick(rising, scalar(1) / rise, scalar(1) / fall);");
-      line("  else return numerator / O::pick(rising, rise, fall);");
-      line("}}");
-      line("");
-    }
-    for (const auto& keyword : helpers_) {
-      const auto code = system_code::term_code(keyword);
-      line("{}", code->definition);
-      line("");
-    }
-    for (const auto& keyword : inverses_) {
-      line("{}", system_code::tsukamoto_code(keyword)->definition);
-      line("");
-    }
-    if (!ranked_.empty()) line("{}", system_code::ranking_code);
-  }
-
-  /// fuzzylite's comparisons through the tolerance, each in the fewest operations that give
-  /// the same answer as fuzzy::Tolerance for every pair of doubles. With a tolerance e > 0:
-  /// gt(a, b) = !eq(a, b) && a > b holds exactly when fl(a - b) >= e (a > b makes fl(a - b)
-  /// positive, and then eq is fl(a - b) < e; equal infinities give NaN, which is not >= e);
-  /// le is !gt where a and b are both numbers or both NaN.
-  void comparisons() {
-    if (p_.tolerance.epsilon > 0) {
-      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{");
-      line("    return either(either(a == b, fabs(a - b) < splat(tolerance)), both(a != a, b != b));");
-      line("  }}");
-      line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return (a - b) >= splat(tolerance); }}");
-      line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return (b - a) >= splat(tolerance); }}");
-      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return both(negate(gt(a, b)), negate(differ(a != a, b != b))); }}");
-      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return both(negate(lt(a, b)), negate(differ(a != a, b != b))); }}");
-      if (thresholds_) {
-        line("  /// The least x that gt(x, y) holds for, each y a number >= -0.0: fl(x - y) >= tolerance holds");
-        line("  /// from some x on, and that x is s = y + tolerance or a neighbour of s (each of the sum's and");
-        line("  /// the difference's roundings is within half a step), the first of the three it holds for:");
-        line("  /// s's bits + 1, less one for each of s and the number below it that gt holds for (a true");
-        line("  /// mask lane is -1; s >= tolerance > 0, so its neighbours are its bits -1 and +1).");
-        line("  static FUZZC_INLINE V gt_from(V y) noexcept {{");
-        line("    const V s = y + splat(tolerance), down = (V)((mask)s - 1);");
-        line("    return (V)((mask)s + 1 + gt(s, y) + gt(down, y));");
-        line("  }}");
-      }
-    } else {  // MATLAB's: exact, NaN equal to NaN only
-      line("  static FUZZC_INLINE mask eq(V a, V b) noexcept {{ return either(a == b, both(a != a, b != b)); }}");
-      line("  static FUZZC_INLINE mask gt(V a, V b) noexcept {{ return a > b; }}");
-      line("  static FUZZC_INLINE mask lt(V a, V b) noexcept {{ return a < b; }}");
-      line("  static FUZZC_INLINE mask le(V a, V b) noexcept {{ return either(a <= b, both(a != a, b != b)); }}");
-      line("  static FUZZC_INLINE mask ge(V a, V b) noexcept {{ return either(a >= b, both(a != a, b != b)); }}");
-    }
+    SupportNeeds needs;
+    needs.single = single_;
+    needs.tolerance = p_.tolerance.epsilon;
+    needs.paired = paired_;
+    needs.paired_terms = paired_terms_;
+    needs.thresholds = thresholds_;
+    needs.ranked = !ranked_.empty();
+    needs.libm = libm_;
+    needs.helpers = helpers_;
+    needs.inverses = inverses_;
+    out_ += code(support_code(needs));
   }
 
   /// The widest vector's lanes: the zeros after each table, so that a last vector of samples reads within it.
