@@ -3,9 +3,9 @@
 fuzzylite example, the time of one evaluation by fuzzylite 6, fuzzc's
 interpreter, its in-process evaluator of the flat IR, the generated header one
 evaluation at a time, and the header's batch form (time per state), with the
-header's and the batch's speed-ups over fuzzylite, and the share of an
-example's header time its C library calls take where they are timed alone. Every figure comes from the
-same run of the same binary; with repetitions (interleaved at random) each is
+header's and the batch's speed-ups over fuzzylite, and the time an example's
+C library calls take timed alone, beside its header's (which overlaps them with
+its other work, so the two do not subtract). Every figure comes from the same run of the same binary; with repetitions (interleaved at random) each is
 the median.
 
     build/bench/examples_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \\
@@ -51,7 +51,7 @@ def main(path):
           f"batch: slowest {min(batch_ratios):.1f}×, median {statistics.median(batch_ratios):.1f}×")
     for example, runs in sorted(libm.items()):
         calls, header = statistics.median(runs), statistics.median(times[example]["header"])
-        print(f"{example}: its C library calls alone take {fmt_time(calls)}, {100 * calls / header:.0f}% of its header's {fmt_time(header)}")
+        print(f"{example}: its C library calls, timed alone, take {fmt_time(calls)}; its header {fmt_time(header)}")
 
 
 if __name__ == "__main__":
