@@ -987,7 +987,7 @@ class SystemWriter {
     std::vector<bool> taken(p_.code.size(), false);
     const auto scanned = [&](std::size_t o) -> std::string_view {
       const Defuzzifier& d = p_.outputs[o].defuzzifier;
-      if (d.family != Defuzzifier::Family::integral || !std::isfinite(p_.outputs[o].low + p_.outputs[o].high)) return {};
+      if (!reads_samples(p_.outputs[o]) || d.family != Defuzzifier::Family::integral || !std::isfinite(p_.outputs[o].low + p_.outputs[o].high)) return {};
       const std::string_view keyword = integral_defuzzifier_specs()[d.spec].keyword;
       return sequential_scan(keyword) ? keyword : std::string_view{};
     };
@@ -1008,6 +1008,15 @@ class SystemWriter {
       }
     }
     return partner;
+  }
+
+  /// Whether the header scans the output's samples: its defuzzifier integrates or searches the
+  /// set, and some rule concludes it or MATLAB's evalfis defuzzifies it all the same (fuzzylite
+  /// gives an output whose set has no term its default, or its previous value, without a scan).
+  bool reads_samples(const SystemProgram::Output& out) const {
+    const Defuzzifier& d = out.defuzzifier;
+    if (d.family == Defuzzifier::Family::fis) return fis_defuzzifier_specs()[d.spec].defuzzify;
+    return d.family == Defuzzifier::Family::integral && !out.activations.empty();
   }
 
   /// The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
@@ -1073,8 +1082,13 @@ class SystemWriter {
     const std::string keyword(fis ? fis_defuzzifier_specs()[d.spec].keyword : integral_defuzzifier_specs()[d.spec].keyword);
     body_line(body, "  T {};", name(slot));
     body_line(body, "  {{  // {}: {}", out.name, describe(out));
-    body_line(body, "    constexpr std::size_t samples = {};", d.resolution);
     const std::string r = name(slot), xs = fmt::format("x{}", o);
+    if (!reads_samples(out)) {  // fuzzylite takes an output's default (or previous value) where its set has no term
+      body_line(body, "    {} = O::splat(nan);  // no rule concludes it: never read", r);
+      body_line(body, "  }}");
+      return;
+    }
+    body_line(body, "    constexpr std::size_t samples = {};", d.resolution);
     if (!fis && !std::isfinite(out.low + out.high)) {  // fuzzylite's integral defuzzifiers give NaN over an infinite range
       body_line(body, "    {} = O::splat(nan);", r);
       body_line(body, "  }}");
@@ -1258,9 +1272,9 @@ class SystemWriter {
     }
     for (std::size_t o = 0; o < p_.outputs.size(); ++o) {
       const auto& out = p_.outputs[o];
-      if (out.tables.empty() || out.tables[0].empty()) continue;
       const Defuzzifier& d = out.defuzzifier;
       const bool fis = d.family == Defuzzifier::Family::fis;
+      if (!reads_samples(out)) continue;
       const bool bisector = !fis && integral_defuzzifier_specs()[d.spec].keyword == "Bisector";
       std::vector<double> xs;
       for (int i = 0; i < d.resolution; ++i) xs.push_back(fis ? matlab_sample(out.low, out.high, d.resolution, i) : fuzzylite_sample(out.low, out.high, d.resolution, i));
