@@ -201,14 +201,20 @@ struct vector_ops {
   static FUZZC_INLINE mask pick(mask m, mask a, mask b) noexcept { return either(both(m, a), both(negate(m), b)); }
   static FUZZC_INLINE mask isnan(V a) noexcept { return a != a; }
   static FUZZC_INLINE mask isfinite(V a) noexcept { return (a - a) == splat(0.0); }
+  /// The C library per lane, on arguments hidden from the optimiser by an empty asm: fuzzylite calls
+  /// it at run time, and GCC and clang would fold a call whose arguments they know, pow(x, 2.0) into
+  /// x * x and pow(x, -1.0) into 1 / x (the C library's pow differs from both in about 1 in 1,200
+  /// random x), a call on constants into its correctly rounded value.
   template <class F>
   static FUZZC_INLINE V map(V a, F f) noexcept {
+    __asm__("" : "+x"(a));
     V r{};
     for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k]);
     return r;
   }
   template <class F>
   static FUZZC_INLINE V map(V a, V b, F f) noexcept {
+    __asm__("" : "+x"(a), "+x"(b));
     V r{};
     for (std::size_t k = 0; k < width; ++k) r[k] = f(a[k], b[k]);
     return r;
