@@ -150,17 +150,22 @@ double gaussian_product(const Term& t, double x, Context c) {
   return t.height * a * b;
 }
 
+/// fuzzylite writes std::pow(q, 2), which the optimising compiler that built it makes q * q:
+/// so does fuzzc, at every optimisation level (unoptimised, the call is the C library's pow,
+/// whose last bit differs from q * q for about 1 q in 1,200).
+double squared(double q) { return q * q; }
+
 double s_curve(double x, double start, double end, const Tolerance& q) {
   if (q.le(x, start)) return 0.0;
-  if (q.le(x, 0.5 * (start + end))) return 2.0 * std::pow((x - start) / (end - start), 2);
-  if (q.lt(x, end)) return 1.0 - 2.0 * std::pow((x - end) / (end - start), 2);
+  if (q.le(x, 0.5 * (start + end))) return 2.0 * squared((x - start) / (end - start));
+  if (q.lt(x, end)) return 1.0 - 2.0 * squared((x - end) / (end - start));
   return 1.0;
 }
 
 double z_curve(double x, double start, double end, const Tolerance& q) {
   if (q.le(x, start)) return 1.0;
-  if (q.le(x, 0.5 * (start + end))) return 1.0 - 2.0 * std::pow((x - start) / (end - start), 2);
-  if (q.lt(x, end)) return 2.0 * std::pow((x - end) / (end - start), 2);
+  if (q.le(x, 0.5 * (start + end))) return 1.0 - 2.0 * squared((x - start) / (end - start));
+  if (q.lt(x, end)) return 2.0 * squared((x - end) / (end - start));
   return 0.0;
 }
 

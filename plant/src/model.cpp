@@ -8,8 +8,11 @@ namespace fuzzy::plant {
 Parameters thesis_parameters(double q, double bd) {
   Parameters p;
   p.q = q;
-  // As the listings write them: 55.5*propo^2, ...
-  const double q2 = std::pow(q, 2), q3 = std::pow(q, 3), q4 = std::pow(q, 4);
+  // As the listings write them: 55.5*propo^2, ... The square as a product, which is what the
+  // optimising compiler made of std::pow(q, 2) when the goldens were written, at every
+  // optimisation level (unoptimised, the call is the C library's pow, which can differ in the
+  // last bit); q^3 and q^4 are the C library's pow at every level.
+  const double q2 = q * q, q3 = std::pow(q, 3), q4 = std::pow(q, 4);
   p.m1 = 55.5 * q2;
   p.Lcm1 = 0.304 * q;
   p.L1 = 0.806 * q;
