@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Beyond the tests: COUNT made-up engines of SEED (make_engines, every FLL feature fuzzc
+# compiles), each compiled by fuzzc into a header and held to fuzzylite 6 on 3000 points
+# (driver.cpp), which the conformance tests' 16 engines cannot cover. Prints one line per
+# engine and, at the end, how many failed to compile or differ; exits 1 if any did.
+#   tests/conformance/sweep/sweep.sh SEED COUNT [BUILD_DIR] [CXX]   (after a build; default build, c++)
+set -euo pipefail
+seed=$1
+count=$2
+build=${3:-build}
+cxx=${4:-c++}
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+for ((k = 0; k < count; k++)); do
+  fll=$work/made_${seed}_$k.fll
+  "$build/tests/conformance/make_engines" "$fll" "$k" "$seed"
+  if ! "$build/dsl/fuzzc/fuzzc" compile "$fll" --namespace sweep -o "$work/e.hpp" 2>"$work/err"; then
+    echo "engine $k of seed $seed: fuzzc compile failed: $(head -3 "$work/err")"
+    cp "$fll" .
+    failed=$((failed + 1))
+    continue
+  fi
+  if ! "$cxx" -std=c++17 -O2 -DFUZZC_HEADER="\"$work/e.hpp\"" "$here/driver.cpp" -o "$work/driver" -lfuzzylite 2>"$work/err"; then
+    echo "engine $k of seed $seed: its header does not compile: $(grep -m3 error "$work/err")"
+    cp "$fll" .
+    failed=$((failed + 1))
+    continue
+  fi
+  if ! "$work/driver" "$fll" $((seed + k)); then
+    cp "$fll" .
+    failed=$((failed + 1))
+  fi
+done
+echo "seed $seed: $failed of $count engines failed (each failing engine's .fll copied here)"
+[ "$failed" -eq 0 ]
