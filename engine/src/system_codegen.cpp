@@ -987,7 +987,7 @@ class SystemWriter {
     std::vector<bool> taken(p_.code.size(), false);
     const auto scanned = [&](std::size_t o) -> std::string_view {
       const Defuzzifier& d = p_.outputs[o].defuzzifier;
-      if (!reads_samples(p_.outputs[o]) || d.family != Defuzzifier::Family::integral || !std::isfinite(p_.outputs[o].low + p_.outputs[o].high)) return {};
+      if (d.family != Defuzzifier::Family::integral || !reads_samples(p_.outputs[o]) || !std::isfinite(p_.outputs[o].low + p_.outputs[o].high)) return {};
       const std::string_view keyword = integral_defuzzifier_specs()[d.spec].keyword;
       return sequential_scan(keyword) ? keyword : std::string_view{};
     };

@@ -48,9 +48,12 @@ endforeach()
 file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = 0; i < ([0-9]+|whole); i \\+= W::width\\)")
 list(LENGTH loops loop_count)
 
+# Every compile here: C++17, every warning an error, no exceptions or RTTI.
+set(strict -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti)
+
 # One compile of evaluate() with `flags` and the checks on its disassembly.
 function(check_evaluate flags)
-  execute_process(COMMAND ${CXX} -std=c++17 -O2 ${flags} -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
+  execute_process(COMMAND ${CXX} ${strict} -O2 ${flags}
                           -c ${source} -o ${OBJECT} RESULT_VARIABLE status ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "compiling ${HEADER} strictly failed:\n${err}")
@@ -220,8 +223,7 @@ file(WRITE ${batch_source} "#include \"${HEADER}\"\n"
                            "void probe(const ${NS}::InputArrays& in, const ${NS}::OutputArrays& out, ${NS}::State* states) {\n"
                            "  ${NS}::evaluate(in, out, 1024, states);\n"
                            "}\n")
-execute_process(COMMAND ${CXX} -std=c++17 -O3 -mavx512f -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
-                        -c ${batch_source} -o ${OBJECT}.batch.o RESULT_VARIABLE status ERROR_VARIABLE err)
+execute_process(COMMAND ${CXX} ${strict} -O3 -mavx512f -c ${batch_source} -o ${OBJECT}.batch.o RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "compiling ${HEADER}'s batch form at -O3 -mavx512f with a constant count failed:\n${err}")
 endif()
