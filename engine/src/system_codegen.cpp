@@ -654,7 +654,7 @@ class SystemWriter {
   /// activation's in that arithmetic; `indent` before each line.
   template <class Sample, class Degree, class Fired>
   void fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view ops,
-            std::string_view value, std::string_view indent, Sample sample, Degree degree, Fired fired) {
+            std::string_view value, std::string_view indent, Sample sample, Degree degree, Fired fired, const std::vector<bool>& active = {}) {
     const FoldPlan fold_plan = plan(out);
     const auto in = [&](const std::string& text) {  // the spec's code spelled for `ops`
       std::string spelled;
@@ -663,7 +663,9 @@ class SystemWriter {
       return spelled.append(text, from);
     };
     const auto aggregate = system_code::snorm_code(snorm_specs()[out.aggregation].keyword);
+    bool first = true;
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      if (!active.empty() && !active[k]) continue;
       const auto& a = out.activations[k];
       const std::string t = sample(fmt::format("table{}_{}", o, a.table));
       const std::string implied = fmt::format("{}_{}", y, k);
@@ -671,7 +673,11 @@ class SystemWriter {
                                                              : in(expand(system_code::tnorm_code(tnorm_specs()[a.implication].keyword)->expression, t, degree(k)));
       body_line(body, "{}const {} {} = {};  // {}", indent, value, implied, implication, p_.terms[a.term].name);
       const std::string_view aggregation = k == 0 && !aggregate->from_zero.empty() ? aggregate->from_zero : aggregate->expression;
-      const std::string combined = fold_plan.plain_max ? fmt::format("{}::max({}, {})", ops, y, implied) : in(expand(aggregation, y, implied));
+      // With plain_max the first implied value is a number >= +0, never -0: max(+0, it) is it.
+      const std::string combined = !fold_plan.plain_max ? in(expand(aggregation, y, implied))
+                                   : first              ? implied
+                                                        : fmt::format("{}::max({}, {})", ops, y, implied);
+      first = false;
       if (fold_plan.zero_degree)
         body_line(body, "{}{} = {};", indent, y, combined);
       else
@@ -746,11 +752,49 @@ class SystemWriter {
 
   /// `y` folded in O (its lanes states), `sample(table)` reading each table at the sample.
   template <class Sample>
-  void lane_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view indent, Sample sample) {
+  void lane_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, std::string_view indent, Sample sample,
+                 const std::vector<bool>& active = {}) {
     const FoldPlan fold_plan = plan(out);
-    fold(body, out, o, y, "O", "T", indent, sample,
-         [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); },
-         [&](std::size_t k) { return name(out.activations[k].fired); });
+    fold(
+        body, out, o, y, "O", "T", indent, sample, [&](std::size_t k) { return fold_plan.zero_degree ? degree_of(o, k) : name(out.activations[k].degree); },
+        [&](std::size_t k) { return name(out.activations[k].fired); }, active);
+  }
+
+  /// Samples [begin, end) and the activations folded there (`active`, one flag each).
+  struct SampleRun {
+    std::size_t begin, end;
+    std::vector<bool> active;
+  };
+
+  /// The runs of samples over which the same activations' tables are not all +0. Where the
+  /// fold is plain_max, an activation adds nothing at a sample where its table is +0
+  /// (min(+0, degree) is +0 and max(y, +0) is y for y >= +0), so each run folds only its own.
+  /// Otherwise one run of every sample and every activation.
+  std::vector<SampleRun> sample_runs(const SystemProgram::Output& out) const {
+    const std::size_t samples = static_cast<std::size_t>(out.defuzzifier.resolution), n = out.activations.size();
+    if (!plan(out).plain_max) return {SampleRun{0, samples, std::vector<bool>(n, true)}};
+    std::vector<std::pair<std::size_t, std::size_t>> support;  // per activation: [first, last] nonzero, or first > last
+    std::vector<std::size_t> cuts{0, samples};
+    for (const auto& a : out.activations) {
+      const auto& table = out.tables[a.table];
+      std::size_t first = samples, last = 0;
+      for (std::size_t i = 0; i < samples; ++i)
+        if (table[i] != 0) first = std::min(first, i), last = i;
+      support.emplace_back(first, last);
+      if (first <= last) cuts.insert(cuts.end(), {first, last + 1});
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    std::vector<SampleRun> runs;
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+      SampleRun run{cuts[c], cuts[c + 1], {}};
+      for (const auto& [first, last] : support) run.active.push_back(first <= last && first < run.end && last >= run.begin);
+      if (!runs.empty() && runs.back().active == run.active)
+        runs.back().end = run.end;
+      else
+        runs.push_back(std::move(run));
+    }
+    return runs;
   }
 
   /// The defuzzifiers that scan the samples once in order, reading each sample's value and x.
@@ -943,15 +987,28 @@ class SystemWriter {
     }
   }
 
-  /// The batch's scan of one output: its lanes are states, so the set is folded sample by sample.
-  void scan_samples(std::string& body, const SystemProgram::Output& out, std::size_t o, const ScanCode& code) {
+  /// The batch's scan of one output: its lanes are states, so the set is folded sample by
+  /// sample, over each run of samples only the activations whose tables are not +0 there. A
+  /// centroid skips the samples where the set is +0: the area and moment (never -0, the
+  /// samples' x finite) stay as they are.
+  void scan_samples(std::string& body, const SystemProgram::Output& out, std::size_t o, const ScanCode& code, bool centroid) {
     indented(body, code.start, "    ");
-    body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
-    body_line(body, "      T y = O::splat(0.0);");
-    lane_fold(body, out, o, "y", "      ", [](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); });
-    body_line(body, "      const T x = O::broadcast(x{} + i);", o);
-    indented(body, code.step, "      ");
-    body_line(body, "    }}");
+    const std::vector<SampleRun> runs = sample_runs(out);
+    for (const SampleRun& run : runs) {
+      std::vector<std::string> terms;
+      for (std::size_t k = 0; k < run.active.size(); ++k)
+        if (run.active[k]) terms.push_back(p_.terms[out.activations[k].term].name);
+      if (terms.empty() && centroid) continue;
+      if (runs.size() == 1 && terms.size() == run.active.size())
+        body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
+      else
+        body_line(body, "    for (std::size_t i = {}; i < {}; ++i) {{  // {}", run.begin, run.end, terms.empty() ? "every term is +0" : fmt::format("{}", fmt::join(terms, ", ")));
+      body_line(body, "      T y = O::splat(0.0);");
+      lane_fold(body, out, o, "y", "      ", [](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); }, run.active);
+      body_line(body, "      const T x = O::broadcast(x{} + i);", o);
+      indented(body, code.step, "      ");
+      body_line(body, "    }}");
+    }
   }
 
   /// A sequential scan of one output.
@@ -970,7 +1027,7 @@ class SystemWriter {
     indented(body, one.result, "      ");
     body_line(body, "    }} else {{");
     std::string samples;
-    scan_samples(samples, out, o, code);
+    scan_samples(samples, out, o, code, keyword == "Centroid");
     indented(body, samples, "  ");
     indented(body, code.result, "      ");
     body_line(body, "    }}");
@@ -1065,7 +1122,7 @@ class SystemWriter {
       const auto& v = p_.outputs[index];
       const ScanCode code = scan(keyword, finite_set(v), fmt::format("O::splat({})", lit(v.low)), fmt::format("O::splat({})", lit(v.high)), name(slot));
       std::string samples;
-      scan_samples(samples, v, index, code);
+      scan_samples(samples, v, index, code, keyword == "Centroid");
       body_line(body, "      {{");
       indented(body, samples, "    ");
       indented(body, code.result, "        ");

@@ -42,10 +42,10 @@ foreach(entry IN LISTS counts)
   endforeach()
 endforeach()
 # The loops over an output's samples: the defuzzifier's (two outputs scanned side by side
-# have one more, for the batch), the one that fills the set a vector of samples at a time,
-# and the scans' over whole vectors of samples (each vector's lanes are stepped through
-# unrolled).
-file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = 0; i < ([0-9]+|whole); i \\+= W::width\\)")
+# have one more, for the batch; the batch's scan has one per run of samples that folds the
+# same terms), the one that fills the set a vector of samples at a time, and the scans' over
+# whole vectors of samples (each vector's lanes are stepped through unrolled).
+file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = [0-9]+; i < [0-9]+; \\+\\+i\\)|^ +for \\(std::size_t i = 0; i < ([0-9]+|whole); i \\+= W::width\\)")
 list(LENGTH loops loop_count)
 
 # Every compile here: C++17, every warning an error, no exceptions or RTTI.
