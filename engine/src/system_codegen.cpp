@@ -663,9 +663,10 @@ class SystemWriter {
       return spelled.append(text, from);
     };
     const auto aggregate = system_code::snorm_code(snorm_specs()[out.aggregation].keyword);
+    const std::vector<bool> read = folded(out);
     bool first = true;
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
-      if (!active.empty() && !active[k]) continue;
+      if (!read[k] || (!active.empty() && !active[k])) continue;
       const auto& a = out.activations[k];
       const std::string t = sample(fmt::format("table{}_{}", o, a.table));
       const std::string implied = fmt::format("{}_{}", y, k);
@@ -707,17 +708,42 @@ class SystemWriter {
   }
 
   /// The degrees the activations enter the fold with, where a non-fired one enters as +0.
+  /// Under plain_max, activations of one term fold as one: max(min(t, a), min(t, b)) is
+  /// min(t, max(a, b)) (numbers >= +0, never -0, each result one of the operands), so the
+  /// term's last activation carries the largest of their degrees and the others are not folded.
   void degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
     if (!plan(out).zero_degree) return;
+    const bool merged = plan(out).plain_max;
+    for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      const auto& a = out.activations[k];
+      const std::string kept = fmt::format("O::keep({}, {})", name(a.fired), name(a.degree));
+      std::size_t same = k;  // the term's activation before this one, if any
+      for (std::size_t j = 0; j < k; ++j)
+        if (merged && out.activations[j].table == a.table) same = j;
+      if (same == k)
+        body_line(body, "    const T {} = {};", degree_of(o, k), kept);
+      else
+        body_line(body, "    const T {} = O::max({}, {});  // {} again", degree_of(o, k), degree_of(o, same), kept, p_.terms[a.term].name);
+    }
+  }
+
+  /// Which activations the fold reads: all, or under plain_max each term's last (see degrees).
+  std::vector<bool> folded(const SystemProgram::Output& out) const {
+    std::vector<bool> read(out.activations.size(), true);
+    if (!plan(out).plain_max) return read;
     for (std::size_t k = 0; k < out.activations.size(); ++k)
-      body_line(body, "    const T {} = O::keep({}, {});", degree_of(o, k), name(out.activations[k].fired), name(out.activations[k].degree));
+      for (std::size_t j = k + 1; j < out.activations.size(); ++j)
+        if (out.activations[j].table == out.activations[k].table) read[k] = false;
+    return read;
   }
 
   /// For one evaluation's fold a vector of samples at a time (in W, declared here): each
   /// degree (and mask) in every lane.
   void wide_degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
     const FoldPlan fold_plan = plan(out);
+    const std::vector<bool> read = folded(out);
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
+      if (!read[k]) continue;
       const auto& a = out.activations[k];
       body_line(body, "      const typename W::value {} = W::splat({}[0]);", wide_degree(o, k), fold_plan.zero_degree ? degree_of(o, k) : name(a.degree));
       if (!fold_plan.zero_degree) body_line(body, "      const typename W::mask {} = typename W::mask{{}} + {}[0];", wide_fired(o, k), name(a.fired));
@@ -775,10 +801,11 @@ class SystemWriter {
     if (!plan(out).plain_max) return {SampleRun{0, samples, std::vector<bool>(n, true)}};
     std::vector<std::pair<std::size_t, std::size_t>> support;  // per activation: [first, last] nonzero, or first > last
     std::vector<std::size_t> cuts{0, samples};
-    for (const auto& a : out.activations) {
-      const auto& table = out.tables[a.table];
+    const std::vector<bool> read = folded(out);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& table = out.tables[out.activations[k].table];
       std::size_t first = samples, last = 0;
-      for (std::size_t i = 0; i < samples; ++i)
+      for (std::size_t i = 0; i < samples && read[k]; ++i)
         if (table[i] != 0) first = std::min(first, i), last = i;
       support.emplace_back(first, last);
       if (first <= last) cuts.insert(cuts.end(), {first, last + 1});
