@@ -217,11 +217,13 @@ std::string support_code(const SupportNeeds& needs) {
   out.line("  }}");
   out.line("  static FUZZC_INLINE void store(scalar* p, V v) noexcept {{ __builtin_memcpy(p, &v, sizeof v); }}");
   out.line("  // Masks combine through the intrinsics: GCC lowers | and & of two comparisons by moving");
-  out.line("  // each lane through a general register and back.");
+  out.line("  // each lane through a general register and back. With AVX-512 it does so for | alone,");
+  out.line("  // a bit at a time out of a k register; its & and ^ stay on k registers.");
   struct MaskOp {
     const char *name, *intrinsic, *op;
+    bool avx512;
   };
-  for (const MaskOp& m : {MaskOp{"both", "and", "&"}, MaskOp{"either", "or", "|"}, MaskOp{"differ", "xor", "^"}}) {
+  for (const MaskOp& m : {MaskOp{"both", "and", "&", false}, MaskOp{"either", "or", "|", true}, MaskOp{"differ", "xor", "^", false}}) {
     out.line("  static FUZZC_INLINE mask {}(mask a, mask b) noexcept {{", m.name);
     out.line("#if defined(__SSE2__)");
     out.line("    if constexpr (sizeof(V) == 16) return (mask)_mm_{}_pd((__m128d)a, (__m128d)b);", m.intrinsic);
@@ -229,6 +231,11 @@ std::string support_code(const SupportNeeds& needs) {
     out.line("#if defined(__AVX__)");
     out.line("    if constexpr (sizeof(V) == 32) return (mask)_mm256_{}_pd((__m256d)a, (__m256d)b);", m.intrinsic);
     out.line("#endif");
+    if (m.avx512) {
+      out.line("#if defined(__AVX512F__)");
+      out.line("    if constexpr (sizeof(V) == 64) return (mask)_mm512_{}_si512((__m512i)a, (__m512i)b);", m.intrinsic);
+      out.line("#endif");
+    }
     out.line("    return a {} b;", m.op);
     out.line("  }}");
   }

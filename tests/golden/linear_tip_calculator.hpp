@@ -169,7 +169,8 @@ struct vector_ops {
   }
   static FUZZC_INLINE void store(scalar* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
   // Masks combine through the intrinsics: GCC lowers | and & of two comparisons by moving
-  // each lane through a general register and back.
+  // each lane through a general register and back. With AVX-512 it does so for | alone,
+  // a bit at a time out of a k register; its & and ^ stay on k registers.
   static FUZZC_INLINE mask both(mask a, mask b) noexcept {
 #if defined(__SSE2__)
     if constexpr (sizeof(V) == 16) return (mask)_mm_and_pd((__m128d)a, (__m128d)b);
@@ -185,6 +186,9 @@ struct vector_ops {
 #endif
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return (mask)_mm256_or_pd((__m256d)a, (__m256d)b);
+#endif
+#if defined(__AVX512F__)
+    if constexpr (sizeof(V) == 64) return (mask)_mm512_or_si512((__m512i)a, (__m512i)b);
 #endif
     return a | b;
   }
