@@ -625,6 +625,10 @@ class SystemWriter {
   struct FoldPlan {
     bool zero_degree = false;  ///< non-fired activations enter with degree +0
     bool plain_max = false;    ///< S is Maximum of two numbers
+    /// S is Maximum and each implied value a number >= +0 that is never -0, or NaN (an
+    /// AlgebraicProduct by an infinite degree): fuzzylite's max skips the NaN, and
+    /// O::max(implied, y), implied > y ? implied : y, returns y for it; y stays a number >= +0.
+    bool max_fold = false;
     std::vector<bool> plain_min;  ///< per activation: T is Minimum of two numbers
   };
 
@@ -643,6 +647,7 @@ class SystemWriter {
       all_min = all_min && plan.plain_min.back();
     }
     plan.plain_max = s == "Maximum" && all_min;  // y and each implied value are numbers
+    plan.max_fold = plan.zero_degree && s == "Maximum";
     return plan;
   }
 
@@ -674,10 +679,10 @@ class SystemWriter {
                                                              : in(expand(system_code::tnorm_code(tnorm_specs()[a.implication].keyword)->expression, t, degree(k)));
       body_line(body, "{}const {} {} = {};  // {}", indent, value, implied, implication, p_.terms[a.term].name);
       const std::string_view aggregation = k == 0 && !aggregate->from_zero.empty() ? aggregate->from_zero : aggregate->expression;
-      // With plain_max the first implied value is a number >= +0, never -0: max(+0, it) is it.
-      const std::string combined = !fold_plan.plain_max ? in(expand(aggregation, y, implied))
-                                   : first              ? implied
-                                                        : fmt::format("{}::max({}, {})", ops, y, implied);
+      // A minimum is never NaN: max(+0, the first) is the first.
+      const std::string combined = !fold_plan.max_fold             ? in(expand(aggregation, y, implied))
+                                   : first && fold_plan.plain_min[k] ? implied
+                                                                     : fmt::format("{}::max({}, {})", ops, implied, y);
       first = false;
       if (fold_plan.zero_degree)
         body_line(body, "{}{} = {};", indent, y, combined);
@@ -708,12 +713,13 @@ class SystemWriter {
   }
 
   /// The degrees the activations enter the fold with, where a non-fired one enters as +0.
-  /// Under plain_max, activations of one term fold as one: max(min(t, a), min(t, b)) is
-  /// min(t, max(a, b)) (numbers >= +0, never -0, each result one of the operands), so the
+  /// Under max_fold, activations of one term fold as one: max(min(t, a), min(t, b)) is
+  /// min(t, max(a, b)) and max(t · a, t · b) is t · max(a, b) (t >= +0, and a rounded product
+  /// is monotonic; a NaN, 0 · inf, is skipped either way and would have met only +0), so the
   /// term's last activation carries the largest of their degrees and the others are not folded.
   void degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
     if (!plan(out).zero_degree) return;
-    const bool merged = plan(out).plain_max;
+    const bool merged = plan(out).max_fold;
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
       const auto& a = out.activations[k];
       const std::string kept = fmt::format("O::keep({}, {})", name(a.fired), name(a.degree));
@@ -727,10 +733,10 @@ class SystemWriter {
     }
   }
 
-  /// Which activations the fold reads: all, or under plain_max each term's last (see degrees).
+  /// Which activations the fold reads: all, or under max_fold each term's last (see degrees).
   std::vector<bool> folded(const SystemProgram::Output& out) const {
     std::vector<bool> read(out.activations.size(), true);
-    if (!plan(out).plain_max) return read;
+    if (!plan(out).max_fold) return read;
     for (std::size_t k = 0; k < out.activations.size(); ++k)
       for (std::size_t j = k + 1; j < out.activations.size(); ++j)
         if (out.activations[j].table == out.activations[k].table) read[k] = false;
@@ -792,13 +798,13 @@ class SystemWriter {
     std::vector<bool> active;
   };
 
-  /// The runs of samples over which the same activations' tables are not all +0. Where the
-  /// fold is plain_max, an activation adds nothing at a sample where its table is +0
-  /// (min(+0, degree) is +0 and max(y, +0) is y for y >= +0), so each run folds only its own.
-  /// Otherwise one run of every sample and every activation.
+  /// The runs of samples over which the same activations' tables are not all +0. Under
+  /// max_fold an activation adds nothing at a sample where its table is +0 (min(+0, degree)
+  /// and +0 · degree are +0, or NaN, and max(+0 or NaN, y) is y for y >= +0), so each run folds
+  /// only its own. Otherwise one run of every sample and every activation.
   std::vector<SampleRun> sample_runs(const SystemProgram::Output& out) const {
     const std::size_t samples = static_cast<std::size_t>(out.defuzzifier.resolution), n = out.activations.size();
-    if (!plan(out).plain_max) return {SampleRun{0, samples, std::vector<bool>(n, true)}};
+    if (!plan(out).max_fold) return {SampleRun{0, samples, std::vector<bool>(n, true)}};
     std::vector<std::pair<std::size_t, std::size_t>> support;  // per activation: [first, last] nonzero, or first > last
     std::vector<std::size_t> cuts{0, samples};
     const std::vector<bool> read = folded(out);

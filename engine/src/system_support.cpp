@@ -191,7 +191,7 @@ std::string support_code(const SupportNeeds& needs) {
   out.line("#endif");
   out.line("    return m ? a : b;");
   out.line("  }}");
-  out.line("  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.");
+  out.line("  // Plain min and max (a NaN in either gives b, as minpd and maxpd do).");
   out.line("  static FUZZC_INLINE V min(V a, V b) noexcept {{");
   out.line("#if defined(__SSE2__)");
   out.line("    if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);");

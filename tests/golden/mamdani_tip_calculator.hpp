@@ -155,7 +155,7 @@ struct vector_ops {
 #endif
     return m ? a : b;
   }
-  // Plain min and max (a NaN in b gives b, as minpd and maxpd do): for numbers only.
+  // Plain min and max (a NaN in either gives b, as minpd and maxpd do).
   static FUZZC_INLINE V min(V a, V b) noexcept {
 #if defined(__SSE2__)
     if constexpr (sizeof(V) == 16) return (V)_mm_min_pd((__m128d)a, (__m128d)b);

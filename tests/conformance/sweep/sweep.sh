@@ -4,6 +4,9 @@
 # (driver.cpp), which the conformance tests' 16 engines cannot cover. Prints one line per
 # engine and, at the end, how many failed to compile or differ; exits 1 if any did.
 #   tests/conformance/sweep/sweep.sh SEED COUNT [BUILD_DIR] [CXX]   (after a build; default build, c++)
+# CXXFLAGS, if set, is added to each header's compile (for instance -march=native, for the
+# batch in the machine's widest vectors; with -ffp-contract=off, as the header asks wherever
+# FMA is on).
 set -euo pipefail
 seed=$1
 count=$2
@@ -22,7 +25,8 @@ for ((k = 0; k < count; k++)); do
     failed=$((failed + 1))
     continue
   fi
-  if ! "$cxx" -std=c++17 -O2 -DFUZZC_HEADER="\"$work/e.hpp\"" "$here/driver.cpp" -o "$work/driver" -lfuzzylite 2>"$work/err"; then
+  # shellcheck disable=SC2086 # CXXFLAGS is a list of flags
+  if ! "$cxx" -std=c++17 -O2 ${CXXFLAGS:-} -DFUZZC_HEADER="\"$work/e.hpp\"" "$here/driver.cpp" -o "$work/driver" -lfuzzylite 2>"$work/err"; then
     echo "engine $k of seed $seed: its header does not compile: $(grep -m3 error "$work/err")"
     cp "$fll" .
     failed=$((failed + 1))
