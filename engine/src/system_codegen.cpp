@@ -624,7 +624,6 @@ class SystemWriter {
   /// are the plain instructions.
   struct FoldPlan {
     bool zero_degree = false;  ///< non-fired activations enter with degree +0
-    bool plain_max = false;    ///< S is Maximum of two numbers
     /// S is Maximum and each implied value a number >= +0 that is never -0, or NaN (an
     /// AlgebraicProduct by an infinite degree): fuzzylite's max skips the NaN, and
     /// O::max(implied, y), implied > y ? implied : y, returns y for it; y stays a number >= +0.
@@ -639,14 +638,11 @@ class SystemWriter {
       for (const double t : table) tables_clean = tables_clean && std::isfinite(t) && t >= 0 && !std::signbit(t);
     const std::string_view s = snorm_specs()[out.aggregation].keyword;
     plan.zero_degree = tables_clean && (s == "Maximum" || s == "AlgebraicSum");
-    bool all_min = true;
     for (const auto& a : out.activations) {
       const std::string_view t = tnorm_specs()[a.implication].keyword;
       plan.zero_degree = plan.zero_degree && (t == "Minimum" || t == "AlgebraicProduct");
       plan.plain_min.push_back(tables_clean && t == "Minimum");
-      all_min = all_min && plan.plain_min.back();
     }
-    plan.plain_max = s == "Maximum" && all_min;  // y and each implied value are numbers
     plan.max_fold = plan.zero_degree && s == "Maximum";
     return plan;
   }
@@ -1109,8 +1105,12 @@ class SystemWriter {
     return d.family == Defuzzifier::Family::integral && !out.activations.empty();
   }
 
-  /// The set is a finite number at every sample (see FoldPlan), compared through a tolerance.
-  bool finite_set(const SystemProgram::Output& out) const { return plan(out).plain_max && p_.tolerance.epsilon > 0; }
+  /// The set is a finite number at every sample, compared through a tolerance: a max_fold of
+  /// minimums only (each at most its table's finite value).
+  bool finite_set(const SystemProgram::Output& out) const {
+    const FoldPlan fold_plan = plan(out);
+    return fold_plan.max_fold && std::all_of(fold_plan.plain_min.begin(), fold_plan.plain_min.end(), [](bool m) { return m; }) && p_.tolerance.epsilon > 0;
+  }
 
   /// Whether one evaluation scans for the maximum on thresholds (maximum_vectors) where the
   /// vectors are wide: it takes more operations a sample than the plain scan but fewer on its
