@@ -12,6 +12,7 @@
 #include <fl/Headers.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -115,22 +116,43 @@ void fuzzc_evaluator(benchmark::State& state, const Example* example) {
   state.SetItemsProcessed(state.iterations());
 }
 
-/// The C library calls one evaluation of tsukamoto.fll's header makes, alone and in their
-/// order: each Bell term's pow, then each Sigmoid conclusion's inverse, a log of that degree
-/// (the numbers are tsukamoto.fll's). How much of the header's time they take.
+/// The C library calls one evaluation of tsukamoto.fll's header makes, on the arguments it
+/// makes them with at each row (computed beforehand, as the header does): `pow` of each Bell
+/// term's |x - c| / w to the 2 * slope, and `log` of 1 / w - 1 for each Sigmoid conclusion's
+/// degree w. Timed alone, the three calls of one kind independent of each other, as they are in
+/// the header: the least time the header can take with them (the numbers are tsukamoto.fll's).
+struct TsukamotoCalls {
+  std::vector<std::array<double, 3>> bases, logs;
+};
+
+TsukamotoCalls tsukamoto_arguments(const Example& example) {
+  constexpr double centers[] = {-10.0, 0.0, 10.0}, width = 5.0;
+  TsukamotoCalls calls;
+  for (const auto& row : example.points.rows) {
+    std::array<double, 3> base{}, log{};
+    for (int t = 0; t < 3; ++t) {
+      base[t] = std::fabs((row[0] - centers[t]) / width);
+      const double w = 1.0 / (1.0 + std::pow(base[t], 2.0 * 3.0));
+      log[t] = 1.0 / w - 1.0;
+    }
+    calls.bases.push_back(base);
+    calls.logs.push_back(log);
+  }
+  return calls;
+}
+
+template <bool Pow>
 void tsukamoto_calls(benchmark::State& state, const Example* example) {
-  constexpr double centers[] = {-10.0, 0.0, 10.0}, inflections[] = {0.13, 0.5, 0.83}, slopes[] = {30.0, -30.0, 30.0};
-  double sink = 0;
+  static const TsukamotoCalls calls = tsukamoto_arguments(*example);
+  const auto& arguments = Pow ? calls.bases : calls.logs;
   std::size_t row = 0;
   for (auto _ : state) {
-    const double x = example->points.rows[row][0];
-    for (int t = 0; t < 3; ++t) {
-      const double w = 1.0 * (1.0 / (1.0 + std::pow(std::fabs((x - centers[t]) / 5.0), 2.0 * 3.0)));
-      sink += inflections[t] + (std::log(1.0 / w - 1.0) / -slopes[t]);
+    for (const double a : arguments[row]) {
+      double y = Pow ? std::pow(a, 2.0 * 3.0) : std::log(a);
+      benchmark::DoNotOptimize(y);
     }
-    row = row + 1 == example->points.rows.size() ? 0 : row + 1;
+    row = row + 1 == arguments.size() ? 0 : row + 1;
   }
-  benchmark::DoNotOptimize(sink);
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -159,7 +181,10 @@ int main(int argc, char** argv) {
     add("example/" + e.name + "/evaluator", fuzzc_evaluator, &e);
     add("example/" + e.name + "/header", header->second.scalar, &e.points);
     add("example/" + e.name + "/batch", header->second.batch, &e.points);
-    if (e.name == "tsukamoto.tsukamoto") add("libm/" + e.name + "/calls", tsukamoto_calls, &e);
+    if (e.name == "tsukamoto.tsukamoto") {
+      add("libm/" + e.name + "/pow", tsukamoto_calls<true>, &e);
+      add("libm/" + e.name + "/log", tsukamoto_calls<false>, &e);
+    }
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

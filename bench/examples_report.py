@@ -32,7 +32,7 @@ def main(path):
             continue
         kind, example, who = b["name"].split("/")[:3]
         if kind == "libm":
-            libm.setdefault(example, []).append(1e9 / b["items_per_second"])
+            libm.setdefault(example, {}).setdefault(who, []).append(1e9 / b["items_per_second"])
             continue
         times.setdefault(example, {}).setdefault(who, []).append(1e9 / b["items_per_second"])
     ctx = run["context"]
@@ -49,9 +49,12 @@ def main(path):
         print(f"| {example} | {cells} | {header_ratios[-1]:.1f}× | {batch_ratios[-1]:.1f}× |")
     print(f"\nheader: slowest {min(header_ratios):.1f}×, median {statistics.median(header_ratios):.1f}× fuzzylite; "
           f"batch: slowest {min(batch_ratios):.1f}×, median {statistics.median(batch_ratios):.1f}×")
-    for example, runs in sorted(libm.items()):
-        calls, header = statistics.median(runs), statistics.median(times[example]["header"])
-        print(f"{example}: its C library calls, timed alone, take {fmt_time(calls)}; its header {fmt_time(header)}")
+    for example, functions in sorted(libm.items()):
+        calls = {name: statistics.median(runs) for name, runs in sorted(functions.items())}
+        alone = ", ".join(f"{name} {fmt_time(t)}" for name, t in calls.items())
+        m = {who: statistics.median(times[example][who]) for who in ("fuzzylite", "header")}
+        print(f"{example}: its C library calls, timed alone: {alone} ({fmt_time(sum(calls.values()))} in all); "
+              f"its header {fmt_time(m['header'])}; fuzzylite / 20 = {fmt_time(m['fuzzylite'] / 20)}")
 
 
 if __name__ == "__main__":
