@@ -102,6 +102,38 @@ std::vector<SampleRun> sample_runs(const SystemProgram::Output& out) {
   return runs;
 }
 
+/// The samples in blocks of 16, the most lanes a vector has (AVX-512's floats), so that each
+/// vector of samples lies in one block whatever the target: [begin, end) a run of whole
+/// blocks (the last may end at the last sample) over which each of `outs` folds the same
+/// activations, `active[n]` for outs[n] (see sample_runs).
+struct BlockRun {
+  std::size_t begin, end;
+  std::vector<std::vector<bool>> active;
+};
+
+std::vector<BlockRun> block_runs(const SystemProgram& p, const std::vector<std::size_t>& outs) {
+  constexpr std::size_t block = 16;
+  const std::size_t samples = static_cast<std::size_t>(p.outputs[outs[0]].defuzzifier.resolution);  // partners' are the same
+  std::vector<std::vector<SampleRun>> runs;
+  for (const std::size_t o : outs) runs.push_back(sample_runs(p.outputs[o]));
+  std::vector<BlockRun> blocks;
+  for (std::size_t begin = 0; begin < samples; begin += block) {
+    BlockRun run{begin, std::min(begin + block, samples), {}};
+    for (std::size_t n = 0; n < outs.size(); ++n) {
+      std::vector<bool> active(p.outputs[outs[n]].activations.size(), false);
+      for (const SampleRun& r : runs[n])
+        if (r.begin < run.end && r.end > run.begin)
+          for (std::size_t k = 0; k < active.size(); ++k) active[k] = active[k] || r.active[k];
+      run.active.push_back(std::move(active));
+    }
+    if (!blocks.empty() && blocks.back().active == run.active)
+      blocks.back().end = run.end;
+    else
+      blocks.push_back(std::move(run));
+  }
+  return blocks;
+}
+
 /// The defuzzifiers that scan the samples once in order, reading each sample's value and x.
 bool sequential_scan(std::string_view keyword) {
   return keyword == "Centroid" || keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum";
@@ -139,7 +171,7 @@ class SampledWriter {
     const std::string_view keyword = integral_defuzzifier_specs()[out.defuzzifier.spec].keyword;
     body_line(body, "  T {}, {};", name(first), name(second));
     body_line(body, "  {{  // {}: {}; {}: {}", out.name, describe(out), other.name, describe(other));
-    body_line(body, "    constexpr std::size_t samples = {};", out.defuzzifier.resolution);
+    body_line(body, "    [[maybe_unused]] constexpr std::size_t samples = {};", out.defuzzifier.resolution);  // as in integral()
     degrees(body, out, o);
     degrees(body, other, q);
     const ScanCode both = scan(keyword, finite_set(out, p_.tolerance.epsilon), fmt::format("T{{{}, {}}}", lit(out.low), lit(other.low)),
@@ -154,7 +186,7 @@ class SampledWriter {
     } else {
       body_line(body, "    if constexpr (O::width == 1) {{  // {} in the first lane, {} in the second", out.name, other.name);
     }
-    scan_vectors(body, {o, q}, both);
+    scan_vectors(body, {o, q}, both, keyword == "Centroid");
     indented(body, both.result, "      ");
     body_line(body, "      {} = side_by_side;", name(first));
     body_line(body, "      {} = T{{side_by_side[1]}};", name(second));
@@ -186,7 +218,8 @@ class SampledWriter {
       body_line(body, "  }}");
       return;
     }
-    body_line(body, "    constexpr std::size_t samples = {};", d.resolution);
+    // [[maybe_unused]]: a centroid whose last samples are +0 stops before them, and its runs name their ends.
+    body_line(body, "    [[maybe_unused]] constexpr std::size_t samples = {};", d.resolution);
     if (!fis && !std::isfinite(out.low + out.high)) {  // fuzzylite's integral defuzzifiers give NaN over an infinite range
       body_line(body, "    {} = O::splat(nan);", r);
       body_line(body, "  }}");
@@ -382,11 +415,14 @@ class SampledWriter {
   std::string wide_degree(std::size_t o, std::size_t k) const { return fmt::format("w_degree{}_{}", o, k); }
   std::string wide_fired(std::size_t o, std::size_t k) const { return fmt::format("w_fired{}_{}", o, k); }
 
-  /// `y`, the set at the W::width samples from i (of the grid `offset` further on).
-  void wide_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& offset) {
+  /// `y`, the set at the W::width samples from i (of the grid `offset` further on), folding
+  /// the activations `active` flags (all where empty).
+  void wide_fold(std::string& body, const SystemProgram::Output& out, std::size_t o, const std::string& y, const std::string& offset,
+                 const std::vector<bool>& active = {}) {
     body_line(body, "        typename W::value {} = W::splat(0.0);", y);
-    fold(body, out, o, y, "W", "typename W::value", "        ", [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, offset); },
-         [&](std::size_t k) { return wide_degree(o, k); }, [&](std::size_t k) { return wide_fired(o, k); });
+    fold(
+        body, out, o, y, "W", "typename W::value", "        ", [&](const std::string& table) { return fmt::format("W::load({}{} + i)", table, offset); },
+        [&](std::size_t k) { return wide_degree(o, k); }, [&](std::size_t k) { return wide_fired(o, k); }, active);
   }
 
   /// `y`, the set at sample `index` (an integer mask-lane count when `gathered`), in O:
@@ -474,13 +510,17 @@ class SampledWriter {
   /// One evaluation's scan of one output (`outs` = {o}) or of two side by side in its two
   /// lanes: each vector of W::width samples is folded, then stepped through sample by sample
   /// in order, so the folds run beside the scan's chain rather than before it (a whole set
-  /// first and then the scan took up to 1.5 times as long).
-  void scan_vectors(std::string& body, const std::vector<std::size_t>& outs, const ScanCode& code) {
+  /// first and then the scan took up to 1.5 times as long). Each run of blocks folds only its
+  /// activations, and a centroid skips the runs where the set is +0 (as scan_samples).
+  void scan_vectors(std::string& body, const std::vector<std::size_t>& outs, const ScanCode& code, bool centroid) {
     body_line(body, "      using W = vector_ops<wide>;");
     for (const std::size_t o : outs) wide_degrees(body, p_.outputs[o], o);
     indented(body, code.start, "      ");
     vectors_then_samples(
-        body, [&] { for (const std::size_t o : outs) wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), ""); },
+        body, outs, centroid,
+        [&](const BlockRun& run) {
+          for (std::size_t n = 0; n < outs.size(); ++n) wide_fold(body, p_.outputs[outs[n]], outs[n], fmt::format("set{}", outs[n]), "", run.active[n]);
+        },
         [&] {
           if (outs.size() == 1) {
             body_line(body, "          const T y = O::splat(set{}[j]), x = O::broadcast(x{} + i + j);", outs[0], outs[0]);
@@ -491,25 +531,43 @@ class SampledWriter {
         });
   }
 
-  /// The samples W::width at a time: whole vectors from i, then the rest (if any) at i = whole.
-  /// For each vector `fold` writes its code, then `step` that of each of its samples, i + j, in
-  /// order (unrolled).
+  /// The samples W::width at a time: whole vectors from i, then the rest (if any) at i = whole,
+  /// one loop for each run of blocks of `outs` (block_runs; one loop over all where there is one
+  /// run), none for a run where no activation folds and `skip_empty`. For each vector `fold`
+  /// writes its code for its run, then `step` that of each of its samples, i + j, in order
+  /// (unrolled).
   template <class Fold, class Step>
-  void vectors_then_samples(std::string& body, Fold fold, Step step) {
-    body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
-    for (const bool rest : {false, true}) {
-      if (rest) {
-        body_line(body, "      if constexpr (whole < samples) {{");
-        body_line(body, "        constexpr std::size_t i = whole;");
-      } else {
-        body_line(body, "      for (std::size_t i = 0; i < whole; i += W::width) {{");
+  void vectors_then_samples(std::string& body, const std::vector<std::size_t>& outs, bool skip_empty, Fold fold, Step step) {
+    const std::vector<BlockRun> runs = block_runs(p_, outs);
+    for (const BlockRun& run : runs) {
+      std::vector<std::string> folded_terms;
+      for (std::size_t n = 0; n < outs.size(); ++n) {
+        std::vector<std::string> terms;
+        for (std::size_t k = 0; k < run.active[n].size(); ++k)
+          if (run.active[n][k]) terms.push_back(p_.terms[p_.outputs[outs[n]].activations[k].term].name);
+        folded_terms.push_back(terms.empty() ? "every term is +0" : fmt::format("{}", fmt::join(terms, ", ")));
       }
-      fold();
-      body_line(body, "#pragma GCC unroll 16");
-      body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
-      step();
-      body_line(body, "        }}");
-      body_line(body, "      }}");
+      const bool empty = std::all_of(folded_terms.begin(), folded_terms.end(), [](const std::string& t) { return t == "every term is +0"; });
+      if (empty && skip_empty) continue;
+      const bool last = &run == &runs.back();
+      if (last)  // only the last run's loops read it
+        body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
+      const std::string comment = runs.size() == 1 ? "" : fmt::format("  // {}", fmt::join(folded_terms, "; "));
+      for (const bool rest : {false, true}) {
+        if (rest && !last) continue;
+        if (rest) {
+          body_line(body, "      if constexpr (whole < samples) {{");
+          body_line(body, "        constexpr std::size_t i = whole;");
+        } else {
+          body_line(body, "      for (std::size_t i = {}; i < {}; i += W::width) {{{}", run.begin, last ? "whole" : std::to_string(run.end), comment);
+        }
+        fold(run);
+        body_line(body, "#pragma GCC unroll 16");
+        body_line(body, "        for (std::size_t j = 0; j < {}; ++j) {{", rest ? "samples - whole" : "W::width");
+        step();
+        body_line(body, "        }}");
+        body_line(body, "      }}");
+      }
     }
   }
 
@@ -539,10 +597,11 @@ class SampledWriter {
       body_line(body, "      scalar above_at{}[samples + W::width];  // each sample's least value gt(value, y)", o);
     }
     vectors_then_samples(
-        body,
-        [&] {
-          for (const std::size_t o : outs) {
-            wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "");
+        body, outs, false,
+        [&](const BlockRun& run) {
+          for (std::size_t n = 0; n < outs.size(); ++n) {
+            const std::size_t o = outs[n];
+            wide_fold(body, p_.outputs[o], o, fmt::format("set{}", o), "", run.active[n]);
             body_line(body, "        W::store(set_at{0} + i, set{0});", o);
             body_line(body, "        W::store(above_at{0} + i, W::gt_from(set{0}));", o);
           }
@@ -627,7 +686,7 @@ class SampledWriter {
     } else {
       body_line(body, "    if constexpr (O::width == 1) {{");
     }
-    scan_vectors(body, {o}, one);
+    scan_vectors(body, {o}, one, keyword == "Centroid");
     indented(body, one.result, "      ");
     body_line(body, "    }} else {{");
     std::string samples;

@@ -44,9 +44,25 @@ endforeach()
 # The loops over an output's samples: the defuzzifier's (two outputs scanned side by side
 # have one more, for the batch; the batch's scan has one per run of samples that folds the
 # same terms), the one that fills the set a vector of samples at a time, and the scans' over
-# whole vectors of samples (each vector's lanes are stepped through unrolled).
-file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = [0-9]+; i < [0-9]+; \\+\\+i\\)|^ +for \\(std::size_t i = 0; i < ([0-9]+|whole); i \\+= W::width\\)")
+# whole vectors of samples (one per run of blocks that folds the same terms; each vector's
+# lanes are stepped through unrolled).
+file(STRINGS ${HEADER} loops REGEX "^ +for \\(std::size_t [a-z] = 0; [a-z] < samples;|^ +for \\(std::size_t i = [0-9]+; i < [0-9]+; \\+\\+i\\)|^ +for \\(std::size_t i = [0-9]+; i < ([0-9]+|whole); i \\+= W::width\\)")
 list(LENGTH loops loop_count)
+# A run of blocks' loop over vectors, [begin, end) with end a multiple of 16, may leave from its
+# last vector: `cmp` with end less a vector's samples (2, 4, 8 or 16), or with end, as samples or
+# bytes. All even, where the all-lanes mask tests a data branch would make are odd (3, 0xf, 0xff).
+foreach(loop IN LISTS loops)
+  if(loop MATCHES "i < ([0-9]+); i \\+= W::width")
+    foreach(lanes IN ITEMS 0 2 4 8 16)
+      math(EXPR count "${CMAKE_MATCH_1} - ${lanes}")
+      if(count GREATER_EQUAL 16)
+        math(EXPR bytes "${count} * 8")
+        math(EXPR float_bytes "${count} * 4")
+        list(APPEND trip_counts ${count} ${bytes} ${float_bytes})
+      endif()
+    endforeach()
+  endif()
+endforeach()
 
 # Every compile here: C++17, every warning an error, no exceptions or RTTI.
 set(strict -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti)

@@ -22,6 +22,7 @@ TEST_CASE("with four lanes a vector, a header that scans for a maximum on thresh
   const auto [name, fll, grid] = GENERATE(table<std::string, std::filesystem::path, bool>({
       {"mamdani/Laundry.fll", std::filesystem::path(FUZZYLITE_EXAMPLES_DIR) / "mamdani/Laundry.fll", true},
       {"written/maxima_near_ties.fll", std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / "maxima_near_ties.fll", false},
+      {"written/gaps.fll", std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / "gaps.fll", false},
   }));
   INFO(name);
   const fuzzy::System system = conformance::read_system(fll);

@@ -551,7 +551,7 @@ FUZZC_INLINE Out<T> evaluate(const In<T>& in) noexcept {
   const M s18 = O::either(s15, s17);
   T s19, s21;
   {  // Tip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum; CheckPlusTip: Centroid over 200 samples, 4 activations, aggregation AlgebraicSum
-    constexpr std::size_t samples = 200;
+    [[maybe_unused]] constexpr std::size_t samples = 200;
     const T degree0_0 = O::keep(s7, s6);
     const T degree0_1 = O::keep(s10, s9);
     const T degree0_2 = O::keep(s14, s13);
