@@ -412,6 +412,13 @@ class SampledWriter {
       if (!fold_plan.zero_degree) body_line(body, "      const typename W::mask {} = typename W::mask{{}} + {}[0];", wide_fired(o, k), name(a.fired));
     }
   }
+  /// The terms of the activations `active` flags, for a run's comment.
+  std::string term_names(const SystemProgram::Output& out, const std::vector<bool>& active) const {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < active.size(); ++k)
+      if (active[k]) names.push_back(p_.terms[out.activations[k].term].name);
+    return names.empty() ? "every term is +0" : fmt::format("{}", fmt::join(names, ", "));
+  }
   std::string wide_degree(std::size_t o, std::size_t k) const { return fmt::format("w_degree{}_{}", o, k); }
   std::string wide_fired(std::size_t o, std::size_t k) const { return fmt::format("w_fired{}_{}", o, k); }
 
@@ -540,15 +547,10 @@ class SampledWriter {
   void vectors_then_samples(std::string& body, const std::vector<std::size_t>& outs, bool skip_empty, Fold fold, Step step) {
     const std::vector<BlockRun> runs = block_runs(p_, outs);
     for (const BlockRun& run : runs) {
+      const auto none = [](const std::vector<bool>& active) { return std::none_of(active.begin(), active.end(), [](bool a) { return a; }); };
+      if (skip_empty && std::all_of(run.active.begin(), run.active.end(), none)) continue;
       std::vector<std::string> folded_terms;
-      for (std::size_t n = 0; n < outs.size(); ++n) {
-        std::vector<std::string> terms;
-        for (std::size_t k = 0; k < run.active[n].size(); ++k)
-          if (run.active[n][k]) terms.push_back(p_.terms[p_.outputs[outs[n]].activations[k].term].name);
-        folded_terms.push_back(terms.empty() ? "every term is +0" : fmt::format("{}", fmt::join(terms, ", ")));
-      }
-      const bool empty = std::all_of(folded_terms.begin(), folded_terms.end(), [](const std::string& t) { return t == "every term is +0"; });
-      if (empty && skip_empty) continue;
+      for (std::size_t n = 0; n < outs.size(); ++n) folded_terms.push_back(term_names(p_.outputs[outs[n]], run.active[n]));
       const bool last = &run == &runs.back();
       if (last)  // only the last run's loops read it
         body_line(body, "      constexpr std::size_t whole = samples / W::width * W::width;  // the samples in whole vectors; the rest after");
@@ -658,14 +660,12 @@ class SampledWriter {
     indented(body, code.start, "    ");
     const std::vector<SampleRun> runs = sample_runs(out);
     for (const SampleRun& run : runs) {
-      std::vector<std::string> terms;
-      for (std::size_t k = 0; k < run.active.size(); ++k)
-        if (run.active[k]) terms.push_back(p_.terms[out.activations[k].term].name);
-      if (terms.empty() && centroid) continue;
-      if (runs.size() == 1 && terms.size() == run.active.size())
+      const auto count = static_cast<std::size_t>(std::count(run.active.begin(), run.active.end(), true));
+      if (count == 0 && centroid) continue;
+      if (runs.size() == 1 && count == run.active.size())
         body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
       else
-        body_line(body, "    for (std::size_t i = {}; i < {}; ++i) {{  // {}", run.begin, run.end, terms.empty() ? "every term is +0" : fmt::format("{}", fmt::join(terms, ", ")));
+        body_line(body, "    for (std::size_t i = {}; i < {}; ++i) {{  // {}", run.begin, run.end, term_names(out, run.active));
       body_line(body, "      T y = O::splat(0.0);");
       lane_fold(body, out, o, "y", "      ", [](const std::string& table) { return fmt::format("O::broadcast({} + i)", table); }, run.active);
       body_line(body, "      const T x = O::broadcast(x{} + i);", o);
