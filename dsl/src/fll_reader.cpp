@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/engine/spec_list.hpp"
@@ -210,6 +211,21 @@ class Reader {
   }
 
   void term(std::vector<Term>& terms, Word value, bool output, std::size_t variable) {
+    const std::size_t declared = terms.size();
+    read_term(terms, value, output, variable);
+    // A term whose line has an error after its name still has that name, so that a rule naming
+    // it adds no 'unknown term' to the error already reported (its rule is dropped quietly).
+    const auto w = split_words(value.text, value.byte);
+    if (terms.size() == declared && !w.empty() && !valid_name(w[0].text).empty() && !index_by_name(terms, w[0].text))
+      unreadable_terms_.insert({output, variable, valid_name(w[0].text)});
+  }
+
+  /// Whether `name` is a term of the variable whose line could not be read.
+  bool unreadable(bool output, std::size_t variable, std::string_view name) const {
+    return unreadable_terms_.count({output, variable, std::string(name)}) > 0;
+  }
+
+  void read_term(std::vector<Term>& terms, Word value, bool output, std::size_t variable) {
     const auto w = split_words(value.text, value.byte);
     if (w.size() < 2) return error(value.byte, "expected a term as 'NAME Class PARAMETERS...'");
     Term t;
@@ -369,15 +385,15 @@ class Reader {
         return fail(name.byte, fmt::format("unknown variable '{}'", name.text));
       }
       if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
-      const std::vector<Term>& terms = p.on_output ? system_.outputs[p.variable].terms : system_.inputs[p.variable].terms;
-      if (!hedges_and_term(terms, p.hedges, p.term, true)) return false;
+      if (!hedges_and_term(p.on_output, p.variable, p.hedges, p.term, true)) return false;
       node({Condition::Kind::proposition, std::move(p), 0, 0});
       return true;
     }
 
     /// Hedges first (a word that names one of fuzzylite's hedges is one, as in
     /// fuzzylite), then the term or `any`.
-    bool hedges_and_term(const std::vector<Term>& terms, std::vector<Hedge>& hedges, std::size_t& term, bool allow_any) {
+    bool hedges_and_term(bool output, std::size_t variable, std::vector<Hedge>& hedges, std::size_t& term, bool allow_any) {
+      const std::vector<Term>& terms = output ? system_.outputs[variable].terms : system_.inputs[variable].terms;
       while (const Word* w = peek()) {
         const auto h = find_spec(hedge_specs(), w->text);
         if (!h || hedge_specs()[*h].takes_exponent) break;
@@ -392,6 +408,7 @@ class Reader {
       const Word* w = peek();
       if (!w) return fail(end_byte_, "expected a term");
       const auto t = index_by_name(terms, w->text);
+      if (!t && reader_.unreadable(output, variable, w->text)) return false;  // its own error is reported
       if (!t) return fail(w->byte, fmt::format("unknown term '{}'", w->text));
       term = *t;
       ++at_;
@@ -409,7 +426,7 @@ class Reader {
       if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
       Conclusion c;
       c.output = *o;
-      if (!hedges_and_term(system_.outputs[*o].terms, c.hedges, c.term, false)) return false;
+      if (!hedges_and_term(true, *o, c.hedges, c.term, false)) return false;
       concluded_at_.push_back(name.byte);
       rule_.conclusions.push_back(std::move(c));
       return true;
@@ -463,6 +480,7 @@ class Reader {
     Word word;
   };
   std::vector<LinearTerm> linear_terms_;
+  std::set<std::tuple<bool, std::size_t, std::string>> unreadable_terms_;  // (output, variable, name)
 };
 
 }  // namespace
