@@ -24,7 +24,7 @@ target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
 # fuzzc::codegen — writes a Program as a standalone C++17 header, and a Model
 # in fuzzylite's FLL or MATLAB's FIS.
-add_library(fuzzc_codegen src/codegen_common.cpp src/codegen.cpp src/codegen_c.cpp src/system_codegen.cpp src/system_samples.cpp src/system_writing.cpp src/system_code.cpp src/system_support.cpp src/export_fll.cpp src/export_system_fll.cpp src/export_fis.cpp src/export_system_fis.cpp)
+add_library(fuzzc_codegen src/codegen_common.cpp src/codegen.cpp src/codegen_c.cpp src/system_codegen.cpp src/system_samples.cpp src/system_rule_lanes.cpp src/system_writing.cpp src/system_code.cpp src/system_support.cpp src/export_fll.cpp src/export_system_fll.cpp src/export_fis.cpp src/export_system_fis.cpp)
 add_library(fuzzc::codegen ALIAS fuzzc_codegen)
 target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
 

@@ -1,6 +1,8 @@
 #include "system_code.hpp"
 
 #include <array>
+#include <cmath>
+#include <limits>
 
 namespace fuzzy::system_code {
 namespace {
@@ -11,6 +13,22 @@ namespace {
 // comparisons through the tolerance; c_lt and the like the same on scalars.
 constexpr Width trapezoid_widths[] = {{0, 1, true}, {2, 3, false}};
 constexpr Width triangle_widths[] = {{0, 1, true}, {1, 2, false}};
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+using Support = std::optional<std::pair<double, double>>;
+/// The helpers below are above +0 only on a rise (x > a), a fall (x < c, or d), or where x is
+/// within the margin of a peak or a plateau, b to c: inside (a, d) where the peak is more than
+/// the margin from each finite foot. (An infinite foot's side is h: the support reaches it,
+/// and no further than any other support that reaches it.)
+Support trapezoid_support(std::span<const double> n, double h, double margin) {
+  const double a = n[0], b = n[1], c = n[2], d = n[3];
+  const bool rise = a == -infinity || b - a > margin, fall = d == infinity || d - c > margin;
+  if (!(h >= 0.0 && h < infinity && a <= b && b <= c && c <= d && rise && fall)) return std::nullopt;
+  return std::pair{a, d};
+}
+Support triangle_support(std::span<const double> n, double h, double margin) {
+  return trapezoid_support(std::array{n[0], n[1], n[1], n[2]}, h, margin);
+}
 constexpr std::array terms{
     TermCode{"Bell", R"(template <class O, class T>
 FUZZC_INLINE T bell(T x, scalar center, scalar width, scalar slope, scalar h) noexcept {
@@ -135,7 +153,7 @@ FUZZC_INLINE T trapezoid(T x, P a, P b, P c, P d, P h, const near<P>& at_a, cons
   r = O::pick(rising, rise, r);
   r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_d.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, d)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true, true, trapezoid_widths},
+})", "", true, true, trapezoid_widths, trapezoid_support},
     TermCode{"Triangle", R"(template <class O, divisor D, class T, class P>
 FUZZC_INLINE T triangle(T x, P a, P b, P c, P h, const near<P>& at_a, const near<P>& at_b, const near<P>& at_c) noexcept {
   // fuzzylite divides on the side x is on: one division of the picked side's numbers (an
@@ -148,7 +166,7 @@ FUZZC_INLINE T triangle(T x, P a, P b, P c, P h, const near<P>& at_a, const near
   r = O::pick(O::both(x >= O::splat(at_b.low), x <= O::splat(at_b.high)), O::splat(h * 1.0), r);  // eq(x, b)
   r = O::pick(O::either(x <= O::splat(at_a.below), x >= O::splat(at_c.above)), O::splat(h * 0.0), r);  // lt(x, a) or gt(x, c)
   return O::pick(O::isnan(x), O::splat(nan), r);
-})", "", true, true, triangle_widths},
+})", "", true, true, triangle_widths, triangle_support},
     TermCode{"ZShape", R"(template <class O, class T>
 FUZZC_INLINE T zshape(T x, scalar start, scalar end, scalar h) noexcept {
   return O::pick(O::isnan(x), O::splat(nan), h * z_curve<O>(x, start, end));
@@ -310,6 +328,41 @@ std::optional<LibmCode> libm_code(std::string_view name) {
     if (entry.name == name) return entry;
   return std::nullopt;
 }
+
+const std::string_view rule_lanes_code = R"(/// Rules side by side take vectors of at most 32 bytes: with AVX-512's 64 its masks cost more
+/// than the wider vectors save (one evaluation of fuzzylite's takagi-sugeno examples, GCC 12).
+typedef scalar rule_vector __attribute__((vector_size(FUZZC_BATCH_BYTES < 32 ? FUZZC_BATCH_BYTES : 32)));
+/// What a group of rules in lanes gives an output's weighted average, in the first lane of T:
+/// Σ w·z and Σ w over the rules that fired.
+template <class T>
+struct rule_sums {
+  T moment, weight;
+};
+/// f(i) for the first rule i of each vector of rules: the calls written out (no loop).
+template <class W, class F, std::size_t... V>
+FUZZC_INLINE void each_vector(F& f, std::index_sequence<V...>) noexcept {
+  (f(V * W::width), ...);
+}
+/// The sum of a vector's lanes, halves added to halves: where all of them but two are +0, the
+/// sum in any order. (No lane is -0.0, being a sum from +0.0: nor is the sum, as fuzzylite's.)
+typedef scalar lanes_2 __attribute__((vector_size(2 * sizeof(scalar))));
+typedef scalar lanes_4 __attribute__((vector_size(4 * sizeof(scalar))));
+typedef scalar lanes_8 __attribute__((vector_size(8 * sizeof(scalar))));
+typedef scalar lanes_16 __attribute__((vector_size(16 * sizeof(scalar))));
+template <class Half, class V>
+FUZZC_INLINE Half halves_added(const V& v) noexcept {
+  Half low, high;
+  __builtin_memcpy(&low, &v, sizeof low);
+  __builtin_memcpy(&high, reinterpret_cast<const char*>(&v) + sizeof low, sizeof high);
+  return low + high;
+}
+template <class V>  // by reference: no vector wider than the target's passes by value
+FUZZC_INLINE scalar sum_lanes(const V& v) noexcept {
+  if constexpr (sizeof(V) == sizeof(lanes_2)) return v[0] + v[1];
+  else if constexpr (sizeof(V) == sizeof(lanes_4)) return sum_lanes(halves_added<lanes_2>(v));
+  else if constexpr (sizeof(V) == sizeof(lanes_8)) return sum_lanes(halves_added<lanes_4>(v));
+  else return sum_lanes(halves_added<lanes_8>(v));
+})";
 
 const std::string_view ranking_code = R"(/// fuzzylite's Highest (Greatest) and Lowest: the rules that fire (degree > 0 by the
 /// tolerance) pushed in rule order onto libstdc++'s std::priority_queue and popped, step by

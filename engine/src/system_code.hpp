@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <utility>
 
 namespace fuzzy::system_code {
 
@@ -36,6 +37,13 @@ struct TermCode {
   /// The widths it divides by. After O it takes a `divisor` (how the generator found them), so
   /// that a division by a power of two is a multiplication by its reciprocal, the same bits.
   std::span<const Width> widths{};
+  /// Where the membership can be above +0, for terms whose rules may run in lanes
+  /// (system_rule_lanes.hpp): an open interval (low, high) outside which the helper gives +0,
+  /// a value <= +0 or NaN, given the term's numbers and height in the header's scalar and how
+  /// far from a number `margin` reaches (the tolerance and the scalar's rounding near the
+  /// numbers); nullopt where that cannot be told (a foot within the margin of the peak, a
+  /// negative height). nullptr: the class is not known to have one.
+  std::optional<std::pair<double, double>> (*support)(std::span<const double> numbers, double height, double margin) = nullptr;
 };
 
 [[nodiscard]] std::optional<TermCode> term_code(std::string_view keyword);
@@ -63,6 +71,9 @@ struct ExpressionCode {
 /// Highest and Lowest: `rank<O, Greatest, Places>({degrees...}, place)`, each rule's place in
 /// the order fuzzylite triggers them (fuzzy::ranked_rules()), without a jump.
 extern const std::string_view ranking_code;
+/// What a group of rules in lanes runs on (system_rule_lanes.hpp): its sums' struct, the
+/// calls of one vector's rules written out, and the sum across a vector's lanes.
+extern const std::string_view rule_lanes_code;
 
 /// The libm functions the header may wrap per lane, and each one's C++ call on a scalar `v` (and `w`).
 struct LibmCode {

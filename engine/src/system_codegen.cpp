@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <initializer_list>
 #include <limits>
 #include <set>
 #include <utility>
@@ -19,6 +18,7 @@
 #include "codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "system_code.hpp"
+#include "system_rule_lanes.hpp"
 #include "system_samples.hpp"
 #include "system_support.hpp"
 #include "system_writing.hpp"
@@ -33,7 +33,9 @@ using system_code::expand;
 using system_code::integral_partners;
 using system_code::literal;
 using system_code::no_partner;
+using system_code::find_rule_lanes;
 using system_code::reads_samples;
+using system_code::RuleLanes;
 using system_code::SampledNeeds;
 using system_code::slot_name;
 using system_code::Spelling;
@@ -126,7 +128,7 @@ class SystemWriter {
     line("#include <cmath>");
     line("#include <cstddef>");
     line("#include <limits>");
-    if (!ranked_.empty()) line("#include <utility>");
+    if (!ranked_.empty() || rule_lanes_) line("#include <utility>");
     line("#if defined(__SSE2__)");
     line("#include <immintrin.h>");
     line("#endif");
@@ -145,6 +147,7 @@ class SystemWriter {
     line("");
     helpers();
     tables();
+    out_ += rule_functions_;
     line("template <class T>");
     line("struct In {{");
     for (const auto& v : p_.inputs) line("  T {};", v.name);
@@ -268,6 +271,16 @@ class SystemWriter {
           break;
         }
     }
+    // Rules run side by side in one evaluation: the slots their group gives in place of the
+    // IR's (0: the sum of w·z, 1: of w, 2: whether some rule fired), and where the group is written.
+    const std::vector<RuleLanes> groups = find_rule_lanes(p_, spelling_);
+    std::vector<std::pair<std::size_t, int>> from_group(p_.code.size(), {groups.size(), 0});
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      from_group[groups[g].moment] = {g, 0};
+      from_group[groups[g].weight] = {g, 1};
+      from_group[groups[g].any_fired] = {g, 2};
+    }
+    std::vector<bool> group_written(groups.size(), false);
     const std::vector<Slot> partner = integral_partners(p_);
     std::vector<bool> paired_later(p_.code.size(), false);
     for (std::size_t s = 0; s < p_.code.size(); ++s)
@@ -299,10 +312,16 @@ class SystemWriter {
         body_line(body, "  const T {} = O::width == 1 ? {}_{} : {};{}", name(slot), name(slot), name(term_partner[s]), expression(k), comment);
       } else if (term_first[s] != no_partner) {
         body_line(body, "  const T {} = O::width == 1 ? O::second({}_{}) : {};{}", name(slot), name(term_first[s]), name(slot), expression(k), comment);
-      } else if (kept[s] != no_partner) {
-        body_line(body, "  const T {} = {} + O::keep({}, {});{}", name(slot), name(k.c), name(k.a), name(kept[s]), comment);
       } else {
-        body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), expression(k), comment);
+        std::string value = kept[s] != no_partner ? fmt::format("{} + O::keep({}, {})", name(k.c), name(k.a), name(kept[s])) : expression(k);
+        if (const auto [g, which] = from_group[s]; g < groups.size()) {
+          if (!group_written[g]) rule_lanes(body, groups[g], g);
+          group_written[g] = true;
+          const std::string sums = fmt::format("rules{}", g);
+          value = fmt::format("O::width == 1 ? {} : {}", which == 0 ? sums + ".moment" : which == 1 ? sums + ".weight" : sums + ".weight > O::splat(0.0)",
+                              value);
+        }
+        body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), value, comment);
       }
     }
     std::string values;
@@ -391,6 +410,121 @@ class SystemWriter {
     return {};
   }
 
+  /// A group of rules in lanes (system_rule_lanes.hpp): the call in the body, and the function
+  /// it calls with its table of the terms' numbers, a row per number and a column per rule
+  /// (padded to the widest vector with copies of the last rule at height 0, which never fire).
+  void rule_lanes(std::string& body, const RuleLanes& group, std::size_t g) {
+    const auto& out = p_.outputs[group.output];
+    const Term& first = p_.terms[p_.code[group.rules.front().degree].index];
+    const Term& first_value = p_.terms[p_.code[group.rules.front().value].index];
+    const TermSpec& spec = term_specs()[first.spec];
+    const auto code = system_code::term_code(spec.keyword);
+    helpers_.insert(std::string(spec.keyword));
+    const bool linear = term_specs()[first_value.spec].keyword == "Linear";
+    const std::size_t n = group.rules.size(), columns = (n + pad_lanes() - 1) / pad_lanes() * pad_lanes();
+    std::vector<std::vector<double>> rows;
+    std::vector<std::string> row_names;
+    const auto row = [&](std::string what, auto number) {
+      std::vector<double> values;
+      for (std::size_t c = 0; c < columns; ++c) values.push_back(number(std::min(c, n - 1), c >= n));
+      rows.push_back(std::move(values));
+      row_names.push_back(std::move(what));
+      return fmt::format("W::load(rules{}_numbers[{}] + i)", g, rows.size() - 1);
+    };
+    const auto degree_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].degree].index]; };
+    const auto value_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].value].index]; };
+    std::vector<std::string> numbers;
+    const std::vector<std::string_view> parameter_names = words(spec.parameters);
+    for (std::size_t j = 0; j < first.parameters.size(); ++j)
+      numbers.push_back(row(std::string(parameter_names[j]), [&](std::size_t r, bool) { return degree_term(r).parameters[j]; }));
+    numbers.push_back(row("height", [&](std::size_t r, bool pad) { return pad ? 0.0 : degree_term(r).height; }));
+    if (code->near_parameters)
+      for (std::size_t j = 0; j < first.parameters.size(); ++j) {
+        std::vector<std::string> bounds;
+        for (std::size_t b = 0; b < 4; ++b)
+          bounds.push_back(row(fmt::format("{} {}", parameter_names[j], std::array{"below", "low", "high", "above"}[b]),
+                               [&](std::size_t r, bool) { return spelling_.near(degree_term(r).parameters[j])[b]; }));
+        numbers.push_back(fmt::format("near<rule_vector>{{{}}}", fmt::join(bounds, ", ")));
+      }
+    std::vector<const Term*> terms;
+    for (std::size_t r = 0; r < n; ++r) terms.push_back(&degree_term(r));
+    // The conclusion as the interpreter computes it: a Constant's value, or a Linear's sum from
+    // +0 of each coefficient times its input, in order, then the constant.
+    std::string value, parameters = "T x";
+    if (linear) {
+      value = "W::splat(0.0)";
+      for (std::size_t i = 0; i < p_.inputs.size() && i < first_value.parameters.size(); ++i) {
+        value = fmt::format("{} + {} * W::splat(in{}[0])", value, row(fmt::format("{}'s coefficient", p_.inputs[i].name), [&](std::size_t r, bool) {
+                              return value_term(r).parameters[i];
+                            }), i);
+        parameters += fmt::format(", T in{}", i);
+      }
+      if (first_value.parameters.size() > p_.inputs.size())
+        value = fmt::format("{} + {}", value, row("constant", [&](std::size_t r, bool) { return value_term(r).parameters.back(); }));
+    } else {
+      value = row("value", [&](std::size_t r, bool) { return value_term(r).parameters[0]; });
+    }
+    std::vector<std::string> names, conclusions;
+    for (std::size_t r = 0; r < n; ++r) names.push_back(degree_term(r).name), conclusions.push_back(value_term(r).name);
+    const std::string input = p_.inputs[p_.code[group.input].index].name;
+
+    std::string& f = rule_functions_;  // the rows' numbers are literals of the scalar already; the code is spelled in it
+    std::string rule_list;
+    for (std::size_t r = 0, width = 0; r < n; ++r) {
+      const std::string rule = fmt::format("{} is {} then {}", input, names[r], conclusions[r]);
+      width = width + rule.size() + 2 > 96 ? 0 : width;
+      rule_list += width == 0 ? fmt::format("{}\n//   {}", r == 0 ? ":" : ",", rule) : ", " + rule;
+      width += rule.size() + 2;
+    }
+    f += fmt::format("// {}'s rules in lanes, a column each{}.\n", out.name, rule_list);
+    f += fmt::format("constexpr scalar rules{}_numbers[{}][{}] = {{\n", g, rows.size(), columns);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      std::string numbers_of_row;
+      for (std::size_t c = 0; c < columns; ++c) numbers_of_row += fmt::format("{}{}", c == 0 ? "" : ", ", literal(rows[k][c], spelling_.single));
+      f += fmt::format("    {{{}}},  // {}\n", numbers_of_row, row_names[k]);
+    }
+    f += "};\n";
+    const auto code_line = [&](const std::string& text) {
+      f += spelling_.code(text);
+      f += '\n';
+    };
+    code_line(fmt::format("/// {}'s {} rules side by side, a rule in each lane of `rule_vector`, their numbers in rules{}_numbers.", out.name, n, g));
+    code_line(fmt::format("/// At most two of them fire at any input{}, so the sums of those that", n > 2 ? " (no three of the terms are above 0 at one point)" : ""));
+    code_line("/// did add lane by lane and across the lanes to fuzzylite's bits.");
+    code_line("template <class O, class T>");
+    code_line(fmt::format("FUZZC_INLINE rule_sums<T> rules{}_in_lanes({}) noexcept {{", g, parameters));
+    code_line("  using W = vector_ops<rule_vector>;");
+    code_line("  rule_vector moment{}, weight{};");
+    code_line("  auto add = [&](std::size_t i) __attribute__((always_inline)) {  // the rules from i on");
+    code_line(fmt::format("    const rule_vector w = {}<W{}>(W::splat(x[0]), {});", lower(spec.keyword), divisor(terms), fmt::join(numbers, ", ")));
+    code_line("    const auto fired = W::gt(w, W::splat(0.0));");
+    code_line(fmt::format("    const rule_vector z = {};", value));
+    code_line("    moment = moment + W::keep(fired, w * z);");
+    code_line("    weight = weight + W::keep(fired, w);");
+    code_line("  };");
+    code_line(fmt::format("  each_vector<W>(add, std::make_index_sequence<({} + W::width - 1) / W::width>{{}});", n));
+    code_line("  return {O::splat(sum_lanes(moment)), O::splat(sum_lanes(weight))};");
+    code_line("}");
+    code_line("");
+    rule_lanes_ = true;
+
+    std::string arguments = name(group.input);
+    if (linear)
+      for (std::size_t i = 0; i < p_.inputs.size() && i < first_value.parameters.size(); ++i) arguments += ", " + name(input_slots_[i]);
+    body_line(body, "  // {}'s {} rules side by side in one evaluation", out.name, n);
+    body_line(body, "  const rule_sums<T> rules{0} = O::width == 1 ? rules{0}_in_lanes<O>({1}) : rule_sums<T>{{}};", g, arguments);
+  }
+
+  static std::vector<std::string_view> words(std::string_view text) {
+    std::vector<std::string_view> out;
+    while (!text.empty()) {
+      const auto space = text.find(' ');
+      if (space != 0) out.push_back(text.substr(0, space));
+      text = space == std::string_view::npos ? std::string_view() : text.substr(space + 1);
+    }
+    return out;
+  }
+
   /// A Highest or Lowest block's places, all its rules' at once (ranking() in the helpers).
   void rank(std::string& body, std::uint32_t id) {
     const SystemProgram::Ranking& ranking = p_.rankings[id];
@@ -451,8 +585,8 @@ class SystemWriter {
   /// (empty for a helper that takes none): by nothing where every width is 1, by multiplying
   /// with the reciprocal where every width is a power of two whose reciprocal is a number of the
   /// header's scalar (x / w and x * (1 / w) are then one rounding of one quotient), else dividing.
-  std::string divisor(std::initializer_list<const Term*> terms) const {
-    const auto widths = system_code::term_code(term_specs()[(*terms.begin())->spec].keyword)->widths;
+  std::string divisor(const std::vector<const Term*>& terms) const {
+    const auto widths = system_code::term_code(term_specs()[terms.front()->spec].keyword)->widths;
     if (widths.empty()) return "";
     bool ones = true, powers = true;
     for (const Term* t : terms)
@@ -595,6 +729,7 @@ class SystemWriter {
     needs.tolerance = p_.tolerance.epsilon;
     needs.paired = sampled_.paired;
     needs.paired_terms = paired_terms_;
+    needs.rule_lanes = rule_lanes_;
     needs.thresholds = sampled_.thresholds;
     needs.ranked = !ranked_.empty();
     needs.libm = libm_;
@@ -750,6 +885,8 @@ class SystemWriter {
   SampledNeeds sampled_;            // what the outputs defuzzified over samples need of the support code
   bool tables_ = false;             // writing the tables (their numbers are literals of the scalar)
   bool paired_terms_ = false;  // and two terms: vector_ops needs second()
+  bool rule_lanes_ = false;    // and rules in lanes: rule_sums and its helpers
+  std::string rule_functions_;  // their tables and functions, before evaluate()
   std::vector<std::pair<std::vector<double>, std::vector<double>>> discretes_;
 };
 

@@ -341,6 +341,7 @@ std::string support_code(const SupportNeeds& needs) {
     out.line("");
   }
   if (needs.ranked) out.line("{}", system_code::ranking_code);
+  if (needs.rule_lanes) out.line("{}", system_code::rule_lanes_code);
   return std::move(out.text);
 }
 

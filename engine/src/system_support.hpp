@@ -15,6 +15,7 @@ struct SupportNeeds {
   bool paired_terms = false;  ///< two terms share them: vector_ops::second()
   bool thresholds = false;    ///< a scan reads each sample's gt threshold: vector_ops::gt_from()
   bool ranked = false;        ///< Highest or Lowest activation: the ranking helper
+  bool rule_lanes = false;    ///< rules side by side in lanes: rule_sums, each_vector, sum_lanes
   std::set<std::string> libm;      ///< the C library functions wrapped per lane
   std::set<std::string> helpers;   ///< the term classes whose membership helpers are called
   std::set<std::string> inverses;  ///< and whose Tsukamoto inverses

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <regex>
 #include <sstream>
 
 #include "engines.hpp"
@@ -111,6 +112,31 @@ TEST_CASE("a triangle or trapezoid multiplies by its widths' reciprocals only wh
       CHECK_THAT(line, !Catch::Matchers::Contains("inf.0"));  // a number beyond float's range is written -inf
     }
     CHECK(calls == 1);
+  }
+}
+
+// The header test above checks the bits; this one that the rules run side by side where no
+// three of them fire together, and only there, so that a check that misses either fails.
+TEST_CASE("one evaluation runs a weighted average's rules side by side only where no three of them fire together", "[conformance][header]") {
+  const auto [file, output, in_lanes] = GENERATE(table<std::string, std::string, bool>({
+      {"written/rule_lanes.fll", "Shoulders", true},     // trapezoids no three above 0 at a point, Linear over both inputs
+      {"written/rule_lanes.fll", "Overlapping", false},  // three triangles above 0 at once
+      {"written/rule_lanes.fll", "Steep", false},        // a foot within the tolerance of its plateau: three fire at -5e-7
+      {"written/rule_lanes.fll", "Signed", true},        // two rules: never three
+      {"takagi-sugeno/octave/cubic_approximator.fll", "ApproxXCubed", true},
+      {"takagi-sugeno/approximation.fll", "outputFx", true},
+      {"takagi-sugeno/SimpleDimmer.fll", "Power", true},
+      {"takagi-sugeno/ObstacleAvoidance.fll", "tsSteer", false},                // Ramp terms: no support known
+      {"takagi-sugeno/octave/heart_disease_risk.fll", "HeartDiseaseRisk", false},  // degrees of two inputs
+  }));
+  const std::filesystem::path path = file.starts_with("written/") ? std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / file.substr(8)
+                                                                  : std::filesystem::path(FUZZYLITE_EXAMPLES_DIR) / file;
+  const fuzzy::SystemProgram program = fuzzy::compile(conformance::read_system(path));
+  for (const std::string scalar : {"double", "float"}) {
+    const std::string header = fuzzy::generate_header(program, fuzzy::CodegenOptions{"", scalar, "test"});
+    INFO(file << ", " << output << ", " << scalar);
+    const std::regex call("\n  // " + output + "'s [0-9]+ rules side by side in one evaluation\n");
+    CHECK(std::regex_search(header, call) == in_lanes);
   }
 }
 
