@@ -30,10 +30,10 @@ using Op = SystemProgram::Op;
 using Slot = SystemProgram::Slot;
 using system_code::describe;
 using system_code::expand;
+using system_code::find_rule_lanes;
 using system_code::integral_partners;
 using system_code::literal;
 using system_code::no_partner;
-using system_code::find_rule_lanes;
 using system_code::reads_samples;
 using system_code::RuleLanes;
 using system_code::SampledNeeds;
@@ -213,11 +213,17 @@ class SystemWriter {
   }
 
   void calls(std::string_view names) {
-    while (!names.empty()) {
-      const auto space = names.find(' ');
-      libm_.insert(std::string(names.substr(0, space)));
-      names = space == std::string_view::npos ? std::string_view() : names.substr(space + 1);
+    for (const std::string_view f : words(names)) libm_.insert(std::string(f));
+  }
+
+  static std::vector<std::string_view> words(std::string_view text) {
+    std::vector<std::string_view> out;
+    while (!text.empty()) {
+      const auto space = text.find(' ');
+      if (space != 0) out.push_back(text.substr(0, space));
+      text = space == std::string_view::npos ? std::string_view() : text.substr(space + 1);
     }
+    return out;
   }
 
   static std::string name(Slot s) { return slot_name(s); }
@@ -410,35 +416,39 @@ class SystemWriter {
     return {};
   }
 
-  /// A group of rules in lanes (system_rule_lanes.hpp): the call in the body, and the function
-  /// it calls with its table of the terms' numbers, a row per number and a column per rule
-  /// (padded to the widest vector with copies of the last rule at height 0, which never fire).
-  void rule_lanes(std::string& body, const RuleLanes& group, std::size_t g) {
-    const auto& out = p_.outputs[group.output];
+  /// A group's numbers as the header holds them: a row per number of its terms (and of the
+  /// `near` bounds of each) and of its conclusions, a column per rule, padded to the widest
+  /// vector with copies of the last rule at height 0 (which never fire); and the expressions
+  /// that load a vector of them from column i on.
+  struct LaneTable {
+    std::vector<std::vector<double>> rows;
+    std::vector<std::string> row_names;
+    std::string degree;  ///< the terms' memberships of x
+    std::string value;   ///< the conclusions' values
+    std::size_t inputs = 0;  ///< the conclusions read inputs 0 to inputs - 1 (as in0, in1, ...)
+  };
+
+  LaneTable lane_table(const RuleLanes& group, std::size_t g) {
+    LaneTable table;
     const Term& first = p_.terms[p_.code[group.rules.front().degree].index];
     const Term& first_value = p_.terms[p_.code[group.rules.front().value].index];
     const TermSpec& spec = term_specs()[first.spec];
-    const auto code = system_code::term_code(spec.keyword);
-    helpers_.insert(std::string(spec.keyword));
-    const bool linear = term_specs()[first_value.spec].keyword == "Linear";
     const std::size_t n = group.rules.size(), columns = (n + pad_lanes() - 1) / pad_lanes() * pad_lanes();
-    std::vector<std::vector<double>> rows;
-    std::vector<std::string> row_names;
+    const auto degree_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].degree].index]; };
+    const auto value_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].value].index]; };
     const auto row = [&](std::string what, auto number) {
       std::vector<double> values;
       for (std::size_t c = 0; c < columns; ++c) values.push_back(number(std::min(c, n - 1), c >= n));
-      rows.push_back(std::move(values));
-      row_names.push_back(std::move(what));
-      return fmt::format("W::load(rules{}_numbers[{}] + i)", g, rows.size() - 1);
+      table.rows.push_back(std::move(values));
+      table.row_names.push_back(std::move(what));
+      return fmt::format("W::load(rules{}_numbers[{}] + i)", g, table.rows.size() - 1);
     };
-    const auto degree_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].degree].index]; };
-    const auto value_term = [&](std::size_t r) -> const Term& { return p_.terms[p_.code[group.rules[r].value].index]; };
     std::vector<std::string> numbers;
     const std::vector<std::string_view> parameter_names = words(spec.parameters);
     for (std::size_t j = 0; j < first.parameters.size(); ++j)
       numbers.push_back(row(std::string(parameter_names[j]), [&](std::size_t r, bool) { return degree_term(r).parameters[j]; }));
     numbers.push_back(row("height", [&](std::size_t r, bool pad) { return pad ? 0.0 : degree_term(r).height; }));
-    if (code->near_parameters)
+    if (system_code::term_code(spec.keyword)->near_parameters)
       for (std::size_t j = 0; j < first.parameters.size(); ++j) {
         std::vector<std::string> bounds;
         for (std::size_t b = 0; b < 4; ++b)
@@ -448,46 +458,54 @@ class SystemWriter {
       }
     std::vector<const Term*> terms;
     for (std::size_t r = 0; r < n; ++r) terms.push_back(&degree_term(r));
+    table.degree = fmt::format("{}<W{}>(W::splat(x[0]), {})", lower(spec.keyword), divisor(terms), fmt::join(numbers, ", "));
     // The conclusion as the interpreter computes it: a Constant's value, or a Linear's sum from
     // +0 of each coefficient times its input, in order, then the constant.
-    std::string value, parameters = "T x";
-    if (linear) {
-      value = "W::splat(0.0)";
-      for (std::size_t i = 0; i < p_.inputs.size() && i < first_value.parameters.size(); ++i) {
-        value = fmt::format("{} + {} * W::splat(in{}[0])", value, row(fmt::format("{}'s coefficient", p_.inputs[i].name), [&](std::size_t r, bool) {
-                              return value_term(r).parameters[i];
-                            }), i);
-        parameters += fmt::format(", T in{}", i);
-      }
-      if (first_value.parameters.size() > p_.inputs.size())
-        value = fmt::format("{} + {}", value, row("constant", [&](std::size_t r, bool) { return value_term(r).parameters.back(); }));
-    } else {
-      value = row("value", [&](std::size_t r, bool) { return value_term(r).parameters[0]; });
+    if (term_specs()[first_value.spec].keyword != "Linear") {
+      table.value = row("value", [&](std::size_t r, bool) { return value_term(r).parameters[0]; });
+      return table;
     }
-    std::vector<std::string> names, conclusions;
-    for (std::size_t r = 0; r < n; ++r) names.push_back(degree_term(r).name), conclusions.push_back(value_term(r).name);
-    const std::string input = p_.inputs[p_.code[group.input].index].name;
+    table.value = "W::splat(0.0)";
+    table.inputs = std::min(p_.inputs.size(), first_value.parameters.size());
+    for (std::size_t i = 0; i < table.inputs; ++i)
+      table.value = fmt::format("{} + {} * W::splat(in{}[0])", table.value,
+                                row(fmt::format("{}'s coefficient", p_.inputs[i].name), [&](std::size_t r, bool) { return value_term(r).parameters[i]; }), i);
+    if (first_value.parameters.size() > p_.inputs.size())
+      table.value = fmt::format("{} + {}", table.value, row("constant", [&](std::size_t r, bool) { return value_term(r).parameters.back(); }));
+    return table;
+  }
 
-    std::string& f = rule_functions_;  // the rows' numbers are literals of the scalar already; the code is spelled in it
+  /// A group of rules in lanes (system_rule_lanes.hpp): its table and the function that runs
+  /// them, before evaluate(), and the call in the body.
+  void rule_lanes(std::string& body, const RuleLanes& group, std::size_t g) {
+    const auto& out = p_.outputs[group.output];
+    const std::size_t n = group.rules.size();
+    const LaneTable table = lane_table(group, g);
+    helpers_.insert(std::string(term_specs()[p_.terms[p_.code[group.rules.front().degree].index].spec].keyword));
+    const std::string input = p_.inputs[p_.code[group.input].index].name;
     std::string rule_list;
     for (std::size_t r = 0, width = 0; r < n; ++r) {
-      const std::string rule = fmt::format("{} is {} then {}", input, names[r], conclusions[r]);
+      const std::string rule = fmt::format("{} is {} then {}", input, p_.terms[p_.code[group.rules[r].degree].index].name,
+                                           p_.terms[p_.code[group.rules[r].value].index].name);
       width = width + rule.size() + 2 > 96 ? 0 : width;
       rule_list += width == 0 ? fmt::format("{}\n//   {}", r == 0 ? ":" : ",", rule) : ", " + rule;
       width += rule.size() + 2;
     }
+    std::string& f = rule_functions_;  // the rows' numbers are literals of the scalar already; the code is spelled in it
     f += fmt::format("// {}'s rules in lanes, a column each{}.\n", out.name, rule_list);
-    f += fmt::format("constexpr scalar rules{}_numbers[{}][{}] = {{\n", g, rows.size(), columns);
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      std::string numbers_of_row;
-      for (std::size_t c = 0; c < columns; ++c) numbers_of_row += fmt::format("{}{}", c == 0 ? "" : ", ", literal(rows[k][c], spelling_.single));
-      f += fmt::format("    {{{}}},  // {}\n", numbers_of_row, row_names[k]);
+    f += fmt::format("constexpr scalar rules{}_numbers[{}][{}] = {{\n", g, table.rows.size(), table.rows.front().size());
+    for (std::size_t k = 0; k < table.rows.size(); ++k) {
+      std::string numbers;
+      for (const double v : table.rows[k]) numbers += fmt::format("{}{}", numbers.empty() ? "" : ", ", literal(v, spelling_.single));
+      f += fmt::format("    {{{}}},  // {}\n", numbers, table.row_names[k]);
     }
     f += "};\n";
     const auto code_line = [&](const std::string& text) {
       f += spelling_.code(text);
       f += '\n';
     };
+    std::string parameters = "T x", arguments = name(group.input);
+    for (std::size_t i = 0; i < table.inputs; ++i) parameters += fmt::format(", T in{}", i), arguments += ", " + name(input_slots_[i]);
     code_line(fmt::format("/// {}'s {} rules side by side, a rule in each lane of `rule_vector`, their numbers in rules{}_numbers.", out.name, n, g));
     code_line(fmt::format("/// At most two of them fire at any input{}, so the sums of those that", n > 2 ? " (no three of the terms are above 0 at one point)" : ""));
     code_line("/// did add lane by lane and across the lanes to fuzzylite's bits.");
@@ -496,9 +514,9 @@ class SystemWriter {
     code_line("  using W = vector_ops<rule_vector>;");
     code_line("  rule_vector moment{}, weight{};");
     code_line("  auto add = [&](std::size_t i) __attribute__((always_inline)) {  // the rules from i on");
-    code_line(fmt::format("    const rule_vector w = {}<W{}>(W::splat(x[0]), {});", lower(spec.keyword), divisor(terms), fmt::join(numbers, ", ")));
+    code_line(fmt::format("    const rule_vector w = {};", table.degree));
     code_line("    const auto fired = W::gt(w, W::splat(0.0));");
-    code_line(fmt::format("    const rule_vector z = {};", value));
+    code_line(fmt::format("    const rule_vector z = {};", table.value));
     code_line("    moment = moment + W::keep(fired, w * z);");
     code_line("    weight = weight + W::keep(fired, w);");
     code_line("  };");
@@ -507,22 +525,8 @@ class SystemWriter {
     code_line("}");
     code_line("");
     rule_lanes_ = true;
-
-    std::string arguments = name(group.input);
-    if (linear)
-      for (std::size_t i = 0; i < p_.inputs.size() && i < first_value.parameters.size(); ++i) arguments += ", " + name(input_slots_[i]);
     body_line(body, "  // {}'s {} rules side by side in one evaluation", out.name, n);
     body_line(body, "  const rule_sums<T> rules{0} = O::width == 1 ? rules{0}_in_lanes<O>({1}) : rule_sums<T>{{}};", g, arguments);
-  }
-
-  static std::vector<std::string_view> words(std::string_view text) {
-    std::vector<std::string_view> out;
-    while (!text.empty()) {
-      const auto space = text.find(' ');
-      if (space != 0) out.push_back(text.substr(0, space));
-      text = space == std::string_view::npos ? std::string_view() : text.substr(space + 1);
-    }
-    return out;
   }
 
   /// A Highest or Lowest block's places, all its rules' at once (ranking() in the helpers).

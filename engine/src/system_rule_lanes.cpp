@@ -126,6 +126,10 @@ std::optional<RuleLanes> group(const SystemProgram& p, std::size_t o, const Spel
   std::sort(leaves.begin(), leaves.end());
   std::sort(fired.begin(), fired.end());
   if (leaves != fired || !at_most_two_fire(p, g.rules, spelling)) return std::nullopt;
+  // The group is written where the first slot it gives is: every input must be read by then.
+  const Slot first_given = std::min({g.moment, g.weight, g.any_fired});
+  for (Slot s = first_given; s < p.code.size(); ++s)
+    if (p.code[s].op == Op::input) return std::nullopt;
   return g;
 }
 
