@@ -228,6 +228,24 @@ class SystemWriter {
 
   static std::string name(Slot s) { return slot_name(s); }
 
+  /// The inputs a term's code names (membership() below): a Linear's first coefficients',
+  /// a Function's formula's; none for the others, which read their argument alone.
+  std::vector<std::size_t> inputs_read(const Term& t) const {
+    std::vector<std::size_t> inputs;
+    switch (term_specs()[t.spec].arity) {
+      case TermArity::coefficients:
+        for (std::size_t i = 0; i < p_.inputs.size() && i < t.parameters.size(); ++i) inputs.push_back(i);
+        break;
+      case TermArity::formula:
+        for (const FormulaStep& step : t.formula.steps)
+          if (step.kind == FormulaStep::Kind::input) inputs.push_back(step.index);
+        break;
+      case TermArity::fixed:
+      case TermArity::pairs: break;
+    }
+    return inputs;
+  }
+
   // ---- the body: one line per slot
 
   std::string evaluate_body() {
@@ -249,9 +267,8 @@ class SystemWriter {
       if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) read(k.a);
       if (reads_b) read(k.b);
       if (k.op == Op::pick) read(k.c);
-      if ((k.op == Op::membership || k.op == Op::inverse) && term_specs()[p_.terms[k.index].spec].arity != TermArity::fixed &&
-          term_specs()[p_.terms[k.index].spec].arity != TermArity::pairs)
-        for (const Slot in : input_slots_) read(in);
+      if (k.op == Op::membership || k.op == Op::inverse)
+        for (const std::size_t i : inputs_read(p_.terms[k.index])) read(input_slots_[i]);
       if (k.op == Op::finish) read(p_.outputs[k.index].any_fired);
       if (k.op == Op::defuzzify)
         for (const auto& a : p_.outputs[k.index].activations) read(a.degree), read(a.fired);
