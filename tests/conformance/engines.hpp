@@ -58,10 +58,17 @@ class EngineMaker {
     out_ += fmt::format("Engine: made{}\n", between(0, 9999));
     ranges_.clear();
     for (int i = 0; i < inputs; ++i) input(i);
+    // One engine in two has one more input, whose terms of one class no three are above 0 at
+    // one point, and one more output, Takagi–Sugeno, concluded from it rule by rule: one
+    // evaluation runs those rules side by side. The other blocks name neither.
+    const bool partition = chance(0.5);
+    const int terms = partition ? partition_input(inputs) : 0;
     families_.clear();
     for (int o = 0; o < outputs; ++o) output(o, inputs);
+    if (partition) partition_output(outputs, inputs + 1);
     const int blocks = between(1, 2);
     for (int b = 0; b < blocks; ++b) block(b, inputs, outputs);
+    if (partition) partition_block(inputs, terms, outputs);
     return out_;
   }
 
@@ -171,6 +178,51 @@ class EngineMaker {
                         num(low), num(high), chance(0.3) ? "true" : "false");
     const int terms = between(2, 5);
     for (int t = 0; t < terms; ++t) out_ += fmt::format("  term: t{} {}\n", t, shape(low, high));
+  }
+
+  /// Input i: triangles or trapezoids each overlapping only the next (the first may open to
+  /// -inf, the last to inf). Returns how many.
+  int partition_input(int i) {
+    const double low = std::round(real(-5, 0) * 100) / 100, high = low + std::round(real(1, 10) * 100) / 100, w = high - low;
+    out_ += fmt::format("InputVariable: in{}\n  enabled: true\n  range: {} {}\n  lock-range: {}\n", i, num(low), num(high), chance(0.3) ? "true" : "false");
+    const int terms = between(2, 6);
+    const bool triangles = chance(0.5);
+    const std::vector<double> p = sorted(triangles ? terms + 2 : 2 * terms + 2, low - 0.1 * w, high + 0.1 * w);
+    const bool open_left = chance(0.3), open_right = chance(0.3);
+    for (int t = 0; t < terms; ++t) {
+      std::vector<std::string> v;
+      for (int k = 0; k < (triangles ? 3 : 4); ++k) v.push_back(num(p[static_cast<std::size_t>(triangles ? t + k : 2 * t + k)]));
+      if (t == 0 && open_left) v[0] = "-inf", v[1] = triangles ? v[1] : "-inf";
+      if (t == terms - 1 && open_right) v.back() = "inf", v[v.size() - 2] = triangles ? v[v.size() - 2] : "inf";
+      out_ += fmt::format("  term: t{} {} {}{}\n", t, triangles ? "Triangle" : "Trapezoid", fmt::join(v, " "), chance(0.2) ? " " + num(real(0.3, 1.0)) : "");
+    }
+    return terms;
+  }
+
+  /// Output o, a weighted average of Constant terms or of Linear ones over the inputs.
+  void partition_output(int o, int inputs) {
+    families_.push_back(Family::takagi_sugeno);
+    const double low = std::round(real(-3, 2) * 100) / 100, high = low + std::round(real(1, 6) * 100) / 100;
+    out_ += fmt::format("OutputVariable: out{}\n  enabled: true\n  range: {} {}\n  lock-range: {}\n  aggregation: none\n"
+                        "  defuzzifier: WeightedAverage {}\n  default: {}\n  lock-previous: {}\n",
+                        o, num(low), num(high), chance(0.3) ? "true" : "false", chance(0.5) ? "TakagiSugeno" : "Automatic",
+                        chance(0.5) ? "nan" : num(real(low, high)), chance(0.3) ? "true" : "false");
+    const bool linear = chance(0.5);
+    const int coefficients = inputs + between(0, 1);
+    for (int t = 0, terms = between(2, 4); t < terms; ++t) {
+      std::string term = linear ? "Linear" : "Constant " + num(real(low, high));
+      for (int k = 0; linear && k < coefficients; ++k) term += fmt::format(" {:.4f}", real(-2, 2));
+      out_ += fmt::format("  term: t{} {}\n", t, term);
+    }
+  }
+
+  /// A rule for each term of input i, in an order of its own, concluding output o.
+  void partition_block(int i, int terms, int o) {
+    out_ += "RuleBlock: partition\n  enabled: true\n  conjunction: none\n  disjunction: none\n  implication: none\n  activation: General\n";
+    std::vector<int> order(static_cast<std::size_t>(terms));
+    for (int t = 0; t < terms; ++t) order[static_cast<std::size_t>(t)] = t;
+    std::shuffle(order.begin(), order.end(), rng_);
+    for (const int t : order) out_ += fmt::format("  rule: if in{} is t{} then out{} is t{}\n", i, t, o, between(0, 1));
   }
 
   std::string formula(int inputs, int output) {
