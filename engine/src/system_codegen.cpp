@@ -294,14 +294,16 @@ class SystemWriter {
           break;
         }
     }
-    // Rules run side by side in one evaluation: the slots their group gives in place of the
-    // IR's (0: the sum of w·z, 1: of w, 2: whether some rule fired), and where the group is written.
+    // Rules run side by side in one evaluation: what their group gives in place of a slot of the
+    // IR (the sums of w·z and of w, whether some rule fired), and the group it comes from.
     const std::vector<RuleLanes> groups = find_rule_lanes(p_, spelling_);
-    std::vector<std::pair<std::size_t, int>> from_group(p_.code.size(), {groups.size(), 0});
+    std::vector<std::string> from_group(p_.code.size());
+    std::vector<std::size_t> group_of(p_.code.size(), groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      from_group[groups[g].moment] = {g, 0};
-      from_group[groups[g].weight] = {g, 1};
-      from_group[groups[g].any_fired] = {g, 2};
+      from_group[groups[g].moment] = fmt::format("rules{}.moment", g);
+      from_group[groups[g].weight] = fmt::format("rules{}.weight", g);
+      from_group[groups[g].any_fired] = fmt::format("rules{}.weight > O::splat(0.0)", g);
+      group_of[groups[g].moment] = group_of[groups[g].weight] = group_of[groups[g].any_fired] = g;
     }
     std::vector<bool> group_written(groups.size(), false);
     const std::vector<Slot> partner = integral_partners(p_);
@@ -337,12 +339,10 @@ class SystemWriter {
         body_line(body, "  const T {} = O::width == 1 ? O::second({}_{}) : {};{}", name(slot), name(term_first[s]), name(slot), expression(k), comment);
       } else {
         std::string value = kept[s] != no_partner ? fmt::format("{} + O::keep({}, {})", name(k.c), name(k.a), name(kept[s])) : expression(k);
-        if (const auto [g, which] = from_group[s]; g < groups.size()) {
+        if (const std::size_t g = group_of[s]; g < groups.size()) {
           if (!group_written[g]) rule_lanes(body, groups[g], g);
           group_written[g] = true;
-          const std::string sums = fmt::format("rules{}", g);
-          value = fmt::format("O::width == 1 ? {} : {}", which == 0 ? sums + ".moment" : which == 1 ? sums + ".weight" : sums + ".weight > O::splat(0.0)",
-                              value);
+          value = fmt::format("O::width == 1 ? {} : {}", from_group[s], value);
         }
         body_line(body, "  const {} {} = {};{}", masks_[s] ? "M" : "T", name(slot), value, comment);
       }

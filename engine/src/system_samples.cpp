@@ -134,6 +134,9 @@ std::vector<BlockRun> block_runs(const SystemProgram& p, const std::vector<std::
   return blocks;
 }
 
+/// Whether a run folds no activation: the set is +0 over it.
+bool folds_nothing(const std::vector<bool>& active) { return std::none_of(active.begin(), active.end(), [](bool a) { return a; }); }
+
 /// The defuzzifiers that scan the samples once in order, reading each sample's value and x.
 bool sequential_scan(std::string_view keyword) {
   return keyword == "Centroid" || keyword == "MeanOfMaximum" || keyword == "SmallestOfMaximum" || keyword == "LargestOfMaximum";
@@ -547,8 +550,7 @@ class SampledWriter {
   void vectors_then_samples(std::string& body, const std::vector<std::size_t>& outs, bool skip_empty, Fold fold, Step step) {
     const std::vector<BlockRun> runs = block_runs(p_, outs);
     for (const BlockRun& run : runs) {
-      const auto none = [](const std::vector<bool>& active) { return std::none_of(active.begin(), active.end(), [](bool a) { return a; }); };
-      if (skip_empty && std::all_of(run.active.begin(), run.active.end(), none)) continue;
+      if (skip_empty && std::all_of(run.active.begin(), run.active.end(), folds_nothing)) continue;
       std::vector<std::string> folded_terms;
       for (std::size_t n = 0; n < outs.size(); ++n) folded_terms.push_back(term_names(p_.outputs[outs[n]], run.active[n]));
       const bool last = &run == &runs.back();
@@ -660,9 +662,8 @@ class SampledWriter {
     indented(body, code.start, "    ");
     const std::vector<SampleRun> runs = sample_runs(out);
     for (const SampleRun& run : runs) {
-      const auto count = static_cast<std::size_t>(std::count(run.active.begin(), run.active.end(), true));
-      if (count == 0 && centroid) continue;
-      if (runs.size() == 1 && count == run.active.size())
+      if (centroid && folds_nothing(run.active)) continue;
+      if (runs.size() == 1 && std::all_of(run.active.begin(), run.active.end(), [](bool a) { return a; }))
         body_line(body, "    for (std::size_t i = 0; i < samples; ++i) {{");
       else
         body_line(body, "    for (std::size_t i = {}; i < {}; ++i) {{  // {}", run.begin, run.end, term_names(out, run.active));
