@@ -54,13 +54,19 @@ FoldPlan plan(const SystemProgram::Output& out) {
   return plan;
 }
 
-/// Which activations the fold reads: all, or under max_fold each term's last (see degrees).
+/// Under max_fold, two activations fold as one where they imply one table by one t-norm (see
+/// degrees); a Minimum and an AlgebraicProduct of one term, from two rule blocks, do not.
+bool fold_as_one(const SystemProgram::Activation& a, const SystemProgram::Activation& b) {
+  return a.table == b.table && a.implication == b.implication;
+}
+
+/// Which activations the fold reads: all, or under max_fold the last of each that fold as one.
 std::vector<bool> folded(const SystemProgram::Output& out) {
   std::vector<bool> read(out.activations.size(), true);
   if (!plan(out).max_fold) return read;
   for (std::size_t k = 0; k < out.activations.size(); ++k)
     for (std::size_t j = k + 1; j < out.activations.size(); ++j)
-      if (out.activations[j].table == out.activations[k].table) read[k] = false;
+      if (fold_as_one(out.activations[j], out.activations[k])) read[k] = false;
   return read;
 }
 
@@ -383,19 +389,19 @@ class SampledWriter {
   }
 
   /// The degrees the activations enter the fold with, where a non-fired one enters as +0.
-  /// Under max_fold, activations of one term fold as one: max(min(t, a), min(t, b)) is
-  /// min(t, max(a, b)) and max(t · a, t · b) is t · max(a, b) (t >= +0, and a rounded product
+  /// Under max_fold, activations of one term by one t-norm fold as one: max(min(t, a), min(t, b))
+  /// is min(t, max(a, b)) and max(t · a, t · b) is t · max(a, b) (t >= +0, and a rounded product
   /// is monotonic; a NaN, 0 · inf, is skipped either way and would have met only +0), so the
-  /// term's last activation carries the largest of their degrees and the others are not folded.
+  /// last of them carries the largest of their degrees and the others are not folded.
   void degrees(std::string& body, const SystemProgram::Output& out, std::size_t o) {
     if (!plan(out).zero_degree) return;
     const bool merged = plan(out).max_fold;
     for (std::size_t k = 0; k < out.activations.size(); ++k) {
       const auto& a = out.activations[k];
       const std::string kept = fmt::format("O::keep({}, {})", name(a.fired), name(a.degree));
-      std::size_t same = k;  // the term's activation before this one, if any
+      std::size_t same = k;  // the activation before this one that folds with it, if any
       for (std::size_t j = 0; j < k; ++j)
-        if (merged && out.activations[j].table == a.table) same = j;
+        if (merged && fold_as_one(out.activations[j], a)) same = j;
       if (same == k)
         body_line(body, "    const T {} = {};", degree_of(o, k), kept);
       else
