@@ -132,13 +132,19 @@ fuzzy::System load_system(const std::string& path) {
 }
 
 void report_at_origin(const std::string& origin, const std::string& fallback_file, const std::string& message) {
-  const auto colon = origin.rfind(':');
-  const std::string file = colon == std::string::npos ? (origin.empty() ? fallback_file : origin) : origin.substr(0, colon);
-  std::size_t line = 0;
-  if (colon != std::string::npos) {
-    const std::string number = origin.substr(colon + 1);
-    if (!number.empty() && std::all_of(number.begin(), number.end(), [](unsigned char c) { return std::isdigit(c); })) line = std::stoul(number);
+  // origin is FILE:LINE:COLUMN, FILE:LINE, FILE or empty: up to two numbers at its end
+  std::string file = origin.empty() ? fallback_file : origin;
+  std::vector<std::size_t> numbers;
+  while (numbers.size() < 2) {
+    const auto colon = file.rfind(':');
+    if (colon == std::string::npos) break;
+    const std::string n = file.substr(colon + 1);
+    if (n.empty() || !std::all_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); })) break;
+    numbers.insert(numbers.begin(), std::stoul(n));
+    file.resize(colon);
   }
+  std::size_t line = numbers.empty() ? 0 : numbers[0];
+  const std::size_t column = numbers.size() == 2 ? numbers[1] : 0;
   fuzzy::dsl::Source source;
   try {
     source = fuzzy::dsl::read_source(file);
@@ -155,8 +161,8 @@ void report_at_origin(const std::string& origin, const std::string& fallback_fil
     const std::size_t end = source.text.find('\n', begin);
     begin = end == std::string::npos ? source.text.size() : end + 1;
   }
-  const std::size_t word = std::min(source.text.find_first_not_of(" \t", begin), source.text.size());
-  const fuzzy::dsl::Diagnostic error{fuzzy::dsl::Severity::error, fuzzy::dsl::position_at(source.text, word), message};
+  const std::size_t at = column > 0 ? begin + column - 1 : source.text.find_first_not_of(" \t", begin);  // else its first word
+  const fuzzy::dsl::Diagnostic error{fuzzy::dsl::Severity::error, fuzzy::dsl::position_at(source.text, std::min(at, source.text.size())), message};
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, error, colour_stderr()));
 }
 

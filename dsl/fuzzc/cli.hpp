@@ -51,8 +51,9 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
 bool is_system_file(const std::string& path);
 
 /// Prints `message` as an error at `origin` ("file:line", as a System's parts
-/// record where they were read), with that line of the file and a caret under
-/// its first word; just "file: error: ..." when the origin has no line.
+/// record where they were read, or "file:line:column"), with that line of the
+/// file and a caret under the column or else its first word; just
+/// "file: error: ..." when the origin has no line.
 void report_at_origin(const std::string& origin, const std::string& fallback_file, const std::string& message);
 
 /// Reads a System (see is_system_file), printing every diagnostic;

@@ -94,7 +94,7 @@ int run_compile(Args args) {
       report_at_origin(e.origin, rules, e.what());
       return exit_bad_input;
     } catch (const fuzzy::CodegenError& e) {
-      fmt::print(stderr, "{}: error: {}\n", rules, e.what());
+      report_at_origin(e.origin, rules, e.what());
       return exit_bad_input;
     }
     return write_or_report(out_path, header);
@@ -104,7 +104,7 @@ int run_compile(Args args) {
     const fuzzy::Program program = fuzzy::compile(model);
     header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
   } catch (const fuzzy::CodegenError& e) {
-    fmt::print(stderr, "{}: error: {}\n", rules, e.what());
+    report_at_origin(e.origin, rules, e.what());
     return exit_bad_input;
   }
   return write_or_report(out_path, header);

@@ -63,6 +63,9 @@ class Lowering {
  public:
   Lowering(const Source& source, Diagnostics& diagnostics) : source_(source), diag_(diagnostics) {}
 
+  /// "file:line:column", as the model keeps where a variable is declared.
+  std::string origin(const Position& at) const { return fmt::format("{}:{}:{}", source_.name, at.line, at.column); }
+
   std::optional<Model> run(const ast::File& file) {
     model_.system = file.system.text;
     model_.source = source_.name;
@@ -196,7 +199,7 @@ class Lowering {
   }
 
   void declare(const ast::InputDecl& decl) {
-    InputVariable input{.name = decl.name.text, .unit = decl.unit.value_or(""), .range = std::nullopt, .terms = {}};
+    InputVariable input{.name = decl.name.text, .unit = decl.unit.value_or(""), .origin = origin(decl.name.position), .range = std::nullopt, .terms = {}};
     if (decl.range_low && decl.range_high) {
       const auto low = finite(*decl.range_low, "range end");
       const auto high = finite(*decl.range_high, "range end");
@@ -249,7 +252,7 @@ class Lowering {
   }
 
   void declare(const ast::OutputDecl& decl) {
-    OutputVariable output{.name = decl.name.text, .unit = decl.unit.value_or(""), .terms = {}};
+    OutputVariable output{.name = decl.name.text, .unit = decl.unit.value_or(""), .origin = origin(decl.name.position), .terms = {}};
     if (decl.default_value)
       if (const auto value = finite(*decl.default_value, "default")) output.default_value = *value;
     if (decl.terms.empty()) diag_.error(decl.name.position, fmt::format("output '{}' has no terms", decl.name.text));

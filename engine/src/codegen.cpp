@@ -23,8 +23,8 @@ class Writer : codegen_detail::Emitter {
       throw CodegenError(fmt::format("unknown scalar type '{}' for C++; use double or float (fixed point is written as C)", o.scalar));
     ns_ = o.name_space.empty() ? p.system : o.name_space;
     check_name(ns_, "namespace", "C++");
-    for (const auto& in : p.inputs) check_name(in.name, "input", "C++");
-    for (const auto& out : p.outputs) check_name(out.name, "output", "C++");
+    for (const auto& in : p.inputs) check_name(in.name, "input", "C++", in.origin);
+    for (const auto& out : p.outputs) check_name(out.name, "output", "C++", out.origin);
   }
 
   std::string header() {

@@ -29,8 +29,8 @@ class CWriter : codegen_detail::Emitter {
       throw CodegenError(fmt::format("unknown scalar type '{}'; use double, float, q15 or q31", o.scalar));
     bits_ = o.scalar == "q31" ? 31 : 15;
     check_name(x_, "prefix", "C");
-    for (const auto& in : p.inputs) check_name(in.name, "input", "C");
-    for (const auto& out : p.outputs) check_name(out.name, "output", "C");
+    for (const auto& in : p.inputs) check_name(in.name, "input", "C", in.origin);
+    for (const auto& out : p.outputs) check_name(out.name, "output", "C", out.origin);
   }
 
   std::string header() {

@@ -24,14 +24,24 @@ constexpr std::array keywords{
     "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
     "wchar_t", "while", "xor", "xor_eq", "restrict", "_Bool", "_Complex", "_Imaginary"};
 
+// The C++ headers' own names that a variable, a member of their structs, cannot take: the
+// types the members are declared with (a member named scalar changes what scalar means in its
+// struct, one named T shadows the template parameter) and the structs (no member may name its
+// class). The C header prefixes its own.
+constexpr std::array cpp_header_names{"scalar", "T", "Inputs", "Outputs", "InputArrays", "OutputArrays", "In", "Out"};
+
 }  // namespace
 
-void check_name(const std::string& name, std::string_view what, std::string_view language) {
+void check_name(const std::string& name, std::string_view what, std::string_view language, const std::string& origin) {
   const bool keyword = std::find(keywords.begin(), keywords.end(), name) != keywords.end();
   const bool reserved = name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' && std::isupper(name[1]));
-  if (keyword || reserved)
+  const bool header = language == "C++" && what != "namespace" && std::find(cpp_header_names.begin(), cpp_header_names.end(), name) != cpp_header_names.end();
+  if (keyword || reserved || header)
     throw CodegenError(fmt::format("{} '{}' cannot be a {} name ({}); rename it in the .fuzzy file", what, name, language,
-                                   keyword ? "it is a keyword" : "it is reserved to the implementation"));
+                                   keyword    ? "it is a keyword"
+                                   : reserved ? "it is reserved to the implementation"
+                                              : "the header declares it for its own use"),
+                       origin);
 }
 
 Emitter::Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan)

@@ -14,9 +14,10 @@
 
 namespace fuzzy::codegen_detail {
 
-/// Throws CodegenError when `name` is a keyword of C or C++ or is reserved to
-/// the implementation (the C header may be included from C++, so both count).
-void check_name(const std::string& name, std::string_view what, std::string_view language);
+/// Throws CodegenError (at `origin`) when `name` is a keyword of C or C++, is reserved to the
+/// implementation (the C header may be included from C++, so both count) or, for a C++ header's
+/// variable, is one of the names that header declares for itself (scalar, Inputs, ...).
+void check_name(const std::string& name, std::string_view what, std::string_view language, const std::string& origin = {});
 
 /// A generator's text and the names it gives the IR's values.
 class Emitter {

@@ -90,7 +90,7 @@ Program compile(const Model& model) {
 
   std::vector<std::vector<Slot>> term_slot(model.inputs.size());
   for (std::size_t i = 0; i < model.inputs.size(); ++i) {
-    program.inputs.push_back({model.inputs[i].name, model.inputs[i].unit, extent(model.inputs[i])});
+    program.inputs.push_back({model.inputs[i].name, model.inputs[i].unit, model.inputs[i].origin, extent(model.inputs[i])});
     for (const auto& term : model.inputs[i].terms) {
       term_slot[i].push_back(Program::membership_slot(program.memberships.size()));
       program.memberships.push_back({static_cast<std::uint32_t>(i), term.name, term.ramps});
@@ -105,6 +105,7 @@ Program compile(const Model& model) {
     auto& out = program.outputs.emplace_back();
     out.name = output.name;
     out.unit = output.unit;
+    out.origin = output.origin;
     out.default_value = output.default_value;
     for (const auto& term : output.terms) {
       auto& t = out.terms.emplace_back();

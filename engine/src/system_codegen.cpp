@@ -57,7 +57,8 @@ std::string list(const std::vector<double>& values, bool single) {
 }
 
 /// `name` as a C++ identifier: what is neither a letter, a digit nor _ becomes _ (a FIS's
-/// 'Food-Quality' is Food_Quality), a leading digit gets a v before it, a keyword a _ after it.
+/// 'Food-Quality' is Food_Quality), a leading digit gets a v before it, a keyword or a name
+/// the header declares for itself (scalar, Inputs, ...) a _ after it.
 std::string identifier(const std::string& name) {
   std::string out;
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';

@@ -182,6 +182,11 @@ fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float \\(
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o x.hpp --scalar half)
 fuzzc_cli_test(compile_keyword_namespace EXIT 1 STDERR "namespace 'class' cannot be a C\\+\\+ name"
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --namespace class)
+fuzzc_cli_test(compile_header_name_input EXIT 1
+  STDERR "header_names.fuzzy:3:7: error: input 'scalar' cannot be a C\\+\\+ name \\(the header declares it for its own use\\); rename it in the .fuzzy file\n    3 \\| input scalar [{].*\n +\\| +\\^\n"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${data}/header_names.fuzzy -o -)
+fuzzc_cli_test(compile_header_name_input_in_c EXIT 0 STDOUT "header_names_scalar scalar;\n  header_names_scalar T;"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${data}/header_names.fuzzy --lang c -o -)
 
 # fuzzc compile on fuzzylite's and MATLAB's systems: two goldens (reviewed; the
 # [header] conformance tests hold every example's header to the interpreter and

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "fuzzy/engine/program.hpp"
 #include "fuzzy/engine/system_program.hpp"
@@ -20,6 +21,8 @@ struct CodegenOptions {
 /// A program the generator cannot write (a name C++ cannot use, say).
 struct CodegenError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  CodegenError(const std::string& message, std::string at) : std::runtime_error(message), origin(std::move(at)) {}
+  std::string origin;  ///< where in the source the error is, "file:line[:column]", when known
 };
 
 /// The header's text. Deterministic: the same program and options give the

@@ -30,6 +30,7 @@ struct Range {
 struct InputVariable {
   std::string name;
   std::string unit;  ///< empty when the file gives none
+  std::string origin;  ///< where it is declared, "file:line:column" (empty when made in code)
   std::optional<Range> range;
   std::vector<InputTerm> terms;
 };
@@ -46,6 +47,7 @@ struct OutputTerm {
 struct OutputVariable {
   std::string name;
   std::string unit;
+  std::string origin;  ///< where it is declared, "file:line:column" (empty when made in code)
   std::vector<OutputTerm> terms;
   /// The value when no rule concluding this output fires; NaN when the file gives none.
   double default_value = std::numeric_limits<double>::quiet_NaN();

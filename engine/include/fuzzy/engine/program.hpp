@@ -30,6 +30,7 @@ struct Program {
   struct Input {
     std::string name;
     std::string unit;
+    std::string origin;  ///< the model's: where it is declared
     Range extent;  ///< where its memberships change (fuzzy::extent): beyond it each is constant
   };
   struct Membership {
@@ -52,6 +53,7 @@ struct Program {
   struct Output {
     std::string name;
     std::string unit;
+    std::string origin;  ///< the model's: where it is declared
     std::vector<OutputTerm> terms;
     double default_value = 0.0;
   };
