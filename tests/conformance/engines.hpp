@@ -16,7 +16,7 @@
 namespace conformance {
 
 /// Inside, beyond, exactly at, within and at the edge of the tolerance of every input term's
-/// numbers, NaN, and at random inside the range; the inputs drawn independently.
+/// numbers, NaN, ±inf, and at random inside the range; the inputs drawn independently.
 inline std::vector<std::vector<double>> probe_points(const fuzzy::System& system, std::size_t count, std::mt19937& rng) {
   std::vector<std::vector<double>> candidates(system.inputs.size());
   for (std::size_t i = 0; i < system.inputs.size(); ++i) {
@@ -32,7 +32,7 @@ inline std::vector<std::vector<double>> probe_points(const fuzzy::System& system
                                std::nextafter(std::nextafter(edge, -INFINITY), -INFINITY), std::nextafter(std::nextafter(edge, INFINITY), INFINITY)});
         }
     const double low = std::isfinite(in.low) ? in.low : -10, high = std::isfinite(in.high) ? in.high : 10;
-    c.insert(c.end(), {low, high, low - (high - low), high + (high - low), std::nan("")});
+    c.insert(c.end(), {low, high, low - (high - low), high + (high - low), std::nan(""), -INFINITY, INFINITY});
     // And many numbers at random inside: a difference in the last bit of a C library call (such
     // as pow(x, 2) against x * x, 1 in 1,200 x) shows only over many distinct x.
     std::uniform_real_distribution<double> inside(low, high);

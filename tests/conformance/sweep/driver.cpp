@@ -1,7 +1,7 @@
 // One made-up engine's header against fuzzylite 6 (sweep.sh compiles this once per
 // engine, with FUZZC_HEADER naming the header `fuzzc compile --namespace sweep` wrote):
 // 3000 points in one stream through both, at random in and beyond each input's range, at
-// and next to its terms' numbers, and NaN; every output bit for bit. Then the batch form on
+// and next to its terms' numbers, NaN and ±inf; every output bit for bit. Then the batch form on
 // the same points against the header's one evaluation from a new state each.
 //   driver FILE.fll SEED      (exit 1 if any output differs)
 #include FUZZC_HEADER
@@ -27,11 +27,12 @@ constexpr std::size_t output_count = sizeof(sweep::Outputs) / sizeof(sweep::scal
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// An input's value: mostly at random over its range and a fifth of it either side, else one
-/// of the range's ends, a number of one of its terms or that number's neighbour, or NaN.
+/// of the range's ends, a number of one of its terms or that number's neighbour, NaN or ±inf.
 double draw(fl::InputVariable& v, std::mt19937_64& rng) {
   const double low = v.getMinimum(), high = v.getMaximum(), width = high - low;
   const auto kind = rng() % 50;
   if (kind == 0) return std::nan("");
+  if (kind == 8) return (rng() & 1) != 0 ? INFINITY : -INFINITY;
   if (kind == 1) return low;
   if (kind == 2) return high;
   if (kind < 8 && v.numberOfTerms() > 0) {
