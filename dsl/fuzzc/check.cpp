@@ -19,10 +19,10 @@ terms no rule uses, rules repeated, input combinations that fire no rule,
 terms that are 0 all over their range, memberships that do not add up to 1.
 For a fuzzylite system (an .fll file, or 'semantics fuzzylite'): what fuzzylite
 would only find when running (an output concluded without a defuzzifier,
-integrated without aggregation or implication, a Tsukamoto output whose term
-is not monotonic: errors), and warnings for an integrated output whose term
-reaches past the output's range, or that its resolution samples fewer than 4
-times. For a MATLAB FIS (a .fis file, or 'semantics matlab'): what evalfis
+integrated without aggregation or implication: errors), and warnings for an
+integrated output whose term reaches past the output's range, or that its
+resolution samples fewer than 4 times, and for a Tsukamoto output's term that
+is not monotonic (fuzzylite reads it at the activation degree, as fuzzc does). For a MATLAB FIS (a .fis file, or 'semantics matlab'): what evalfis
 would reject, and the same warnings for a Mamdani output's 101 points.
 Exit status 1 when a file has an error, 0 otherwise (warnings included).
 )";

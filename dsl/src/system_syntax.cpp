@@ -367,14 +367,6 @@ void check_system(const System& system, const std::vector<Concluded>& concluded,
       if (!term_specs()[out.terms[term].spec].takagi_sugeno)
         complain(byte, fmt::format("output '{}' is defuzzified by {} (Sugeno), so its terms are numbers or linear(...), not '{}'", out.name,
                                    fis_defuzzifier_specs()[d.spec].keyword, out.terms[term].name));
-    } else if (d.type != WeightedType::takagi_sugeno) {
-      const TermSpec& s = term_specs()[out.terms[term].spec];
-      if (!s.monotonic && !s.takagi_sugeno)
-        complain(byte, fmt::format("output '{}' is defuzzified by {} {}, which inverts its terms, but '{}' is a {}, which is not "
-                                   "monotonic (fuzzylite would take its membership at the activation degree)",
-                                   out.name, spelled(weighted_defuzzifier_specs()[d.spec].keyword, spelling),
-                                   spelled(weighted_type_names[static_cast<int>(d.type)], spelling), out.terms[term].name,
-                                   spelled(s.keyword, spelling)));
     }
   }
   for (const auto& [t, byte] : linear_terms)

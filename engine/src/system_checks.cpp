@@ -50,6 +50,12 @@ std::vector<SystemWarning> warnings(const System& system) {
   const std::vector<double> inputs(system.inputs.size(), 0.0), outputs(system.outputs.size(), 0.0);
   const TermContext context{system.tolerance, inputs, outputs};
   for (const SystemOutput& o : system.outputs) {
+    if (o.defuzzifier.family == Defuzzifier::Family::weighted && o.defuzzifier.type != WeightedType::takagi_sugeno)
+      for (const Term& t : o.terms)
+        if (!term_specs()[t.spec].monotonic && !term_specs()[t.spec].takagi_sugeno)
+          out.push_back({o.origin, fmt::format("term '{}' of output '{}' is not monotonic, so its Tsukamoto defuzzifier cannot invert it: "
+                                               "fuzzylite takes the term's membership at the activation degree instead, and so does fuzzc",
+                                               t.name, o.name)});
     const auto grid = grid_of(o.defuzzifier);
     if (!grid || !std::isfinite(o.low + o.high)) continue;
     const double beyond = 1e-9 * (o.high - o.low);

@@ -55,8 +55,8 @@ fuzzc_cli_test(eval_fll_rows_in_order EXIT 0
   STDOUT "^inputX,outputFx,trueFx,diffFx\n1,0.84,0.8414709848078965,0.001470984807896536\n0,0.84,nan,nan\n10,0.84,-0.05440211108893698,0.894402111088937\n$"
   COMMAND $<TARGET_FILE:fuzzc> eval ${fuzzylite_examples}/takagi-sugeno/approximation.fll --csv ${data}/approximation_rows.csv)
 fuzzc_cli_test(eval_fll_broken EXIT 1
-  STDERR "tsukamoto_not_monotonic.fll:18:24: error: output 'y' is defuzzified by WeightedAverage Tsukamoto, which inverts its terms, but 'T' is a Triangle, which is not monotonic \\(fuzzylite would take its membership at the activation degree\\)\n   18 \\|   rule: if a is H then y is T\n      \\|                        \\^"
-  COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/fll_bad/tsukamoto_not_monotonic.fll --csv ${data}/ambient.csv)
+  STDERR "mamdani_without_implication.fll:15:24: error: output 'y' is defuzzified by Centroid, so this rule block needs an implication \\(it has none\\)\n   15 \\|   rule: if a is L then y is L\n      \\|                        \\^"
+  COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/fll_bad/mamdani_without_implication.fll --csv ${data}/ambient.csv)
 
 # fuzzc import: goldens (reviewed), the result is fmt-canonical, and it reads back to the same outputs.
 foreach(example mamdani/Laundry takagi-sugeno/approximation)
@@ -130,6 +130,11 @@ fuzzc_cli_test(check_fll EXIT 0
   STDERR "Laundry.fll:14: warning: term 'more_than_usual' of output 'Detergent' is 1 just beyond the range's end at 80"
   STDOUT "Laundry.fll: 0 errors, 3 warnings; 6 rules in 1 block, 2 inputs, 2 outputs\n$"
   COMMAND $<TARGET_FILE:fuzzc> check ${fuzzylite_examples}/mamdani/Laundry.fll)
+# fuzzylite reads a term it cannot invert at the degree; check says so, and it runs.
+fuzzc_cli_test(check_fll_tsukamoto_not_monotonic EXIT 0
+  STDERR "tsukamoto_not_monotonic.fll:19: warning: term 'peak' of output 'Forced' is not monotonic, so its Tsukamoto defuzzifier cannot invert it: fuzzylite takes the term's membership at the activation degree instead, and so does fuzzc\n"
+  STDOUT "tsukamoto_not_monotonic.fll: 0 errors, 5 warnings; 5 rules in 1 block, 2 inputs, 2 outputs\n$"
+  COMMAND $<TARGET_FILE:fuzzc> check tests/conformance/engines/tsukamoto_not_monotonic.fll)
 fuzzc_cli_test(explain_fll EXIT 0
   STDOUT "Dirt is not high = 0.5\n.*Detergent \\(aggregation Maximum, defuzzifier MeanOfMaximum 500\\)\n  activated, in firing order: less_than_usual 0.5, usual 0.5\n  aggregated set:\n    x   0  8   16        24   32   40   48   56   64   72  80\n    μ   0  0  0.2  0.466667  0.5  0.5  0.5  0.5  0.5  0.4   0\n  Detergent = 47.519999999999996\n"
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)

@@ -17,7 +17,9 @@ struct SystemWarning {
 /// maxima): a term whose membership exceeds `cut_off_warning` just beyond the
 /// output's range (the defuzzifier never sees that part: a shoulder, or a
 /// Gaussian's tail when it is more than a tail), and a term so narrow that the
-/// grid samples it fewer than `min_samples` times.
+/// grid samples it fewer than `min_samples` times. For a Tsukamoto (or
+/// Automatic) weighted output: a term that is not monotonic, which fuzzylite
+/// does not invert but reads at the activation degree.
 [[nodiscard]] std::vector<SystemWarning> warnings(const System& system);
 
 inline constexpr double cut_off_warning = 0.01;
