@@ -137,8 +137,8 @@ class Reader {
     else if (key.text == "lock-previous" || key.text == "lock-valid") boolean(value, out.lock_previous);
     else if (key.text == "default") {
       const auto v = fll_number(value.text);
-      if (v && !std::isinf(*v)) out.default_value = *v;
-      else error(value.byte, fmt::format("expected the default value, a finite number or nan, not '{}'", value.text));
+      if (v) out.default_value = *v;
+      else error(value.byte, fmt::format("expected the default value, a number or nan, not '{}'", value.text));
     } else if (key.text == "aggregation" || key.text == "accumulation") {
       out.aggregation = norm(snorm_specs(), value, "S-norm");
     } else if (key.text == "defuzzifier") defuzzifier(out.defuzzifier, value);

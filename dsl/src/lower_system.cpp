@@ -140,10 +140,7 @@ class SystemLowering {
     out.origin = origin(decl.name.position);
     range(decl.range_low, decl.range_high, out.low, out.high);
     flags(decl.flags, {"lock_range", "lock_previous", "disabled"}, &out.lock_range, &out.lock_previous, &out.enabled);
-    if (decl.default_value) {
-      if (std::isinf(decl.default_value->value)) error(decl.default_value->position, "the default is a number or nan, not infinite");
-      out.default_value = decl.default_value->value;
-    }
+    if (decl.default_value) out.default_value = decl.default_value->value;
     if (!declare_variable(decl.name, true, system_.outputs.size())) return;
     std::set<std::string> given;
     for (const auto& op : decl.settings) {
