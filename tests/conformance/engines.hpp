@@ -154,6 +154,13 @@ class EngineMaker {
     }
   }
 
+  /// An output's default: NaN, a number in its range, or (as fuzzylite allows) infinite.
+  std::string default_value(double low, double high) {
+    if (chance(0.5)) return "nan";
+    if (chance(0.1)) return chance(0.5) ? "inf" : "-inf";
+    return num(real(low, high));
+  }
+
   /// A monotonic set, for Tsukamoto.
   std::string monotonic(double low, double high) {
     const double w = high - low;
@@ -206,7 +213,7 @@ class EngineMaker {
     out_ += fmt::format("OutputVariable: out{}\n  enabled: true\n  range: {} {}\n  lock-range: {}\n  aggregation: none\n"
                         "  defuzzifier: WeightedAverage {}\n  default: {}\n  lock-previous: {}\n",
                         o, num(low), num(high), chance(0.3) ? "true" : "false", chance(0.5) ? "TakagiSugeno" : "Automatic",
-                        chance(0.5) ? "nan" : num(real(low, high)), chance(0.3) ? "true" : "false");
+                        default_value(low, high), chance(0.3) ? "true" : "false");
     const bool linear = chance(0.5);
     const int coefficients = inputs + between(0, 1);
     for (int t = 0, terms = between(2, 4); t < terms; ++t) {
@@ -260,12 +267,12 @@ class EngineMaker {
     out_ += fmt::format("OutputVariable: out{}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n  aggregation: {}\n  defuzzifier: {}\n"
                         "  default: {}\n  lock-previous: {}\n",
                         o, chance(0.9) ? "true" : "false", num(low), num(high), chance(0.3) ? "true" : "false", aggregation, defuzzifier,
-                        chance(0.5) ? "nan" : num(real(low, high)), chance(0.3) ? "true" : "false");
+                        default_value(low, high), chance(0.3) ? "true" : "false");
     const int terms = between(2, 4);
     for (int t = 0; t < terms; ++t) {
       std::string term;
       if (family == Family::mamdani) term = shape(low, high);
-      else if (family == Family::tsukamoto) term = monotonic(low, high);
+      else if (family == Family::tsukamoto) term = chance(0.15) ? shape(low, high) : monotonic(low, high);  // fuzzylite reads the rest at the degree
       else {
         switch (between(0, 2)) {
           case 0: term = "Constant " + num(real(low, high)); break;
