@@ -37,6 +37,7 @@ struct PendingFormula {
   std::size_t variable;
   std::size_t term;
   Word text;
+  FormulaScope scope;  ///< the variables read before this term's, in the file's order
 };
 
 class Reader {
@@ -242,7 +243,9 @@ class Reader {
       const Word formula = trimmed(value.text.substr(offset), value.byte + offset);
       if (formula.text.empty()) return error(w[1].byte, "a Function term needs its formula after 'Function'");
       t.formula.source = std::string(formula.text);
-      formulas_.push_back({output, variable, terms.size(), formula});
+      // Its own variable is the last of its kind so far.
+      const FormulaScope scope{system_.inputs.size() - (output ? 0 : 1), system_.outputs.size() - (output ? 1 : 0)};
+      formulas_.push_back({output, variable, terms.size(), formula, scope});
       terms.push_back(std::move(t));
       return;
     }
@@ -284,7 +287,7 @@ class Reader {
 
   void read_formula(const PendingFormula& f) {
     Term& t = f.output ? system_.outputs[f.variable].terms[f.term] : system_.inputs[f.variable].terms[f.term];
-    (void)fuzzy::dsl::read_formula(f.text, system_, t.formula, complain_);
+    (void)fuzzy::dsl::read_formula(f.text, system_, f.scope, t.formula, complain_);
   }
 
   // ---- second pass: rules ----------------------------------------------------

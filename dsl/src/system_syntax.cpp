@@ -15,8 +15,8 @@ namespace {
 
 class FormulaParser {
  public:
-  FormulaParser(const Complain& complain, const System& system, std::vector<Word> words, Formula& formula)
-      : complain_(complain), system_(system), words_(std::move(words)), formula_(formula) {}
+  FormulaParser(const Complain& complain, const System& system, FormulaScope scope, std::vector<Word> words, Formula& formula)
+      : complain_(complain), system_(system), scope_(scope), words_(std::move(words)), formula_(formula) {}
 
   bool parse(std::size_t end_byte) {
     end_byte_ = end_byte;
@@ -95,10 +95,12 @@ class FormulaParser {
       if (!specs[i].is_operator && specs[i].keyword == w.text) return call(w, i);
     // The argument x hides a variable of that name (fuzzylite sets it last).
     if (const auto in = system_.input_index(w.text); w.text != "x" && in) {
+      if (*in >= scope_.inputs) return not_read_yet(w);
       emit({FormulaStep::Kind::input, 0.0, *in}, 1);
       return true;
     }
     if (const auto out = system_.output_index(w.text); w.text != "x" && out) {
+      if (*out >= scope_.outputs) return not_read_yet(w);
       emit({FormulaStep::Kind::output, 0.0, *out}, 1);
       return true;
     }
@@ -110,6 +112,12 @@ class FormulaParser {
       return fail(w.byte, fmt::format("'{}' is not a number fuzzylite reads in a formula (it takes no exponents)", w.text));
     return fail(w.byte, fmt::format("unknown name '{}' in the formula: a formula may use x, the variables and fuzzylite's "
                                     "arithmetic functions, nothing else", w.text));
+  }
+
+  bool not_read_yet(const Word& w) {
+    return fail(w.byte, fmt::format("the formula names '{}', which fuzzylite has not read when it reads this term: it evaluates "
+                                    "a formula as it reads it, and fails on the term's own variable or one declared after it",
+                                    w.text));
   }
 
   bool call(const Word& name, std::size_t index) {
@@ -139,6 +147,7 @@ class FormulaParser {
 
   const Complain& complain_;
   const System& system_;
+  FormulaScope scope_;
   std::vector<Word> words_;
   Formula& formula_;
   std::size_t at_ = 0;
@@ -331,7 +340,7 @@ bool read_fis_defuzzifier(const std::vector<Word>& w, Defuzzifier& d, const Comp
   return true;
 }
 
-bool read_formula(Word text, const System& system, Formula& formula, const Complain& complain) {
+bool read_formula(Word text, const System& system, FormulaScope scope, Formula& formula, const Complain& complain) {
   // fuzzylite's tokens: these characters stand alone, the rest split at blanks.
   std::vector<Word> words = split_words(text.text, text.byte, "()!~^*/%+-,");
   formula.source = std::string(text.text);
@@ -340,7 +349,7 @@ bool read_formula(Word text, const System& system, Formula& formula, const Compl
     complain(text.byte, "the formula is empty");
     return false;
   }
-  FormulaParser parser(complain, system, std::move(words), formula);
+  FormulaParser parser(complain, system, scope, std::move(words), formula);
   if (parser.parse(text.byte + text.text.size())) return true;
   formula.steps.clear();
   return false;
