@@ -37,7 +37,7 @@ struct PendingFormula {
   std::size_t variable;
   std::size_t term;
   Word text;
-  FormulaScope scope;  ///< the variables read before this term's, in the file's order
+  ReadSoFar scope;  ///< the variables read before this term's, in the file's order
 };
 
 class Reader {
@@ -97,6 +97,7 @@ class Reader {
     } else if (key.text == "RuleBlock") {
       section_ = Section::block;
       system_.blocks.push_back({});
+      block_scopes_.push_back({system_.inputs.size(), system_.outputs.size()});
       system_.blocks.back().name = std::string(value.text);
       system_.blocks.back().origin = origin(key.byte);
     } else if (section_ == Section::input) {
@@ -244,7 +245,7 @@ class Reader {
       if (formula.text.empty()) return error(w[1].byte, "a Function term needs its formula after 'Function'");
       t.formula.source = std::string(formula.text);
       // Its own variable is the last of its kind so far.
-      const FormulaScope scope{system_.inputs.size() - (output ? 0 : 1), system_.outputs.size() - (output ? 1 : 0)};
+      const ReadSoFar scope{system_.inputs.size() - (output ? 0 : 1), system_.outputs.size() - (output ? 1 : 0)};
       formulas_.push_back({output, variable, terms.size(), formula, scope});
       terms.push_back(std::move(t));
       return;
@@ -294,8 +295,8 @@ class Reader {
 
   class RuleParser {
    public:
-    RuleParser(Reader& reader, const System& system, const RuleBlock& block, std::vector<Word> words, SystemRule& rule)
-        : reader_(reader), system_(system), block_(block), words_(std::move(words)), rule_(rule) {}
+    RuleParser(Reader& reader, const System& system, const RuleBlock& block, ReadSoFar scope, std::vector<Word> words, SystemRule& rule)
+        : reader_(reader), system_(system), block_(block), scope_(scope), words_(std::move(words)), rule_(rule) {}
 
     bool parse(std::size_t end_byte) {
       end_byte_ = end_byte;
@@ -317,6 +318,12 @@ class Reader {
     }
 
    private:
+    bool not_read_yet(const Word& name) {
+      return fail(name.byte, fmt::format("'{}' is declared after this rule block: fuzzylite parses each rule as it reads the block, and "
+                                         "drops one naming a variable it has not read yet (with a line in its log)",
+                                         name.text));
+    }
+
     bool fail(std::size_t byte, std::string message) {
       reader_.error(byte, std::move(message));
       return false;
@@ -380,8 +387,10 @@ class Reader {
       const Word name = *w;
       ++at_;
       if (const auto i = system_.input_index(name.text)) {
+        if (*i >= scope_.inputs) return not_read_yet(name);
         p.variable = *i;
       } else if (const auto o = system_.output_index(name.text)) {
+        if (*o >= scope_.outputs) return not_read_yet(name);
         p.on_output = true;  // a chained system: the activation this output has so far
         p.variable = *o;
       } else {
@@ -426,6 +435,7 @@ class Reader {
       const auto o = system_.output_index(name.text);
       if (!o) return fail(name.byte, system_.input_index(name.text) ? fmt::format("'{}' is an input: a rule concludes outputs", name.text)
                                                             : fmt::format("unknown output variable '{}'", name.text));
+      if (*o >= scope_.outputs) return not_read_yet(name);
       if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
       Conclusion c;
       c.output = *o;
@@ -438,6 +448,7 @@ class Reader {
     Reader& reader_;
     const System& system_;
     const RuleBlock& block_;
+    ReadSoFar scope_;  ///< the variables fuzzylite holds when it reads the block
     std::vector<Word> words_;
     SystemRule& rule_;
     std::size_t at_ = 0;
@@ -452,7 +463,7 @@ class Reader {
     SystemRule rule;
     rule.text = std::string(pending.text.text);
     rule.origin = origin(pending.text.byte);
-    RuleParser parser(*this, system_, block, split_words(pending.text.text, pending.text.byte, "()"), rule);
+    RuleParser parser(*this, system_, block, block_scopes_[pending.block], split_words(pending.text.text, pending.text.byte, "()"), rule);
     if (!parser.parse(pending.text.byte + pending.text.text.size())) return;
     for (std::size_t c = 0; c < rule.conclusions.size(); ++c)
       conclusions_.push_back({pending.block, rule.conclusions[c].output, rule.conclusions[c].term, parser.concluded_at_[c]});
@@ -475,6 +486,7 @@ class Reader {
   std::set<std::string> variable_names_;
   std::vector<PendingRule> rules_;
   std::vector<PendingFormula> formulas_;
+  std::vector<ReadSoFar> block_scopes_;  ///< per block: the variables read before it
   std::vector<Concluded> conclusions_;
   Complain complain_ = [this](std::size_t byte, std::string message) { error(byte, std::move(message)); };
   struct LinearTerm {

@@ -234,7 +234,7 @@ class SystemLowering {
     for (const auto& f : formulas_) {
       Term& t = term_at(f.output, f.variable, f.term);
       // The scope of the FLL export, which writes the inputs first, then the outputs.
-      const FormulaScope scope = f.output ? FormulaScope{system_.inputs.size(), f.variable} : FormulaScope{f.variable, 0};
+      const ReadSoFar scope = f.output ? ReadSoFar{system_.inputs.size(), f.variable} : ReadSoFar{f.variable, 0};
       (void)read_formula({f.written->formula->text, f.written->formula->position.byte}, system_, scope, t.formula, complain_);
     }
     for (const auto& l : linear_at_) linear_terms_.emplace_back(&term_at(l.output, l.variable, l.term), l.byte);

@@ -15,7 +15,7 @@ namespace {
 
 class FormulaParser {
  public:
-  FormulaParser(const Complain& complain, const System& system, FormulaScope scope, std::vector<Word> words, Formula& formula)
+  FormulaParser(const Complain& complain, const System& system, ReadSoFar scope, std::vector<Word> words, Formula& formula)
       : complain_(complain), system_(system), scope_(scope), words_(std::move(words)), formula_(formula) {}
 
   bool parse(std::size_t end_byte) {
@@ -147,7 +147,7 @@ class FormulaParser {
 
   const Complain& complain_;
   const System& system_;
-  FormulaScope scope_;
+  ReadSoFar scope_;
   std::vector<Word> words_;
   Formula& formula_;
   std::size_t at_ = 0;
@@ -340,7 +340,7 @@ bool read_fis_defuzzifier(const std::vector<Word>& w, Defuzzifier& d, const Comp
   return true;
 }
 
-bool read_formula(Word text, const System& system, FormulaScope scope, Formula& formula, const Complain& complain) {
+bool read_formula(Word text, const System& system, ReadSoFar scope, Formula& formula, const Complain& complain) {
   // fuzzylite's tokens: these characters stand alone, the rest split at blanks.
   std::vector<Word> words = split_words(text.text, text.byte, "()!~^*/%+-,");
   formula.source = std::string(text.text);

@@ -50,17 +50,18 @@ bool read_defuzzifier(const std::vector<Word>& words, Spelling spelling, Defuzzi
 /// words[1] a Mamdani one's number of points (101 when not given). False after complaining.
 bool read_fis_defuzzifier(const std::vector<Word>& words, Defuzzifier& defuzzifier, const Complain& complain);
 
-/// The variables a formula may name: fuzzylite evaluates a formula as it reads its term (at
-/// x = 0, to see that it can), when its engine holds only the variables read before the
-/// term's own, so a name of that one or of one read later makes the file fail to load.
-struct FormulaScope {
+/// The variables fuzzylite's engine holds at a point of reading a file: it evaluates a
+/// formula as it reads its term (at x = 0, to see that it can) and parses a rule as it reads
+/// its block, so a formula naming any other variable makes the file fail to load, and a rule
+/// naming one is dropped (with a line in its log).
+struct ReadSoFar {
   std::size_t inputs = 0;   ///< the first `inputs` inputs
   std::size_t outputs = 0;  ///< and the first `outputs` outputs
 };
 
 /// Reads `text` (fuzzylite's formula language) into `formula` against the
-/// system's variables in `scope`. False after complaining.
-bool read_formula(Word text, const System& system, FormulaScope scope, Formula& formula, const Complain& complain);
+/// system's variables read so far (`scope`). False after complaining.
+bool read_formula(Word text, const System& system, ReadSoFar scope, Formula& formula, const Complain& complain);
 
 /// A rule's conclusion, for the checks below.
 struct Concluded {
