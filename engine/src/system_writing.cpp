@@ -101,18 +101,20 @@ std::string expand(std::string_view code, const std::string& a, const std::strin
 
 std::string describe(const SystemProgram::Output& out) {
   const Defuzzifier& d = out.defuzzifier;
+  const std::size_t n = out.activations.size();
+  const std::string activations = fmt::format("{} activation{}", n, n == 1 ? "" : "s");
+  const std::string conclusions = fmt::format("{} conclusion{}", n, n == 1 ? "" : "s");
   std::string what;
   if (d.family == Defuzzifier::Family::integral)
-    what = fmt::format("{} over {} samples, {} activations, aggregation {}", integral_defuzzifier_specs()[d.spec].keyword, d.resolution,
-                       out.activations.size(), snorm_specs()[out.aggregation].keyword);
+    what = fmt::format("{} over {} samples, {}, aggregation {}", integral_defuzzifier_specs()[d.spec].keyword, d.resolution, activations,
+                       snorm_specs()[out.aggregation].keyword);
   else if (d.family == Defuzzifier::Family::fis && fis_defuzzifier_specs()[d.spec].defuzzify)
-    what = fmt::format("{} over {} points, {} activations, aggregation {}", fis_defuzzifier_specs()[d.spec].keyword, d.resolution,
-                       out.activations.size(), snorm_specs()[out.aggregation].keyword);
+    what = fmt::format("{} over {} points, {}, aggregation {}", fis_defuzzifier_specs()[d.spec].keyword, d.resolution, activations,
+                       snorm_specs()[out.aggregation].keyword);
   else if (d.family == Defuzzifier::Family::fis)
-    what = fmt::format("{} of {} conclusions", fis_defuzzifier_specs()[d.spec].keyword, out.activations.size());
+    what = fmt::format("{} of {}", fis_defuzzifier_specs()[d.spec].keyword, conclusions);
   else
-    what = fmt::format("{} {} of {} conclusions", weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)],
-                       out.activations.size());
+    what = fmt::format("{} {} of {}", weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)], conclusions);
   if (!out.enabled) what = "disabled: keeps its value";
   if (out.lock_previous) what += "; lock-previous";
   if (out.lock_range) what += "; lock-range";
