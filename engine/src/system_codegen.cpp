@@ -28,6 +28,7 @@ namespace {
 
 using Op = SystemProgram::Op;
 using Slot = SystemProgram::Slot;
+using system_code::counted;
 using system_code::describe;
 using system_code::expand;
 using system_code::find_rule_lanes;
@@ -100,9 +101,9 @@ class SystemWriter {
     line("//   fuzzc compile {}{}{} -o <this file>", file, o_.name_space.empty() ? "" : fmt::format(" --namespace {}", o_.name_space),
          spelling_.single ? " --scalar float" : "");
     line("//");
-    line("// System '{}' ({} semantics): {} inputs, {} outputs, {} rules, {} values in one evaluation.", p_.system,
-         p_.semantics == Semantics::matlab ? "MATLAB's evalfis" : "fuzzylite 6's", p_.inputs.size(), p_.outputs.size(), rules,
-         p_.code.size());
+    line("// System '{}' ({} semantics): {}, {}, {}, {} in one evaluation.", p_.system,
+         p_.semantics == Semantics::matlab ? "MATLAB's evalfis" : "fuzzylite 6's", counted(p_.inputs.size(), "input"),
+         counted(p_.outputs.size(), "output"), counted(rules, "rule"), counted(p_.code.size(), "value"));
     for (const auto& out : p_.outputs) line("//   {}: {}", out.name, describe(out));
     if (!renamed_.empty()) line("// Named for C++: {}.", fmt::join(renamed_, ", "));
     line("// Standalone C++17 for GCC and clang (their vector extensions): standard headers only, no heap,");

@@ -99,11 +99,12 @@ std::string expand(std::string_view code, const std::string& a, const std::strin
   return fmt::format(fmt::runtime(code), fmt::arg("a", a), fmt::arg("b", b), fmt::arg("e", e));
 }
 
+std::string counted(std::size_t n, std::string_view noun) { return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"); }
+
 std::string describe(const SystemProgram::Output& out) {
   const Defuzzifier& d = out.defuzzifier;
-  const std::size_t n = out.activations.size();
-  const std::string activations = fmt::format("{} activation{}", n, n == 1 ? "" : "s");
-  const std::string conclusions = fmt::format("{} conclusion{}", n, n == 1 ? "" : "s");
+  const std::string activations = counted(out.activations.size(), "activation");
+  const std::string conclusions = counted(out.activations.size(), "conclusion");
   std::string what;
   if (d.family == Defuzzifier::Family::integral)
     what = fmt::format("{} over {} samples, {}, aggregation {}", integral_defuzzifier_specs()[d.spec].keyword, d.resolution, activations,

@@ -47,6 +47,8 @@ void append_line(std::string& body, const Spelling& spelling, fmt::format_string
 
 /// What an output's defuzzification is, for the header's comments.
 [[nodiscard]] std::string describe(const SystemProgram::Output& out);
+/// "1 rule", "3 rules": n and the noun, plural but for one.
+[[nodiscard]] std::string counted(std::size_t n, std::string_view noun);
 
 /// Whether the header scans the output's samples: its defuzzifier integrates or searches the
 /// set, and some rule concludes it or MATLAB's evalfis defuzzifies it all the same (fuzzylite
