@@ -233,8 +233,9 @@ class SystemLowering {
     // Every variable is known now, and no term moves any more.
     for (const auto& f : formulas_) {
       Term& t = term_at(f.output, f.variable, f.term);
-      // The scope of the FLL export, which writes the inputs first, then the outputs.
-      const ReadSoFar scope = f.output ? ReadSoFar{system_.inputs.size(), f.variable} : ReadSoFar{f.variable, 0};
+      // The variables before its own, of each kind in its order (as the FLL export and an
+      // import keep them); an input's formula may name an output, which an FLL file may declare first.
+      const ReadSoFar scope = f.output ? ReadSoFar{system_.inputs.size(), f.variable} : ReadSoFar{f.variable, system_.outputs.size()};
       (void)read_formula({f.written->formula->text, f.written->formula->position.byte}, system_, scope, t.formula, complain_);
     }
     for (const auto& l : linear_at_) linear_terms_.emplace_back(&term_at(l.output, l.variable, l.term), l.byte);
