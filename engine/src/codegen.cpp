@@ -15,6 +15,7 @@ namespace fuzzy {
 namespace {
 
 using codegen_detail::check_name;
+using codegen_detail::fast_math_guard;
 
 class Writer : codegen_detail::Emitter {
  public:
@@ -49,6 +50,7 @@ class Writer : codegen_detail::Emitter {
     line("");
     line("#include <cstddef>");
     line("#include <limits>");
+    fast_math_guard(out_);
     line("");
     line("namespace {} {{", ns_);
     line("");

@@ -20,6 +20,7 @@ namespace fuzzy {
 namespace {
 
 using codegen_detail::check_name;
+using codegen_detail::fast_math_guard;
 
 class CWriter : codegen_detail::Emitter {
  public:
@@ -60,6 +61,7 @@ class CWriter : codegen_detail::Emitter {
     line("#include <stddef.h>");
     if (fixed_) line("#include <stdint.h>");
     if (needs_nan) line("#include <math.h>");
+    if (!fixed_) fast_math_guard(out_);
     line("");
     line("#ifdef __cplusplus");
     line("extern \"C\" {{");

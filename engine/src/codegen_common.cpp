@@ -44,6 +44,13 @@ void check_name(const std::string& name, std::string_view what, std::string_view
                        origin);
 }
 
+void fast_math_guard(std::string& out) {
+  out += "#if defined(__FAST_MATH__) && !defined(FUZZC_ALLOW_FAST_MATH)\n"
+         "#error \"-ffast-math changes this header's results (the compiler may then reorder its sums and drop its NaN tests): "
+         "compile it without, or define FUZZC_ALLOW_FAST_MATH to take that\"\n"
+         "#endif\n";
+}
+
 Emitter::Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan)
     : p_(program), o_(options), single_(options.scalar == "float"), nan_(std::move(nan)) {
   // Memberships are named INPUT_TERM (a suffix only where two would clash), steps tN.

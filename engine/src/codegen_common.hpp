@@ -19,6 +19,10 @@ namespace fuzzy::codegen_detail {
 /// variable, is one of the names that header declares for itself (scalar, Inputs, ...).
 void check_name(const std::string& name, std::string_view what, std::string_view language, const std::string& origin = {});
 
+/// Appends the preprocessor lines that stop a floating-point header compiled with -ffast-math
+/// (which GCC and clang announce by __FAST_MATH__), unless the user defines FUZZC_ALLOW_FAST_MATH.
+void fast_math_guard(std::string& out);
+
 /// A generator's text and the names it gives the IR's values.
 class Emitter {
  public:

@@ -138,6 +138,7 @@ class SystemWriter {
     line("#if !defined(__GNUC__)");
     line("#error \"this header needs GCC or clang: their vector selects keep evaluate() free of branches\"");
     line("#endif");
+    codegen_detail::fast_math_guard(out_);
     line("");
     line("namespace {} {{", ns_);
     line("");

@@ -69,3 +69,18 @@ endforeach()
 
 add_test(NAME codegen.evaluator_branch_free
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:fuzzc_engine> -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluator_branch_free.cmake)
+
+# A floating-point header refuses -ffast-math, which would reorder its sums and drop its NaN
+# tests, unless FUZZC_ALLOW_FAST_MATH says the user takes that (the goldens: what fuzzc writes).
+foreach(golden segway.hpp segway.h mamdani_tip_calculator.hpp)
+  set(as c++)
+  set(standard -std=c++17)
+  if(golden MATCHES "\\.h$")
+    set(as c)
+    set(standard -std=c99)
+  endif()
+  set(header ${PROJECT_SOURCE_DIR}/tests/golden/${golden})
+  add_test(NAME codegen.refuses_fast_math.${golden} COMMAND ${CMAKE_CXX_COMPILER} ${standard} -ffast-math -fsyntax-only -x ${as} ${header})
+  set_tests_properties(codegen.refuses_fast_math.${golden} PROPERTIES PASS_REGULAR_EXPRESSION "error: #error \"-ffast-math changes this header's results")
+  add_test(NAME codegen.fast_math_allowed.${golden} COMMAND ${CMAKE_CXX_COMPILER} ${standard} -ffast-math -DFUZZC_ALLOW_FAST_MATH -fsyntax-only -x ${as} ${header})
+endforeach()

@@ -22,6 +22,9 @@
 #if !defined(__GNUC__)
 #error "this header needs GCC or clang: their vector selects keep evaluate() free of branches"
 #endif
+#if defined(__FAST_MATH__) && !defined(FUZZC_ALLOW_FAST_MATH)
+#error "-ffast-math changes this header's results (the compiler may then reorder its sums and drop its NaN tests): compile it without, or define FUZZC_ALLOW_FAST_MATH to take that"
+#endif
 
 namespace linear_tip_calculator {
 

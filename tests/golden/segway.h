@@ -12,6 +12,9 @@
 
 #include <stddef.h>
 #include <math.h>
+#if defined(__FAST_MATH__) && !defined(FUZZC_ALLOW_FAST_MATH)
+#error "-ffast-math changes this header's results (the compiler may then reorder its sums and drop its NaN tests): compile it without, or define FUZZC_ALLOW_FAST_MATH to take that"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
