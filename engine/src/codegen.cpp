@@ -15,6 +15,7 @@ namespace fuzzy {
 namespace {
 
 using codegen_detail::check_name;
+using codegen_detail::check_variable_name;
 using codegen_detail::fast_math_guard;
 
 class Writer : codegen_detail::Emitter {
@@ -24,8 +25,8 @@ class Writer : codegen_detail::Emitter {
       throw CodegenError(fmt::format("unknown scalar type '{}' for C++; use double or float (fixed point is written as C)", o.scalar));
     ns_ = o.name_space.empty() ? p.system : o.name_space;
     check_name(ns_, "namespace", "C++");
-    for (const auto& in : p.inputs) check_name(in.name, "input", "C++", in.origin);
-    for (const auto& out : p.outputs) check_name(out.name, "output", "C++", out.origin);
+    for (const auto& in : p.inputs) check_variable_name(in.name, "input", in.origin);
+    for (const auto& out : p.outputs) check_variable_name(out.name, "output", out.origin);
   }
 
   std::string header() {

@@ -35,12 +35,16 @@ constexpr std::array cpp_header_names{"scalar", "T", "Inputs", "Outputs", "Input
 void check_name(const std::string& name, std::string_view what, std::string_view language, const std::string& origin) {
   const bool keyword = std::find(keywords.begin(), keywords.end(), name) != keywords.end();
   const bool reserved = name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' && std::isupper(name[1]));
-  const bool header = language == "C++" && what != "namespace" && std::find(cpp_header_names.begin(), cpp_header_names.end(), name) != cpp_header_names.end();
-  if (keyword || reserved || header)
+  if (keyword || reserved)
     throw CodegenError(fmt::format("{} '{}' cannot be a {} name ({}); rename it in the .fuzzy file", what, name, language,
-                                   keyword    ? "it is a keyword"
-                                   : reserved ? "it is reserved to the implementation"
-                                              : "the header declares it for its own use"),
+                                   keyword ? "it is a keyword" : "it is reserved to the implementation"),
+                       origin);
+}
+
+void check_variable_name(const std::string& name, std::string_view what, const std::string& origin) {
+  check_name(name, what, "C++", origin);
+  if (std::find(cpp_header_names.begin(), cpp_header_names.end(), name) != cpp_header_names.end())
+    throw CodegenError(fmt::format("{} '{}' cannot be a C++ name (the header declares it for its own use); rename it in the .fuzzy file", what, name),
                        origin);
 }
 

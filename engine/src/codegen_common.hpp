@@ -14,10 +14,12 @@
 
 namespace fuzzy::codegen_detail {
 
-/// Throws CodegenError (at `origin`) when `name` is a keyword of C or C++, is reserved to the
-/// implementation (the C header may be included from C++, so both count) or, for a C++ header's
-/// variable, is one of the names that header declares for itself (scalar, Inputs, ...).
+/// Throws CodegenError (at `origin`) when `name` is a keyword of C or C++ or is reserved to
+/// the implementation (the C header may be included from C++, so both count).
 void check_name(const std::string& name, std::string_view what, std::string_view language, const std::string& origin = {});
+/// check_name for a variable of a C++ header, a member of its structs: nor may it be one of the
+/// names that header declares for itself (scalar, Inputs, ...).
+void check_variable_name(const std::string& name, std::string_view what, const std::string& origin = {});
 
 /// Appends the preprocessor lines that stop a floating-point header compiled with -ffast-math
 /// (which GCC and clang announce by __FAST_MATH__), unless the user defines FUZZC_ALLOW_FAST_MATH.

@@ -65,11 +65,11 @@ std::string identifier(const std::string& name) {
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), 'v');
   try {
-    codegen_detail::check_name(out, "name", "C++");
+    codegen_detail::check_variable_name(out, "name");
   } catch (const CodegenError&) {
     out += '_';
   }
-  codegen_detail::check_name(out, "name", "C++");  // still reserved (a __ inside): say so
+  codegen_detail::check_variable_name(out, "name");  // still reserved (a __ inside): say so
   return out;
 }
 
@@ -486,7 +486,7 @@ class SystemWriter {
       return table;
     }
     table.value = "W::splat(0.0)";
-    table.inputs = std::min(p_.inputs.size(), first_value.parameters.size());
+    table.inputs = inputs_read(first_value).size();  // 0 to inputs - 1
     for (std::size_t i = 0; i < table.inputs; ++i)
       table.value = fmt::format("{} + {} * W::splat(in{}[0])", table.value,
                                 row(fmt::format("{}'s coefficient", p_.inputs[i].name), [&](std::size_t r, bool) { return value_term(r).parameters[i]; }), i);
