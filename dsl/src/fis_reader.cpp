@@ -317,9 +317,26 @@ class Reader {
     return std::pair{*low, *high};
   }
 
+  /// A variable's Name=, refused when another input or output took it first:
+  /// MATLAB's rules name variables by their place, but the .fuzzy file, a CSV
+  /// header and every writer name them by Name.
+  std::optional<std::string_view> name_key(const Section& section) {
+    const auto w = required(section, "Name");
+    if (!w) return std::nullopt;
+    const auto name = string_value(*w, "Name");
+    if (!name) return std::nullopt;
+    const auto [first, inserted] = variable_names_.try_emplace(std::string(name->text), name->byte);
+    if (!inserted) {
+      error(name->byte, fmt::format("a variable named '{}' is already declared", name->text));
+      diagnostics_.note(position_at(source_.text, first->second), "first declared here");
+      return std::nullopt;
+    }
+    return name->text;
+  }
+
   bool common(const Section& section, std::string& name, std::string& where, std::pair<double, double>& bounds) {
     only_keys(section, {"Name", "Range", "NumMFs", "MF<n>"});
-    const auto n = string_key(section, "Name");
+    const auto n = name_key(section);
     const auto r = range(section);
     const auto mfs = required(section, "NumMFs");
     if (!n || !r || !mfs) return false;
@@ -496,6 +513,7 @@ class Reader {
   Section* current_ = nullptr;
   bool seen_system_ = false, seen_rules_ = false, in_rules_ = false, skipping_ = false, mamdani_ = true;
   std::vector<Word> rules_;
+  std::map<std::string, std::size_t, std::less<>> variable_names_;  ///< name -> byte of its first Name=
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <string>
 #include <tuple>
@@ -115,10 +116,10 @@ class Reader {
     std::string name = valid_name(value.text);
     if (name.empty()) {
       error(value.byte, fmt::format("expected the {}'s name", what));
-    } else if (variable_names_.contains(name)) {
+    } else if (const auto [first, inserted] = variable_names_.try_emplace(name, value.byte); !inserted) {
       error(value.byte, fmt::format("a variable named '{}' is already declared", name));
+      diagnostics_.note(position_at(source_.text, first->second), "first declared here");
     }
-    variable_names_.insert(name);
     return name;
   }
 
@@ -483,7 +484,7 @@ class Reader {
   Diagnostics& diagnostics_;
   System system_;
   Section section_ = Section::none;
-  std::set<std::string> variable_names_;
+  std::map<std::string, std::size_t> variable_names_;  ///< name -> byte of its first declaration
   std::vector<PendingRule> rules_;
   std::vector<PendingFormula> formulas_;
   std::vector<ReadSoFar> block_scopes_;  ///< per block: the variables read before it

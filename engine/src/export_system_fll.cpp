@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/shortest.hpp"
@@ -46,6 +48,64 @@ std::string defuzzifier(const Defuzzifier& d) {
   return fmt::format("{} {}", weighted_defuzzifier_specs()[d.spec].keyword, weighted_type_names[static_cast<int>(d.type)]);
 }
 
+/// A variable of the system: an input or an output, by index.
+struct VariableRef {
+  bool output;
+  std::size_t index;
+};
+
+/// Whether a formula of `terms` names the variable `v`.
+bool names(const std::vector<Term>& terms, VariableRef v) {
+  const auto kind = v.output ? FormulaStep::Kind::output : FormulaStep::Kind::input;
+  for (const Term& t : terms)
+    for (const FormulaStep& step : t.formula.steps)
+      if (step.kind == kind && step.index == v.index) return true;
+  return false;
+}
+
+/// The order the variables are written in. fuzzylite evaluates a Function term as it reads it,
+/// so a formula may name only the variables above it: inputs then outputs, as fuzzylite's own
+/// exporter writes them, except that a variable comes only after every variable its formulas
+/// name (the first such in that order each time, so the file a reader wrote comes back in its
+/// own order). Throws ExportError when formulas name each other round a cycle.
+std::vector<VariableRef> declaration_order(const System& system) {
+  std::vector<VariableRef> pending, order;
+  for (std::size_t i = 0; i < system.inputs.size(); ++i) pending.push_back({false, i});
+  for (std::size_t o = 0; o < system.outputs.size(); ++o) pending.push_back({true, o});
+  const auto terms = [&](VariableRef v) -> const std::vector<Term>& { return v.output ? system.outputs[v.index].terms : system.inputs[v.index].terms; };
+  const auto name = [&](VariableRef v) -> const std::string& { return v.output ? system.outputs[v.index].name : system.inputs[v.index].name; };
+  while (!pending.empty()) {
+    const auto ready = std::find_if(pending.begin(), pending.end(), [&](VariableRef v) {
+      return std::none_of(pending.begin(), pending.end(), [&](VariableRef other) { return names(terms(v), other); });
+    });
+    if (ready == pending.end()) {
+      std::string cycle;
+      for (const VariableRef v : pending) cycle += (cycle.empty() ? "'" : ", '") + name(v) + "'";
+      throw ExportError(fmt::format("the formulas of {} name each other: fuzzylite reads a formula only after the variables it names", cycle));
+    }
+    order.push_back(*ready);
+    pending.erase(ready);
+  }
+  return order;
+}
+
+std::string input_text(const SystemInput& in) {
+  std::string out = fmt::format("InputVariable: {}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n", in.name, boolean(in.enabled), number_text(in.low),
+                                number_text(in.high), boolean(in.lock_range));
+  for (const auto& t : in.terms) out += term(t);
+  return out;
+}
+
+std::string output_text(const SystemOutput& o) {
+  std::string out = fmt::format(
+      "OutputVariable: {}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n  aggregation: {}\n  defuzzifier: {}\n  default: {}\n"
+      "  lock-previous: {}\n",
+      o.name, boolean(o.enabled), number_text(o.low), number_text(o.high), boolean(o.lock_range), norm(snorm_specs(), o.aggregation),
+      defuzzifier(o.defuzzifier), number_text(o.default_value), boolean(o.lock_previous));
+  for (const auto& t : o.terms) out += term(t);
+  return out;
+}
+
 }  // namespace
 
 std::string export_fll(const System& system) {
@@ -54,19 +114,8 @@ std::string export_fll(const System& system) {
     throw ExportError(fmt::format("{} means what MATLAB's evalfis computes, which an FLL file cannot say; export it to FIS instead", system.source));
   std::string out = fmt::format("# Exported by fuzzc from {}.\nEngine: {}\n", system.source, system.name);
   if (!system.description.empty()) out += "description: " + system.description + "\n";
-  for (const auto& in : system.inputs) {
-    out += fmt::format("InputVariable: {}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n", in.name, boolean(in.enabled), number_text(in.low),
-                       number_text(in.high), boolean(in.lock_range));
-    for (const auto& t : in.terms) out += term(t);
-  }
-  for (const auto& o : system.outputs) {
-    out += fmt::format(
-        "OutputVariable: {}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n  aggregation: {}\n  defuzzifier: {}\n  default: {}\n"
-        "  lock-previous: {}\n",
-        o.name, boolean(o.enabled), number_text(o.low), number_text(o.high), boolean(o.lock_range), norm(snorm_specs(), o.aggregation),
-        defuzzifier(o.defuzzifier), number_text(o.default_value), boolean(o.lock_previous));
-    for (const auto& t : o.terms) out += term(t);
-  }
+  for (const VariableRef v : declaration_order(system))
+    out += v.output ? output_text(system.outputs[v.index]) : input_text(system.inputs[v.index]);
   for (const auto& b : system.blocks) {
     out += fmt::format("RuleBlock: {}\n  enabled: {}\n  conjunction: {}\n  disjunction: {}\n  implication: {}\n  activation: {}\n", b.name,
                        boolean(b.enabled), norm(tnorm_specs(), b.conjunction), norm(snorm_specs(), b.disjunction),

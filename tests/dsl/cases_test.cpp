@@ -74,15 +74,19 @@ void check_refused(const std::string& path, Load load) {
   CHECK(reported(diagnostics) == expected_in(source.text));
 }
 
-/// The system's FIS export reads back to the same system.
-void check_exports_to_same_fis(const fuzzy::System& system) {
-  const fuzzy::dsl::Source fis{"exported.fis", fuzzy::export_fis(system)};
+/// The system's export (FIS or FLL) reads back, with the format's own reader, to the same system.
+template <class Export, class Read>
+void check_exports_to_same(const fuzzy::System& system, const std::string& name, Export write, Read read) {
+  const fuzzy::dsl::Source exported{name, write(system)};
   fuzzy::dsl::Diagnostics again;
-  const auto back = fuzzy::dsl::read_fis(fis, again);
-  INFO(fuzzy::dsl::format(fis, again) << fis.text);
+  const auto back = read(exported, again);
+  INFO(fuzzy::dsl::format(exported, again) << exported.text);
   REQUIRE(back.has_value());
   CHECK(fuzzy::same_meaning(*back, system));
 }
+
+void check_exports_to_same_fis(const fuzzy::System& system) { check_exports_to_same(
+    system, "exported.fis", [](const fuzzy::System& s) { return fuzzy::export_fis(s); }, fuzzy::dsl::read_fis); }
 
 }  // namespace
 
@@ -162,7 +166,7 @@ TEST_CASE("FIS files that read, import to a .fuzzy file and export to a FIS of t
   }
 }
 
-TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning", "[dsl][cases][fll][import]") {
+TEST_CASE("FLL files that read, and import to a .fuzzy file and export to an FLL file of the same meaning", "[dsl][cases][fll][import]") {
   // Kept from fuzzing (tests/fuzz/fuzz_fll.cpp) and other edge cases.
   for (const auto& path : cases("fll_good", ".fll")) {
     DYNAMIC_SECTION(fs::path(path).filename().string()) {
@@ -177,6 +181,9 @@ TEST_CASE("FLL files that read, and import to a .fuzzy file of the same meaning"
       INFO(imported.text);
       REQUIRE(back.has_value());
       CHECK(fuzzy::same_meaning(*back, *system));
+      // fuzzylite reads a formula only after the variables it names: the export keeps such an order.
+      check_exports_to_same(
+          *system, "exported.fll", [](const fuzzy::System& s) { return fuzzy::export_fll(s); }, fuzzy::dsl::read_fll);
     }
   }
 }
