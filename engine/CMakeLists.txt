@@ -4,6 +4,7 @@ add_library(fuzzc_engine
   src/model.cpp
   src/interpreter.cpp
   src/csv.cpp
+  src/output_file.cpp
   src/compile.cpp
   src/dump.cpp
   src/evaluator.cpp

@@ -4,14 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <filesystem>
 
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/output_file.hpp"
 
 namespace fuzzc {
 
@@ -166,42 +164,9 @@ void report_at_origin(const std::string& origin, const std::string& fallback_fil
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, error, colour_stderr()));
 }
 
-void write_output(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return;
-  }
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temp = (folder / fmt::format(".{}.XXXXXX", target.filename().string())).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw std::runtime_error(fmt::format("{}: error: cannot write: {}", path, std::strerror(errno)));
-  FILE* f = fdopen(fd, "wb");
-  const bool written = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                       fsync(fd) == 0;
-  const bool closed = f != nullptr ? std::fclose(f) == 0 : ::close(fd) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    fs::remove(temp, ec);
-    throw std::runtime_error(fmt::format("{}: error: cannot write", path));
-  }
-  // mkstemp makes the file 0600; a header should be readable like any other.
-  const auto existing = fs::status(target, ec);
-  fs::permissions(temp,
-                  fs::exists(existing) ? existing.permissions()
-                                       : fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
-                  ec);
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw std::runtime_error(fmt::format("{}: error: cannot replace: {}", path, ec.message()));
-  }
-}
-
 int write_or_report(const std::string& path, const std::string& text) {
   try {
-    write_output(path, text);
+    fuzzy::write_atomically(path, text);
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_bad_input;

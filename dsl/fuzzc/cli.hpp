@@ -19,6 +19,7 @@ namespace fuzzc {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_bad_input = 1;  ///< the .fuzzy file or a data file is wrong
 inline constexpr int exit_usage = 2;      ///< the command line is wrong
+inline constexpr int exit_internal = 3;   ///< a bug of fuzzc's; nothing was written
 
 /// A command line fuzzc cannot act on; main prints it with a pointer to --help.
 struct UsageError : std::runtime_error {
@@ -60,13 +61,7 @@ void report_at_origin(const std::string& origin, const std::string& fallback_fil
 /// throws InputError when there was an error.
 fuzzy::System load_system(const std::string& path);
 
-/// Writes `text` to `path` through a temporary file in the same folder and a
-/// rename, so readers see the old file or the new one, never a part; on an
-/// error throws std::runtime_error and leaves `path` as it was. A file replaced
-/// keeps its permissions; a new one is readable by all. "-" is stdout.
-void write_output(const std::string& path, const std::string& text);
-
-/// write_output, printing why it failed: exit_ok, or exit_bad_input after the message.
+/// fuzzy::write_atomically, printing why it failed: exit_ok, or exit_bad_input after the message.
 int write_or_report(const std::string& path, const std::string& text);
 
 /// True for -h / --help.

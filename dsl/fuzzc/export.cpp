@@ -7,6 +7,7 @@
 
 #include "cli.hpp"
 #include "fuzzy/engine/export.hpp"
+#include "fuzzy/engine/output_file.hpp"
 
 namespace fuzzc {
 
@@ -61,9 +62,9 @@ int run_export(Args args) {
   try {
     if (is_system_file(rules)) {
       const fuzzy::System system = load_system(rules);
-      write_output(out_path, format->write_system(system));
+      fuzzy::write_atomically(out_path, format->write_system(system));
     } else {
-      write_output(out_path, format->write(load_model(rules)));
+      fuzzy::write_atomically(out_path, format->write(load_model(rules)));
     }
   } catch (const fuzzy::ExportError& e) {
     fmt::print(stderr, "{}: error: cannot export to {}: {}\n", rules, name, e.what());

@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/output_file.hpp"
 
 namespace fuzzc {
 
@@ -73,10 +74,10 @@ int run_fmt(Args args) {
         status = exit_bad_input;
       }
     } else if (!in_place) {
-      write_output("-", canonical);
+      fuzzy::write_atomically("-", canonical);
     } else if (canonical != source->text) {
       try {
-        write_output(path, canonical);
+        fuzzy::write_atomically(path, canonical);
       } catch (const std::runtime_error& e) {
         fmt::print(stderr, "{}\n", e.what());
         status = exit_bad_input;

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
+#include <exception>
+#include <filesystem>
 #include <cstdio>
 #include <vector>
 
@@ -39,7 +42,23 @@ void print_help() {
   fmt::print(
       "\n'fuzzc COMMAND --help' tells more; 'fuzzc --version' prints the version and how\n"
       "this fuzzc was built. Exit status: 0 success, 1 bad input (the .fuzzy file or a\n"
-      "data file), 2 bad usage.\n");
+      "data file), 2 bad usage, 3 an internal error (a bug: please report it).\n");
+}
+
+/// A bug of fuzzc's, not the user's: one line that names the files to send with the
+/// report. Outputs are written whole or not at all (write_atomically), so none is touched.
+int report_internal_error(std::string_view what, fuzzc::Args args) {
+  constexpr std::array outputs{std::string_view("-o"), std::string_view("--history"), std::string_view("--report")};
+  std::string files;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const bool written = i > 0 && std::find(outputs.begin(), outputs.end(), args[i - 1]) != outputs.end();
+    std::error_code ec;
+    if (!written && !args[i].starts_with('-') && std::filesystem::is_regular_file(args[i], ec))
+      files += fmt::format("{}{}", files.empty() ? "" : ", ", args[i]);
+  }
+  fmt::print(stderr, "fuzzc: internal error: {} (please report, with {})\n", what.substr(0, what.find('\n')),
+             files.empty() ? "the command line" : fmt::format("the command line and {}", files));
+  return fuzzc::exit_internal;
 }
 
 }  // namespace
@@ -68,6 +87,10 @@ int main(int argc, char** argv) {
       return fuzzc::exit_usage;
     } catch (const fuzzc::InputError&) {
       return fuzzc::exit_bad_input;
+    } catch (const std::exception& e) {
+      return report_internal_error(e.what(), rest);
+    } catch (...) {
+      return report_internal_error("an exception of unknown type", rest);
     }
   }
   fmt::print(stderr, "fuzzc: unknown command '{}' (see 'fuzzc --help')\n", args[0]);

@@ -198,9 +198,13 @@ std::string to_fuzzy(const System& original) {
   Diagnostics diagnostics;
   const auto tree = parse(source, diagnostics);
   const auto back = tree ? lower_system(*tree, source, diagnostics) : std::nullopt;
-  if (!back || !same_meaning(*back, system))
-    throw std::logic_error(fmt::format("fuzzc import wrote a file that does not mean what {} means:\n{}{}", system.source,
-                                       format(source, diagnostics), raw));
+  if (!back || !same_meaning(*back, system)) {
+    const auto& items = diagnostics.items();
+    const auto first = std::find_if(items.begin(), items.end(), [](const Diagnostic& d) { return d.severity == Severity::error; });
+    throw std::logic_error(fmt::format("fuzzc import wrote a file that does not mean what {} means ({})", system.source,
+                                       first == items.end() ? "it reads back as another system"
+                                                            : fmt::format("reading it back says, at line {}: {}", first->position.line, first->message)));
+  }
   return formatted(*tree, source);
 }
 

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "fuzzy/engine/csv.hpp"
+#include "fuzzy/engine/output_file.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/lqr.hpp"
@@ -30,7 +31,7 @@ namespace {
 
 using namespace fuzzy::plant;
 
-constexpr int exit_ok = 0, exit_bad_input = 1, exit_usage = 2;
+constexpr int exit_ok = 0, exit_bad_input = 1, exit_usage = 2, exit_internal = 3;
 constexpr std::array<std::string_view, 5> controllers{"fuzzy", "fuzzy-tuned", "lqr", "lqr-discrete", "lqr-corrected"};
 
 struct Usage : std::runtime_error {
@@ -90,7 +91,8 @@ plant (run, limits, sweep):
 fuzzy (Anexo B), 0.00035 otherwise (Anexo A, which reproduces Section 6.1).
 A FILE.csv scenario has columns t,M1,h,f, one row per 0.01 s from t = 0.
 'segway-sim --version' prints the version and how this build was compiled.
-Exit status: 0 success, 1 bad input, 2 bad usage.
+Exit status: 0 success, 1 bad input, 2 bad usage, 3 an internal error (a bug:
+please report it). An output file is written whole or not at all.
 )";
 
 bool is_fuzzy(std::string_view controller) { return controller.starts_with("fuzzy"); }
@@ -290,12 +292,6 @@ std::string trajectory_csv(const Trajectory& t, const Scenario& s) {
   return out;
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(fmt::format("{}: error: cannot write", path));
-}
-
 std::string divergence_note(const Trajectory& t) {
   if (t.fell_at) return fmt::format("fell at t = {:.2f} s (past horizontal)", *t.fell_at);
   return t.diverged_at ? fmt::format("diverged at t = {:.2f} s (a state passed ±{})", *t.diverged_at, divergence_bound) : "";
@@ -346,7 +342,7 @@ void print_table(const std::vector<std::string_view>& rows, const PlantChoice& p
       fmt::print("{:<13} {:>4.1f} {:>8} {:>12} {:>12} {:>10.4f} {:>10.5f} {:>9.2f} {:>12}{}  {}\n", controller, q, bd,
                  seconds(s.forward_response, 6.0), seconds(s.turn_response, 3.0), s.peak_phi1, s.peak_phi3, s.peak_voltage,
                  any ? "any (linear)" : limit_string(limit), held, divergence_note(t));
-      write_file(fmt::format("{}/{}{}_q{:.1f}.svg", dir, prefix, controller, q), segway_sim::figure(t, scenario));
+      fuzzy::write_atomically(fmt::format("{}/{}{}_q{:.1f}.svg", dir, prefix, controller, q), segway_sim::figure(t, scenario));
     }
   }
 }
@@ -377,10 +373,10 @@ int run(const std::vector<std::string_view>& args) {
                                   "--noise", "--encoder", "--delay", "--seed", "--substeps"});
   const Scenario scenario = scenario_named(o.scenario, o.q);
   const Trajectory t = simulate(o.controller, o.q, o.bd.value_or(default_bd(o.controller)), scenario, o.plant);
-  if (!o.csv.empty()) write_file(o.csv, trajectory_csv(t, scenario));
+  if (!o.csv.empty()) fuzzy::write_atomically(o.csv, trajectory_csv(t, scenario));
   if (!o.plots.empty()) {
     std::filesystem::create_directories(o.plots);
-    write_file(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t, scenario));
+    fuzzy::write_atomically(fmt::format("{}/{}_q{:.1f}.svg", o.plots, o.controller, o.q), segway_sim::figure(t, scenario));
   }
   const Summary s = summarise(t);
   fmt::print("{} q = {} bd = {} scenario {}: {} samples; |phi1| max {:.4f} rad, |phi3| max {:.5f} rad, |u| max {:.2f} V\n", o.controller,
@@ -511,9 +507,9 @@ int sweep(const std::vector<std::string_view>& args) {
     for (const double v : p.heatmap->values)
       if (std::isfinite(v)) leans.high = std::max(leans.high, v);
   for (auto& p : panels) p.heatmap->scale = leans;
-  if (!o.csv.empty()) write_file(o.csv, csv);
+  if (!o.csv.empty()) fuzzy::write_atomically(o.csv, csv);
   if (!o.plot.empty())
-    write_file(o.plot, fuzzy::plot::render_svg(fmt::format("Peak lean |phi1 + phi3| under a constant hip torque held {} s, {} plant (grey: {})",
+    fuzzy::write_atomically(o.plot, fuzzy::plot::render_svg(fmt::format("Peak lean |phi1 + phi3| under a constant hip torque held {} s, {} plant (grey: {})",
                                                            o.seconds, o.plant.model,
                                                            o.plant.model == "nonlinear" ? "fell or diverged" : "diverged"),
                                                panels, {static_cast<int>(panels.size()), 820, 560}));
@@ -614,6 +610,12 @@ int limits(const std::vector<std::string_view>& args) {
   return exit_ok;
 }
 
+/// A bug of segway-sim's, not the user's: one line, exit 3 (each output is written whole or not at all).
+int internal_error(std::string_view what) {
+  fmt::print(stderr, "segway-sim: internal error: {} (please report, with the command line)\n", what.substr(0, what.find('\n')));
+  return exit_internal;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -642,5 +644,9 @@ int main(int argc, char** argv) {
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_bad_input;
+  } catch (const std::exception& e) {
+    return internal_error(e.what());
+  } catch (...) {
+    return internal_error("an exception of unknown type");
   }
 }

@@ -54,6 +54,13 @@ fuzzc_cli_test(eval_fll EXIT 0
 fuzzc_cli_test(eval_fll_rows_in_order EXIT 0
   STDOUT "^inputX,outputFx,trueFx,diffFx\n1,0.84,0.8414709848078965,0.001470984807896536\n0,0.84,nan,nan\n10,0.84,-0.05440211108893698,0.894402111088937\n$"
   COMMAND $<TARGET_FILE:fuzzc> eval ${fuzzylite_examples}/takagi-sugeno/approximation.fll --csv ${data}/approximation_rows.csv)
+fuzzc_cli_test(check_fll_shared_variable_name EXIT 1
+  STDERR "duplicate_variable.fll:5:17: error: a variable named 'a' is already declared\n.*duplicate_variable.fll:3:16: note: first declared here\n +3 [|] InputVariable: a\n +[|]                []^]"
+  COMMAND $<TARGET_FILE:fuzzc> check tests/dsl/cases/fll_bad/duplicate_variable.fll)
+# An output declared before the input whose Function names it exports in that order, which fuzzylite reads.
+fuzzc_cli_test(export_fll_formula_order EXIT 0
+  STDOUT "^# Exported by fuzzc from [^\n]*output_before_input.fll.\nEngine: outfirst\nOutputVariable: y\n.*InputVariable: a\n.*term: f Function y [*] 0.1 [+] x\nRuleBlock: rb\n"
+  COMMAND $<TARGET_FILE:fuzzc> export tests/dsl/cases/fll_good/output_before_input.fll --to fll -o -)
 fuzzc_cli_test(eval_fll_broken EXIT 1
   STDERR "mamdani_without_implication.fll:15:24: error: output 'y' is defuzzified by Centroid, so this rule block needs an implication \\(it has none\\)\n   15 \\|   rule: if a is L then y is L\n      \\|                        \\^"
   COMMAND $<TARGET_FILE:fuzzc> eval tests/dsl/cases/fll_bad/mamdani_without_implication.fll --csv ${data}/ambient.csv)
@@ -96,6 +103,15 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
   fuzzc_cli_test(import_fis_rule_without_conclusion EXIT 1
     STDERR "rule_without_conclusion.fis:30:1: error: this rule concludes no output, which a .fuzzy rule cannot say\n +30 [|] 2, 0 [(]1[)] : 1"
     COMMAND $<TARGET_FILE:fuzzc> import ${data}/rule_without_conclusion.fis -o -)
+  # An input and an output named alike: refused at the second, with a note at the first,
+  # by every command that reads the file (import and eval used to take it, eval writing x,x).
+  foreach(command "import" "eval --csv ${data}/x_half.csv" "compile -o -")
+    string(REPLACE " " ";" command_line "${command}")
+    list(GET command_line 0 name)
+    fuzzc_cli_test(${name}_shared_variable_name EXIT 1
+      STDERR "share_a_name.fis:24:7: error: a variable named 'x' is already declared\n +24 [|] Name='x'\n +[|]       []^]\n.*share_a_name.fis:18:7: note: first declared here\n +18 [|] Name='x'"
+      COMMAND $<TARGET_FILE:fuzzc> ${command_line} ${PROJECT_SOURCE_DIR}/tests/dsl/cases/fis_bad/input_and_output_share_a_name.fis)
+  endforeach()
   # It still counts in the divisor: at x = 0.5, y = 0.5 · 4 / (0.5 + 0.5).
   fuzzc_cli_test(eval_fis_rule_without_conclusion EXIT 0 STDOUT "^x,y\n0.5,2\n$"
     COMMAND $<TARGET_FILE:fuzzc> eval ${data}/rule_without_conclusion.fis --csv ${data}/x_half.csv)
@@ -220,6 +236,12 @@ add_test(NAME cli.compile_system_keeps_output_on_error
          COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DBROKEN=${PROJECT_SOURCE_DIR}/tests/cli/data/integrated_function.fll
                  -DGOOD=${fuzzylite_examples}/mamdani/SimpleDimmer.fll -DWORK=${CMAKE_CURRENT_BINARY_DIR}/keeps_system_output
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)
+
+# An internal error (injected) in every command that writes a file: exit 3, one line, nothing written.
+add_test(NAME cli.internal_error_writes_nothing
+         COMMAND ${CMAKE_COMMAND} -DFUZZC=$<TARGET_FILE:fuzzc> -DSIM=$<TARGET_FILE:segway-sim> -DRULES=${segway}
+                 -DFLL=${fuzzylite_examples}/mamdani/SimpleDimmer.fll -DWORK=${CMAKE_CURRENT_BINARY_DIR}/internal_error
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/internal_error.cmake)
 
 # A failed compile leaves an existing output as it was and no temporary file beside it.
 add_test(NAME cli.compile_keeps_output_on_error
