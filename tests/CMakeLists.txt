@@ -58,3 +58,7 @@ if(FUZZC_SANITIZE)
   add_test(NAME sanitizers.undefined_is_on COMMAND sanitizer_canary overflow)
   set_tests_properties(sanitizers.undefined_is_on PROPERTIES PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
 endif()
+if(FUZZC_SANITIZE AND NOT FUZZC_FUZZ)
+  # Every fuzz target once over its seed corpus, under both sanitizers.
+  add_subdirectory(fuzz)
+endif()
