@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/engine/system.hpp"
@@ -48,28 +50,45 @@ inline std::vector<std::vector<double>> probe_points(const fuzzy::System& system
 /// Made-up FLL engines: every term class, hedge, norm, activation method and
 /// defuzzifier, chained rules, weights, disabled parts, lock-range and
 /// lock-previous. Names are fuzzc's only: none collides with a keyword.
+///
+/// With `Draws::rare` (the sweep's), two layouts the build's engines never have,
+/// drawn from a stream of their own so that the other engines stay as they are:
+/// one engine in four declares its outputs before its inputs, an input's term
+/// then a Function of an output (fuzzylite reads a formula only after the
+/// variables it names); one in ten names an output as an input is named, which
+/// fuzzc must refuse at the second declaration (the file's first line says so).
 class EngineMaker {
  public:
-  explicit EngineMaker(unsigned seed) : rng_(seed) {}
+  enum class Draws { usual, rare };
+  explicit EngineMaker(unsigned seed, Draws draws = Draws::usual) : rng_(seed), rare_rng_(seed ^ 0x9e3779b9u), rare_(draws == Draws::rare) {}
+
+  /// The first line of an engine that fuzzc must refuse for a name given twice.
+  static constexpr std::string_view shared_name_mark = "# in0 names an input and an output: fuzzc refuses the second";
 
   std::string make() {
-    out_.clear();
+    outputs_first_ = rare_ && std::bernoulli_distribution(0.25)(rare_rng_);
+    const bool shared_name = rare_ && std::bernoulli_distribution(0.1)(rare_rng_);
     const int inputs = between(1, 3), outputs = between(1, 3);
-    out_ += fmt::format("Engine: made{}\n", between(0, 9999));
+    const std::string engine = fmt::format("Engine: made{}\n", between(0, 9999));
+    out_.clear();
     ranges_.clear();
-    for (int i = 0; i < inputs; ++i) input(i);
+    for (int i = 0; i < inputs; ++i) input(i, outputs);
     // One engine in two has one more input, whose terms of one class no three are above 0 at
     // one point, and one more output, Takagi–Sugeno, concluded from it rule by rule: one
     // evaluation runs those rules side by side. The other blocks name neither.
     const bool partition = chance(0.5);
     const int terms = partition ? partition_input(inputs) : 0;
+    const std::string inputs_text = std::exchange(out_, "");
     families_.clear();
     for (int o = 0; o < outputs; ++o) output(o, inputs);
     if (partition) partition_output(outputs, inputs + 1);
+    std::string outputs_text = std::exchange(out_, "");
     const int blocks = between(1, 2);
     for (int b = 0; b < blocks; ++b) block(b, inputs, outputs);
     if (partition) partition_block(inputs, terms, outputs);
-    return out_;
+    if (shared_name) outputs_text.replace(0, outputs_text.find('\n'), "OutputVariable: in0");
+    return (shared_name ? std::string(shared_name_mark) + "\n" : "") + engine +
+           (outputs_first_ ? outputs_text + inputs_text : inputs_text + outputs_text) + out_;
   }
 
  private:
@@ -178,13 +197,17 @@ class EngineMaker {
     }
   }
 
-  void input(int i) {
+  /// Input i; when the outputs come first, its t1 may be a Function of one of them.
+  void input(int i, int outputs) {
     const double low = std::round(real(-5, 0) * 100) / 100, high = low + std::round(real(1, 10) * 100) / 100;
     ranges_.push_back({low, high});
     out_ += fmt::format("InputVariable: in{}\n  enabled: {}\n  range: {} {}\n  lock-range: {}\n", i, chance(0.9) ? "true" : "false",
                         num(low), num(high), chance(0.3) ? "true" : "false");
     const int terms = between(2, 5);
-    for (int t = 0; t < terms; ++t) out_ += fmt::format("  term: t{} {}\n", t, shape(low, high));
+    const bool reads_output = outputs_first_ && std::bernoulli_distribution(0.5)(rare_rng_);
+    for (int t = 0; t < terms; ++t)
+      out_ += fmt::format("  term: t{} {}\n", t,
+                          t == 1 && reads_output ? fmt::format("Function min(1, fabs(out{} * 0.25 - x))", between(0, outputs - 1)) : shape(low, high));
   }
 
   /// Input i: triangles or trapezoids each overlapping only the next (the first may open to
@@ -232,8 +255,11 @@ class EngineMaker {
     for (const int t : order) out_ += fmt::format("  rule: if in{} is t{} then out{} is t{}\n", i, t, o, between(0, 1));
   }
 
+  /// A formula of x and the variables read before output `output`'s terms: the inputs
+  /// (constants in their place when the outputs come first) and the outputs before it.
   std::string formula(int inputs, int output) {
-    const std::string a = fmt::format("in{}", between(0, inputs - 1)), b = fmt::format("in{}", between(0, inputs - 1));
+    std::string a = fmt::format("in{}", between(0, inputs - 1)), b = fmt::format("in{}", between(0, inputs - 1));
+    if (outputs_first_) a = "0.75", b = "1.5";
     std::vector<std::string> forms{
         fmt::format("x * 0.5 + {}", a),
         fmt::format("sin({}) + cos(x)", a),
@@ -335,6 +361,9 @@ class EngineMaker {
   }
 
   std::mt19937 rng_;
+  std::mt19937 rare_rng_;
+  bool rare_ = false;
+  bool outputs_first_ = false;
   std::string out_;
   std::vector<std::pair<double, double>> ranges_;
   std::vector<Family> families_;
