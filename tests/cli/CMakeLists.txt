@@ -12,7 +12,9 @@ function(fuzzc_cli_test name)
   set(defines -DEXIT=${T_EXIT})
   foreach(option STDIN STDERR STDOUT STDOUT_FILE REFRESH)
     if(DEFINED T_${option})
-      list(APPEND defines "-D${option}=${T_${option}}")
+      # A ';' would split the value into two arguments (and the check would stop at it): run_cli.cmake puts it back.
+      string(REPLACE ";" "<semicolon>" value "${T_${option}}")
+      list(APPEND defines "-D${option}=${value}")
     endif()
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_cli.cmake -- ${T_COMMAND}
@@ -223,7 +225,7 @@ fuzzc_cli_test(golden_header_sugeno EXIT 0
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o -)
 fuzzc_cli_test(compile_system_not_c EXIT 2 STDERR "a fuzzylite or MATLAB system is written as C\\+\\+ only"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c)
-fuzzc_cli_test(compile_system_float EXIT 0 STDOUT "using scalar = float;.*constexpr scalar x0\\[\\] = [{]\n +0\\.0005f, 0\\.0015f,"
+fuzzc_cli_test(compile_system_float EXIT 0 STDOUT "using scalar = float;.*constexpr scalar x0\\[\\] = [{]  // then 16 zeros\n +0\\.0025f, 0\\.0075f, 0\\.0125f,"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --scalar float)
 fuzzc_cli_test(compile_system_highest EXIT 0 STDOUT "rank<O, true, 1>[(][{]s[0-9]+, s[0-9]+[}], place0[)];"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/highest.fll -o -)
@@ -264,7 +266,7 @@ fuzzc_cli_test(sim_bad_profile EXIT 1 WORKDIR ${sim_dir}
   STDERR "bad_profile.csv:3: error: t = 0.5 but row 1 should be at t = 0.01"
   COMMAND $<TARGET_FILE:segway-sim> run --controller lqr --scenario ${data}/bad_profile.csv)
 fuzzc_cli_test(sim_unknown_controller EXIT 2 WORKDIR ${sim_dir}
-  STDERR "unknown controller 'pid'; use fuzzy, lqr, lqr-discrete or lqr-corrected"
+  STDERR "unknown controller 'pid'; use fuzzy, fuzzy-tuned, lqr, lqr-discrete or lqr-corrected"
   COMMAND $<TARGET_FILE:segway-sim> run --controller pid)
 fuzzc_cli_test(sim_model EXIT 0 WORKDIR ${sim_dir}
   STDOUT "open-loop eigenvalues:  4.7221205 .*rank of controllability 6, of observability 6"
