@@ -115,8 +115,11 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
 
 bool is_system_file(const std::string& path) {
   if (path.ends_with(".fll") || path.ends_with(".fis")) return true;
-  const auto source = read_or_report(path);
-  return source && fuzzy::dsl::is_system_file(*source);
+  try {
+    return fuzzy::dsl::is_system_file(fuzzy::dsl::read_source(path));
+  } catch (const std::runtime_error&) {
+    return false;  // the command's load says why, once
+  }
 }
 
 fuzzy::System load_system(const std::string& path) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +11,9 @@
 namespace fuzzy::dsl {
 
 Source read_source(const std::string& path) {
+  // A folder opens and reads as nothing, which would be called an empty file.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(fmt::format("{}: error: is a folder, not a file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("{}: error: cannot open file", path));
   std::ostringstream text;

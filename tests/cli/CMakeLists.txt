@@ -38,6 +38,9 @@ fuzzc_cli_test(eval_non_numeric EXIT 1
 fuzzc_cli_test(eval_ragged_row EXIT 1
   STDERR "ragged.csv:4: error: row has 4 fields but the header has 5"
   COMMAND $<TARGET_FILE:fuzzc> eval ${segway} --csv ${data}/ragged.csv)
+fuzzc_cli_test(check_folder EXIT 1 STDERR "^tests: error: is a folder, not a file\n" COMMAND $<TARGET_FILE:fuzzc> check tests)
+fuzzc_cli_test(eval_no_such_rules EXIT 1 STDERR "^nowhere.fuzzy: error: cannot open file\n$"
+  COMMAND $<TARGET_FILE:fuzzc> eval nowhere.fuzzy --csv ${data}/reordered.csv)
 fuzzc_cli_test(eval_no_such_csv EXIT 1
   STDERR "nowhere.csv: error: cannot open file"
   COMMAND $<TARGET_FILE:fuzzc> eval ${segway} --csv nowhere.csv)
