@@ -10,6 +10,7 @@
 
 #include "fuzzy/dsl/ast.hpp"
 #include "grammar.hpp"
+#include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
 
@@ -19,6 +20,7 @@ struct Builder {
   ast::Condition* condition = nullptr;         ///< where a condition goes
   std::vector<Position> operators;             ///< `and` / `or` keywords whose right operand is being read
   ast::InputTerm* term = nullptr;              ///< the term whose shape is being read
+  std::size_t nesting = 0;                     ///< parentheses open (errors.hpp's control counts them)
   ast::OutputTerm* output_term = nullptr;      ///< the output term being read
   ast::OperatorDecl* op = nullptr;             ///< the operator or output setting being read
   std::size_t block = 0;                       ///< the block being read (index + 1), 0 at the top level
@@ -193,7 +195,11 @@ template <> struct action<grammar::operator_argument> {
 
 // conditions go wherever the enclosing rule or map pointed `condition`, in postfix order
 template <> struct action<grammar::condition_variable> {
-  template <typename Input> static void apply(const Input& in, Builder& b) { b.condition->emplace_back().clause.variable = name_of(in); }
+  template <typename Input> static void apply(const Input& in, Builder& b) {
+    const auto clauses = std::count_if(b.condition->begin(), b.condition->end(), [](const ast::ConditionNode& n) { return n.kind == ast::ConditionNode::Kind::clause; });
+    if (static_cast<std::size_t>(clauses) >= proposition_limit) throw tao::pegtl::parse_error(too_long_message(), in);
+    b.condition->emplace_back().clause.variable = name_of(in);
+  }
 };
 /// A term after a term: the earlier words were hedges.
 template <typename Input>

@@ -4,6 +4,7 @@
 // "expected ..." at the place the rule should have started.
 
 #include "grammar.hpp"
+#include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
 
@@ -87,7 +88,37 @@ struct syntax_errors {
   static constexpr bool raise_on_failure = false;
 };
 
+/// The rules that recurse, a level of parentheses each: counted so that a file of
+/// nested parentheses is refused where the level past nesting_limit opens, before
+/// the recursion can exhaust the stack.
 template <typename Rule>
-using control = tao::pegtl::must_if<syntax_errors>::control<Rule>;
+inline constexpr bool nests = false;
+template <> inline constexpr bool nests<grammar::condition_group> = true;
+template <> inline constexpr bool nests<grammar::formula_nested> = true;
+
+/// must_if's control (the table above), counting nesting in the state's `nesting`: every
+/// attempt at a nesting rule counts while it runs, and one that starts at a '(' past the
+/// limit is refused there.
+template <typename Rule>
+struct control : tao::pegtl::must_if<syntax_errors>::control<Rule> {
+  using base = tao::pegtl::must_if<syntax_errors>::control<Rule>;
+
+  template <typename ParseInput, typename State>
+  static void start(const ParseInput& in, State& state) {
+    if constexpr (nests<Rule>)
+      if (++state.nesting > nesting_limit && !in.empty() && in.peek_char() == '(') throw tao::pegtl::parse_error(too_deep_message(), in);
+    base::start(in, state);
+  }
+  template <typename ParseInput, typename State>
+  static void success(const ParseInput& in, State& state) {
+    if constexpr (nests<Rule>) --state.nesting;
+    base::success(in, state);
+  }
+  template <typename ParseInput, typename State>
+  static void failure(const ParseInput& in, State& state) {
+    if constexpr (nests<Rule>) --state.nesting;
+    base::failure(in, state);
+  }
+};
 
 }  // namespace fuzzy::dsl

@@ -379,13 +379,16 @@ class Reader {
       if (!w) return fail(end_byte_, "expected a condition, 'VARIABLE is TERM'");
       if (w->text == "(") {
         const Word open = *w;
+        if (++nesting_ > nesting_limit) return fail(open.byte, too_deep_message());
         ++at_;
         if (!disjunction()) return false;
+        --nesting_;
         if (!accept(")")) return fail(peek() ? peek()->byte : open.byte, peek() ? "expected 'and', 'or' or ')'" : "this '(' is not closed");
         return true;
       }
       Proposition p;
       const Word name = *w;
+      if (++propositions_ > proposition_limit) return fail(name.byte, too_long_message());
       ++at_;
       if (const auto i = system_.input_index(name.text)) {
         if (*i >= scope_.inputs) return not_read_yet(name);
@@ -454,6 +457,8 @@ class Reader {
     SystemRule& rule_;
     std::size_t at_ = 0;
     std::size_t end_byte_ = 0;
+    std::size_t nesting_ = 0;       ///< parentheses open at this point
+    std::size_t propositions_ = 0;  ///< read so far in this rule
 
    public:
     std::vector<std::size_t> concluded_at_;  ///< where each conclusion names its output

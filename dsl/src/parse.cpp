@@ -41,6 +41,7 @@ std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
     const auto& p = e.positions().front();
     if (++errors <= syntax_error_limit) diagnostics.error({p.line, p.column, p.byte}, std::string(e.message()));
     resume = next_declaration(source.text, p.byte);
+    builder.nesting = 0;  // the levels the error left open
   };
   try {
     tao::pegtl::memory_input in(source.text, source.name);

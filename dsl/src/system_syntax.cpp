@@ -53,6 +53,8 @@ class FormulaParser {
 
   /// Precedence climbing over the binary operators; same trees as fuzzylite's shunting-yard.
   bool expression(int min_precedence) {
+    const Level level(nesting_);
+    if (too_deep(peek() ? peek()->byte : end_byte_)) return false;
     if (!unary()) return false;
     std::size_t index = 0;
     while (const FormulaFunctionSpec* op = infix(index)) {
@@ -64,12 +66,31 @@ class FormulaParser {
     return true;
   }
 
+  /// Counts one level of nesting while it lives; `deeper()` refuses one past nesting_limit.
+  struct Level {
+    explicit Level(std::size_t& nesting) : nesting_(++nesting) {}
+    Level(const Level&) = delete;
+    Level& operator=(const Level&) = delete;
+    ~Level() { --nesting_; }
+    std::size_t& nesting_;
+  };
+  /// True, after complaining at `byte`, once the nesting is past nesting_limit (the
+  /// formula itself is the first level; each '(', call, prefix operator and right operand of
+  /// '^' one more).
+  bool too_deep(std::size_t byte) {
+    if (nesting_ <= nesting_limit + 1) return false;
+    fail(byte, too_deep_message());
+    return true;
+  }
+
   bool unary() {
     const Word* w = peek();
     if (!w) return fail(end_byte_, "the formula ends where a value was expected");
     const auto specs = formula_function_specs();
     for (std::size_t i = 0; i < specs.size(); ++i)
       if (specs[i].is_operator && specs[i].arity == 1 && specs[i].keyword == w->text) {
+        const Level level(nesting_);
+        if (too_deep(w->byte)) return false;
         ++at_;
         if (!unary()) return false;
         emit({FormulaStep::Kind::function, 0.0, i}, 0);
@@ -154,6 +175,7 @@ class FormulaParser {
   std::size_t end_byte_ = 0;
   int depth_ = 0;
   int max_depth_ = 0;
+  std::size_t nesting_ = 0;
 };
 
 
@@ -339,6 +361,9 @@ bool read_fis_defuzzifier(const std::vector<Word>& w, Defuzzifier& d, const Comp
   }
   return true;
 }
+
+std::string too_deep_message() { return fmt::format("nested more than {} levels deep", nesting_limit); }
+std::string too_long_message() { return fmt::format("a rule's condition tests at most {} propositions", proposition_limit); }
 
 bool read_formula(Word text, const System& system, ReadSoFar scope, Formula& formula, const Complain& complain) {
   // fuzzylite's tokens: these characters stand alone, the rest split at blanks.

@@ -50,6 +50,20 @@ bool read_defuzzifier(const std::vector<Word>& words, Spelling spelling, Defuzzi
 /// words[1] a Mamdani one's number of points (101 when not given). False after complaining.
 bool read_fis_defuzzifier(const std::vector<Word>& words, Defuzzifier& defuzzifier, const Complain& complain);
 
+/// How deep parentheses (and prefix operators such as '~') may nest in a rule's
+/// condition or a formula, in every format. Each level is a chain of the parsers'
+/// own calls, so without a limit a file of nested parentheses would exhaust the
+/// stack; no rule or formula written by a person comes near it.
+inline constexpr std::size_t nesting_limit = 100;
+
+/// How many propositions one rule's condition may test, in every format: a chain of
+/// `and`s is a tree as deep as it is long, and later passes walk it recursively.
+inline constexpr std::size_t proposition_limit = 1000;
+
+/// The messages for a nesting past nesting_limit and a condition past proposition_limit.
+[[nodiscard]] std::string too_deep_message();
+[[nodiscard]] std::string too_long_message();
+
 /// The variables fuzzylite's engine holds at a point of reading a file: it evaluates a
 /// formula as it reads its term (at x = 0, to see that it can) and parses a rule as it reads
 /// its block, so a formula naming any other variable makes the file fail to load, and a rule
