@@ -445,10 +445,12 @@ class Reader {
     if (*w < 0 || *w > 1) return error(weight_word.byte, fmt::format("a rule's weight is between 0 and 1, got {}", weight_word.text));
     rule.weight = *w;
 
+    std::size_t propositions = 0;
     for (std::size_t i = 0; i < antecedents.size(); ++i) {
       const auto code = rule_code(antecedents[i], system_.inputs[i].terms.size(), fmt::format("input '{}'", system_.inputs[i].name));
       if (!code) return;
       if (code->term == 0) continue;
+      if (++propositions > proposition_limit) return error(antecedents[i].byte, too_long_message());
       Proposition p{false, i, code->term - 1, {}};
       add_hedges(p.hedges, *code, code->exponent);
       add_operand(rule, Condition{Condition::Kind::proposition, std::move(p), 0, 0}, is_and);
