@@ -66,7 +66,7 @@ class FormulaParser {
     return true;
   }
 
-  /// Counts one level of nesting while it lives; `deeper()` refuses one past nesting_limit.
+  /// Counts one level of nesting while it lives; too_deep() refuses one past nesting_limit.
   struct Level {
     explicit Level(std::size_t& nesting) : nesting_(++nesting) {}
     Level(const Level&) = delete;
