@@ -21,7 +21,7 @@
 #include "anexo_b.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/plant/closed_loop.hpp"
 #include "fuzzy/plant/generated_controller.hpp"
 #include "fuzzy/plant/holding.hpp"
@@ -97,9 +97,11 @@ void step_fuzzylite(benchmark::State& state) {
 }
 
 void step_interpreter(benchmark::State& state) {
-  fuzzy::Trace trace;
+  const fuzzy::System system = fuzzy::to_system(model());
+  fuzzy::SystemState memory = fuzzy::initial_state(system);
+  fuzzy::SystemTrace trace;
   step_benchmark(state, [&](const Inputs5& x) {
-    fuzzy::evaluate(model(), x, trace);
+    fuzzy::evaluate(system, x, memory, trace);
     return std::array{trace.outputs[0], trace.outputs[1]};
   });
 }
@@ -400,11 +402,13 @@ namespace {
 /// every evaluator must agree with the interpreter.
 void cross_check() {
   bench::FuzzyliteEngine engine(model());
-  fuzzy::Trace trace;
+  const fuzzy::System system = fuzzy::to_system(model());
+  fuzzy::SystemState memory = fuzzy::initial_state(system);
+  fuzzy::SystemTrace trace;
   std::array<double, 2> peer{};
   double worst = 0;
   for (const auto& x : ring()) {
-    fuzzy::evaluate(model(), x, trace);
+    fuzzy::evaluate(system, x, memory, trace);
     engine.process(x, peer);
     const auto header = segway::evaluate(segway::Inputs{x[0], x[1], x[2], x[3], x[4]});
     if (header.e_right != trace.outputs[0] || header.e_left != trace.outputs[1])

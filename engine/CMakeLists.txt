@@ -2,7 +2,6 @@
 # the reference interpreter. Knows nothing of the DSL.
 add_library(fuzzc_engine
   src/model.cpp
-  src/interpreter.cpp
   src/csv.cpp
   src/output_file.cpp
   src/compile.cpp
@@ -11,6 +10,7 @@ add_library(fuzzc_engine
   src/formula.cpp
   src/system_specs.cpp
   src/inference.cpp
+  src/fuzzc_membership.cpp
   src/system_checks.cpp
   src/system_program.cpp
   src/system_program_eval.cpp

@@ -13,6 +13,7 @@ add_executable(fuzzc_tests
   engine/shapes_test.cpp
   engine/interpreter_test.cpp
   engine/inference_test.cpp
+  engine/fuzzc_semantics_test.cpp
   engine/csv_test.cpp
   dsl/cases_test.cpp
   dsl/diagnostics_test.cpp

@@ -95,10 +95,11 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
 }
 
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
+  // The commands that read every file, as the refusals below list them.
+  static constexpr std::string_view every_file = "check, eval, explain, table, compile, ir, fmt, import and export read every file";
   if (path.ends_with(".fll") || path.ends_with(".fis")) {
-    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} "
-                       "system (eval, explain, check, compile, ir, import and export read it)\n", path, path.ends_with(".fll") ? "FLL" : "FIS",
-               path.ends_with(".fll") ? "fuzzylite" : "MATLAB");
+    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} system ({})\n",
+               path, path.ends_with(".fll") ? "FLL" : "FIS", path.ends_with(".fll") ? "fuzzylite" : "MATLAB", every_file);
     throw InputError(path);
   }
   const auto source = read_or_report(path);
@@ -106,6 +107,7 @@ fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warni
   fuzzy::dsl::Diagnostics diagnostics;
   auto model = fuzzy::dsl::load(*source, diagnostics);
   report(*source, diagnostics);
+  if (!model && fuzzy::dsl::is_system_file(*source)) fmt::print(stderr, "note: {}\n", every_file);
   if (!model) throw InputError(path);
   if (warnings)
     for (const auto& d : diagnostics.items())

@@ -47,8 +47,8 @@ void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& dia
 /// appends each warning there as it was printed (without colour).
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
-/// Whether `path` is read as a System: an .fll or .fis file, or a .fuzzy
-/// file that declares `semantics fuzzylite` (fuzzc's own semantics gives a Model).
+/// Whether `path` means what another tool computes: an .fll or .fis file, or
+/// a .fuzzy file that declares a `semantics` (fuzzc's own semantics also gives a Model).
 bool is_system_file(const std::string& path);
 
 /// Prints `message` as an error at `origin` ("file:line", as a System's parts
@@ -57,7 +57,7 @@ bool is_system_file(const std::string& path);
 /// "file: error: ..." when the origin has no line.
 void report_at_origin(const std::string& origin, const std::string& fallback_file, const std::string& message);
 
-/// Reads a System (see is_system_file), printing every diagnostic;
+/// Reads any file as a System (fuzzy::dsl::load_system), printing every diagnostic;
 /// throws InputError when there was an error.
 fuzzy::System load_system(const std::string& path);
 

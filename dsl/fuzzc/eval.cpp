@@ -11,7 +11,6 @@
 #include "fuzzy/dsl/diagnostics.hpp"
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 namespace fuzzc {
 
@@ -99,20 +98,7 @@ int run_eval(Args args) {
   const std::string rules = line.file();
   const std::string table_path = line.value("--csv");
   if (table_path.empty()) throw UsageError("eval: give the inputs with --csv IN.csv");
-  if (is_system_file(rules)) return eval_system(rules, table_path);
-
-  const fuzzy::Model model = load_model(rules);
-  std::vector<std::string> inputs, outputs;
-  for (const auto& input : model.inputs) inputs.push_back(input.name);
-  for (const auto& output : model.outputs) outputs.push_back(output.name);
-  const auto rows = read_rows(table_path, inputs);
-  if (!rows) return exit_bad_input;
-  fuzzy::Trace trace;
-  write_table(inputs, outputs, *rows, [&](const std::vector<double>& row) {
-    fuzzy::evaluate(model, row, trace);
-    return std::span<const double>(trace.outputs);
-  });
-  return exit_ok;
+  return eval_system(rules, table_path);
 }
 
 }  // namespace fuzzc

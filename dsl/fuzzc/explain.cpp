@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "cli.hpp"
 #include "fuzzy/dsl/spelling.hpp"
 #include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/engine/operators.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzc {
@@ -37,6 +36,20 @@ std::string unit_of(const std::string& unit) { return unit.empty() ? "" : fmt::f
 
 std::string number(double x) { return fmt::format("{:.6g}", x); }
 
+/// fuzzc's semantics: each term's activation, then the average over the terms.
+void explain_by_term(const fuzzy::System& system, std::size_t o, std::span<const fuzzy::Activated> activated, double value,
+                     const std::string& aggregation) {
+  const auto& out = system.outputs[o];
+  fmt::print("\n{}{}: activations ({})\n", out.name, unit_of(out.unit), aggregation == "none" ? "sum" : aggregation);
+  for (std::size_t t = 0; t < out.terms.size(); ++t)
+    fmt::print("  {:<6} = {:<8} {}\n", out.terms[t].name, fuzzy::shortest(out.terms[t].parameters[0]),
+               number(fuzzy::term_activation(out, activated, t, system.tolerance)));
+  const bool averages = fuzzy::weighted_defuzzifier_specs()[out.defuzzifier.spec].averages;
+  fmt::print("  {} = {} ({})\n", out.name, fuzzy::shortest(value),
+             activated.empty() ? "no rule fired: the default"
+                               : averages ? "sum(act * value) / sum(act) over the output's terms" : "sum(act * value) over the output's terms");
+}
+
 int explain_system(const std::string& path, const CommandLine& line) {
   const fuzzy::System system = load_system(path);
   // Names as the file spells them: fuzzylite's class names in FLL, snake case in .fuzzy.
@@ -44,8 +57,15 @@ int explain_system(const std::string& path, const CommandLine& line) {
   const auto word = [&](std::string_view keyword) { return fuzzy::dsl::spelled(keyword, spelling); };
   // A FIS names its norms as MATLAB (and Octave) do: the first FIS name of the class.
   const bool fis_file = path.ends_with(".fis");
+  const bool fuzzc = system.semantics == fuzzy::Semantics::fuzzc;
   const auto norm_name = [&](std::span<const fuzzy::NormSpec> specs, std::span<const fuzzy::FisNorm> fis_names, std::size_t index) {
     if (index == fuzzy::no_operator) return std::string("none");
+    if (fuzzc) {  // the .fuzzy file's own words, min and max
+      for (const auto& c : fuzzy::conjunction_specs)
+        if (c.fll == specs[index].keyword) return std::string(c.keyword);
+      for (const auto& a : fuzzy::aggregation_specs)
+        if (a.fll_disjunction == specs[index].keyword) return std::string(a.keyword);
+    }
     if (fis_file)
       for (const fuzzy::FisNorm& n : fis_names)
         if (n.norm == specs[index].keyword) return std::string(n.fis);
@@ -61,7 +81,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
   fuzzy::SystemTrace trace;
   trace.record_conditions = true;
   fuzzy::evaluate(system, x, state, trace);
-  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
+  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
   const bool fired_any = std::any_of(trace.fired.begin(), trace.fired.end(), [](const auto& block) { return !block.empty(); });
 
   fmt::print("inputs\n");
@@ -70,7 +90,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
     std::string terms;
     for (const auto& t : in.terms) terms += fmt::format("  {} {}", t.name, number(t.membership(trace.inputs[i], context)));
     const std::string clamped = trace.inputs[i] != x[i] && !std::isnan(x[i]) ? fmt::format(" (locked to {})", fuzzy::shortest(trace.inputs[i])) : "";
-    fmt::print("  {} = {}{}{}:{}\n", in.name, fuzzy::shortest(x[i]), clamped, in.enabled ? "" : " (disabled)", terms);
+    fmt::print("  {} = {}{}{}{}:{}\n", in.name, fuzzy::shortest(x[i]), unit_of(in.unit), clamped, in.enabled ? "" : " (disabled)", terms);
   }
   for (std::size_t b = 0; b < system.blocks.size(); ++b) {
     const auto& block = system.blocks[b];
@@ -79,9 +99,12 @@ int explain_system(const std::string& path, const CommandLine& line) {
       fmt::print("\n{}: disabled\n", title);
       continue;
     }
-    fmt::print("\n{} (conjunction {}, disjunction {}, implication {}, activation {}): {} of {} rules fired\n", title,
-               tnorm_name(block.conjunction), snorm_name(block.disjunction), tnorm_name(block.implication), word(fuzzy::activation_specs()[block.activation].keyword),
-               trace.fired[b].size(), block.rules.size());
+    if (fuzzc)
+      fmt::print("\n{} of {} rules fired (conjunction {})\n", trace.fired[b].size(), block.rules.size(), tnorm_name(block.conjunction));
+    else
+      fmt::print("\n{} (conjunction {}, disjunction {}, implication {}, activation {}): {} of {} rules fired\n", title,
+                 tnorm_name(block.conjunction), snorm_name(block.disjunction), tnorm_name(block.implication),
+                 word(fuzzy::activation_specs()[block.activation].keyword), trace.fired[b].size(), block.rules.size());
     for (const auto& f : trace.fired[b]) {
       const auto& rule = block.rules[f.rule];
       fmt::print("  {:<9} {}  ({}{})\n", number(f.degree), rule.text, rule.origin,
@@ -113,10 +136,14 @@ int explain_system(const std::string& path, const CommandLine& line) {
                                  : std::string(fuzzy::fis_defuzzifier_specs()[d.spec].keyword);
         break;
     }
+    const auto& activated = trace.activated[o];
+    if (fuzzc) {
+      explain_by_term(system, o, activated, trace.outputs[o], snorm_name(out.aggregation));
+      continue;
+    }
     fmt::print("\n{} (aggregation {}, defuzzifier {}){}\n", out.name, snorm_name(out.aggregation), defuzzifier,
                out.enabled ? "" : ": disabled");
     if (!out.enabled) continue;
-    const auto& activated = trace.activated[o];
     if (system.semantics == fuzzy::Semantics::matlab && !fired_any) {
       fmt::print("  no rule fired: {} = {} (the middle of its range, as evalfis gives)\n", out.name, fuzzy::shortest(trace.outputs[o]));
       continue;
@@ -158,43 +185,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
 
 int run_explain(Args args) {
   const CommandLine line("explain", args, {"--set"});
-  const std::string rules = line.file();
-  if (is_system_file(rules)) return explain_system(rules, line);
-  const fuzzy::Model model = load_model(rules);
-  const std::vector<double> x = every_input(model, line, "explain");
-
-  fuzzy::Trace trace;
-  fuzzy::evaluate(model, x, trace);
-  fmt::print("memberships\n");
-  for (std::size_t i = 0; i < model.inputs.size(); ++i) {
-    const auto& input = model.inputs[i];
-    std::string terms;
-    for (std::size_t t = 0; t < input.terms.size(); ++t)
-      terms += fmt::format("  {} {:.6g}", input.terms[t].name, trace.memberships[i][t]);
-    fmt::print("  {} = {}{}:{}\n", input.name, fuzzy::shortest(x[i]), unit_of(input.unit), terms);
-  }
-  std::vector<std::size_t> fired(model.rules.size());
-  std::iota(fired.begin(), fired.end(), 0);
-  fired.erase(std::remove_if(fired.begin(), fired.end(), [&](std::size_t r) { return !(trace.strengths[r] > 0); }), fired.end());
-  std::stable_sort(fired.begin(), fired.end(), [&](std::size_t a, std::size_t b) { return trace.strengths[a] > trace.strengths[b]; });
-  fmt::print("\n{} of {} rules fired ({})\n", fired.size(), model.rules.size(),
-             fuzzy::conjunction_specs[model.operators.conjunction].keyword);
-  for (const std::size_t r : fired) {
-    const auto& rule = model.rules[r];
-    fmt::print("  {:<9.6g} {} -> {} is {}\n", trace.strengths[r], rule.origin, model.outputs[rule.output].name,
-               model.outputs[rule.output].terms[rule.term].name);
-  }
-  for (std::size_t o = 0; o < model.outputs.size(); ++o) {
-    const auto& output = model.outputs[o];
-    fmt::print("\n{}{}: activations ({})\n", output.name, unit_of(output.unit), fuzzy::aggregation_specs[model.operators.aggregation].keyword);
-    for (std::size_t t = 0; t < output.terms.size(); ++t)
-      fmt::print("  {:<6} = {:<8} {:.6g}\n", output.terms[t].name, fuzzy::shortest(output.terms[t].value), trace.activations[o][t]);
-    const bool fired_any = std::any_of(trace.activations[o].begin(), trace.activations[o].end(), [](double a) { return a > 0; });
-    fmt::print("  {} = {}{}\n", output.name, fuzzy::shortest(trace.outputs[o]),
-               fired_any ? fmt::format(" ({})", fuzzy::defuzzifier_specs[model.operators.defuzzifier].meaning)
-                         : " (no rule fired: the default)");
-  }
-  return exit_ok;
+  return explain_system(line.file(), line);
 }
 
 }  // namespace fuzzc

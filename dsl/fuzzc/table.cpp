@@ -15,7 +15,8 @@ Prints each rule map of FILE.fuzzy as a grid: its title (the comment above it),
 the outputs and the 'when' clause, then the row terms down and the column terms
 across (with their hedges, '(very hot)', under semantics fuzzylite), each cell
 the output term ('-' for none). --markdown writes Markdown tables instead of
-aligned text. FLL and FIS files hold rules, not maps: 'fuzzc explain' shows them.
+aligned text. A file without maps (every FLL and FIS file) has its rules
+listed instead, block by block, each with where it was written.
 )";
 namespace {
 
@@ -29,6 +30,25 @@ std::vector<std::vector<std::string>> grid_of(const fuzzy::plot::RuleMap& map) {
   return grid;
 }
 
+/// A system without maps: its rules, block by block, each with where it was written.
+void print_rules(const fuzzy::System& system, bool markdown) {
+  for (std::size_t b = 0; b < system.blocks.size(); ++b) {
+    const auto& block = system.blocks[b];
+    const std::string name = block.name.empty() ? fmt::format("block {}", b + 1) : "block " + block.name;
+    fmt::print("{}{}: {} rules{}\n", b == 0 ? "" : "\n", markdown ? "**" + name + "**" : name, block.rules.size(),
+               block.enabled ? "" : " (disabled)");
+    if (markdown) fmt::print("\n| # | rule | written at |\n|---:|---|---|\n");
+    for (std::size_t r = 0; r < block.rules.size(); ++r) {
+      const auto& rule = block.rules[r];
+      const std::string text = fuzzy::rule_text(system, rule, fuzzy::Grouping::needed);
+      if (markdown)
+        fmt::print("| {} | {} | {} |\n", r + 1, text, rule.origin);
+      else
+        fmt::print("  {:>3}  {}  ({})\n", r + 1, text, rule.origin);
+    }
+  }
+}
+
 }  // namespace
 
 int run_table(Args args) {
@@ -36,20 +56,14 @@ int run_table(Args args) {
   const std::string path = command_line.file();
   const bool markdown = command_line.flag("--markdown");
   // The maps are printed only from a file that is right.
-  std::vector<fuzzy::plot::RuleMap> maps;
-  if (path.ends_with(".fll") || path.ends_with(".fis")) {
-    (void)load_system(path);
-    fmt::print(stderr, "{}: no rule maps: {} file holds rules only (fuzzc explain shows them)\n", path, path.ends_with(".fll") ? "an FLL" : "a FIS");
+  const fuzzy::System system = load_system(path);
+  const auto maps = path.ends_with(".fuzzy")
+                        ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); })
+                        : std::vector<fuzzy::plot::RuleMap>{};
+  if (maps.empty()) {
+    print_rules(system, markdown);
     return exit_ok;
   }
-  if (is_system_file(path)) {
-    const fuzzy::System system = load_system(path);
-    maps = rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); });
-  } else {
-    const fuzzy::Model model = load_model(path);
-    maps = rule_maps(path, [&](std::string_view name) { return model.output_index(name).value_or(0); });
-  }
-
   bool first = true;
   for (const auto& map : maps) {
     const auto grid = grid_of(map);

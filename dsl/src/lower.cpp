@@ -71,7 +71,7 @@ class Lowering {
     model_.source = source_.name;
     if (file.semantics) {
       diag_.error(file.semantics->position, fmt::format("this file means what {} computes (semantics {}); this command reads only "
-                                                        "files in fuzzc's own semantics so far (eval, explain, check, compile, ir, table, fmt, import and export read both)",
+                                                        "files in fuzzc's own semantics so far",
                                                         file.semantics->text == "matlab" ? "MATLAB's evalfis" : "fuzzylite", file.semantics->text));
       return std::nullopt;
     }

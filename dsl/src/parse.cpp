@@ -70,12 +70,10 @@ std::optional<System> load_system(const Source& source, Diagnostics& diagnostics
   if (source.name.ends_with(".fis")) return read_fis(source, diagnostics);
   auto file = parse(source, diagnostics);
   if (!file) return std::nullopt;
-  if (!file->semantics) {
-    diagnostics.error(file->system.position, "this file is in fuzzc's own semantics; only a file that declares 'semantics fuzzylite' "
-                                             "(or an .fll file) is read as a fuzzylite system");
-    return std::nullopt;
-  }
-  return lower_system(*file, source, diagnostics);
+  if (file->semantics) return lower_system(*file, source, diagnostics);
+  const auto model = lower(*file, source, diagnostics);
+  if (!model) return std::nullopt;
+  return to_system(*model);
 }
 
 bool is_system_file(const Source& source) {

@@ -1,5 +1,7 @@
 #include "fuzzy/engine/inference.hpp"
 
+#include "fuzzy/engine/pairwise.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,16 +15,8 @@ class Run {
   Run(const System& system, SystemTrace& trace, const TermContext& context)
       : system_(system), trace_(trace), context_(context) {}
 
-  /// An output term's activation so far: what a chained rule tests.
   double activation_of(std::size_t output, std::size_t term) const {
-    const SystemOutput& out = system_.outputs[output];
-    double result = 0.0;
-    for (const Activated& a : trace_.activated[output]) {
-      if (a.term != &out.terms[term]) continue;
-      result = out.aggregation == no_operator ? result + a.degree
-                                              : snorm_specs()[out.aggregation].apply(result, a.degree, context_.tolerance);
-    }
-    return result;
+    return term_activation(system_.outputs[output], trace_.activated[output], term, context_.tolerance);
   }
 
   double proposition(const Proposition& p) const {
@@ -112,6 +106,7 @@ class Run {
       return integral_defuzzifier_specs()[d.spec].defuzzify(samples, out.low, out.high, d.resolution, context_.tolerance);
     }
     if (d.family == Defuzzifier::Family::fis) return defuzzify_fis(o);
+    if (system_.semantics == Semantics::fuzzc) return defuzzify_by_term(o);
     // Automatic means Tsukamoto: fuzzylite infers the type from the first
     // activated term's wrapper, never a Constant, Linear or Function; for those
     // Tsukamoto's z is their membership at w, exactly TakagiSugeno's.
@@ -124,6 +119,20 @@ class Run {
       weights += w;
     }
     return weighted_defuzzifier_specs()[d.spec].averages ? sum / weights : sum;
+  }
+
+  /// fuzzc's: over the output's terms, each activated as its rules aggregate,
+  /// Σ act·value (terms whose value is not 0) and Σ act in pairwise order.
+  double defuzzify_by_term(std::size_t o) const {
+    const SystemOutput& out = system_.outputs[o];
+    std::vector<double> products, activations;
+    for (std::size_t t = 0; t < out.terms.size(); ++t) {
+      const double act = activation_of(o, t), value = out.terms[t].parameters[0];
+      if (value != 0.0) products.push_back(act * value);
+      activations.push_back(act);
+    }
+    const double num = pairwise_sum(std::span(products));
+    return weighted_defuzzifier_specs()[out.defuzzifier.spec].averages ? num / pairwise_sum(std::span(activations)) : num;
   }
 
   /// MATLAB's: Mamdani over the aggregated set; Sugeno over the fired rules,
@@ -162,6 +171,15 @@ class Run {
 
 }  // namespace
 
+double term_activation(const SystemOutput& output, std::span<const Activated> activated, std::size_t term, const Tolerance& tolerance) {
+  double result = 0.0;
+  for (const Activated& a : activated) {
+    if (a.term != &output.terms[term]) continue;
+    result = output.aggregation == no_operator ? result + a.degree : snorm_specs()[output.aggregation].apply(result, a.degree, tolerance);
+  }
+  return result;
+}
+
 SystemState initial_state(const System& system) {
   return {std::vector<double>(system.outputs.size(), std::nan("")), std::vector<double>(system.outputs.size(), std::nan(""))};
 }
@@ -185,7 +203,7 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
   for (auto& f : trace.fired) f.clear();
   if (trace.record_conditions) trace.conditions.resize(system.blocks.size());
 
-  const TermContext context{system.tolerance, trace.inputs, state.values};
+  const TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
   Run run(system, trace, context);
   for (std::size_t b = 0; b < system.blocks.size(); ++b)
     if (system.blocks[b].enabled) run.run_block(b);

@@ -48,7 +48,7 @@ std::vector<SystemWarning> warnings(const System& system) {
   std::vector<SystemWarning> out;
   // Linear and Function terms read variables; sets on an integrated output rarely do, and 0 stands in for them here.
   const std::vector<double> inputs(system.inputs.size(), 0.0), outputs(system.outputs.size(), 0.0);
-  const TermContext context{system.tolerance, inputs, outputs};
+  const TermContext context{system.tolerance, inputs, outputs, system.semantics};
   for (const SystemOutput& o : system.outputs) {
     if (o.defuzzifier.family == Defuzzifier::Family::weighted && o.defuzzifier.type != WeightedType::takagi_sugeno)
       for (const Term& t : o.terms)

@@ -629,8 +629,8 @@ bool same_meaning(const System& a, const System& b) {
     const auto forget = [](std::vector<Term>& terms) {
       for (auto& t : terms) t.formula.source.clear();
     };
-    for (auto& in : s.inputs) in.origin.clear(), in.description.clear(), forget(in.terms);
-    for (auto& out : s.outputs) out.origin.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);
+    for (auto& in : s.inputs) in.origin.clear(), in.unit.clear(), in.description.clear(), forget(in.terms);
+    for (auto& out : s.outputs) out.origin.clear(), out.unit.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);
     for (auto& block : s.blocks) {
       block.name.clear();
       block.origin.clear();

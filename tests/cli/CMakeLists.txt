@@ -162,8 +162,9 @@ fuzzc_cli_test(explain_fll EXIT 0
 fuzzc_cli_test(fll_elsewhere EXIT 1
   STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system"
   COMMAND $<TARGET_FILE:fuzzc> plot ${fuzzylite_examples}/mamdani/Laundry.fll -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.svg)
-fuzzc_cli_test(table_fll_has_no_maps EXIT 0
-  STDERR "Laundry.fll: no rule maps: an FLL file holds rules only \\(fuzzc explain shows them\\)"
+# A file without maps: its rules, each with where it was written.
+fuzzc_cli_test(table_fll_lists_rules EXIT 0
+  STDOUT "^block 1: 6 rules\n    1  if Load is small and Dirt is not high then Detergent is less_than_usual  \\([^)]*Laundry.fll:41\\)\n.*    5  if Detergent is usual or Detergent is less_than_usual then Cycle is short  \\([^)]*:45\\)\n"
   COMMAND $<TARGET_FILE:fuzzc> table ${fuzzylite_examples}/mamdani/Laundry.fll)
 fuzzc_cli_test(explain_imported_spelling EXIT 0
   STDOUT "block 1 \\(conjunction minimum, disjunction maximum, implication minimum, activation general\\): 2 of 6 rules fired"
@@ -288,7 +289,7 @@ fuzzc_cli_test(check_errors EXIT 1 STDOUT "segway.fuzzy: 0 errors.*conflicting_r
 
 # fuzzc explain: phi3 = L/2 with the rest at rest is Table 6, row Z: Z and PS at 0.5 each, 6 V.
 fuzzc_cli_test(explain EXIT 0
-  STDOUT "phi3 = 0.0055 \\[rad\\]:  N 0  Z 0.5  P 0.5.*4 of 162 rules fired.*line 72, Table 6: phi3 is P and phi3_dot is Z and vel_right is Z and curv is Z -> e_right is PS.*e_right = 6 \\(sum"
+  STDOUT "phi3 = 0.0055 \\[rad\\]:  N 0  Z 0.5  P 0.5.*4 of 162 rules fired \\(conjunction min\\)\n  0.5  .*if phi3 is P and phi3_dot is Z and vel_right is Z and curv is Z then e_right is PS  \\(line 72, Table 6\\)\n            phi3 is P = 0.5, phi3_dot is Z = 1.*e_right \\[V\\]: activations \\(max\\)\n.*  PS     = 12       0.5\n.*e_right = 6 \\(sum"
   COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0.0055 --set phi3_dot=0 --set vel_right=0 --set vel_left=0 --set curv=0)
 fuzzc_cli_test(explain_missing_input EXIT 2 STDERR "give every input; missing --set curv=..."
   COMMAND $<TARGET_FILE:fuzzc> explain ${segway} --set phi3=0 --set phi3_dot=0 --set vel_right=0 --set vel_left=0)

@@ -11,7 +11,6 @@
 
 #include "../points.hpp"
 #include "../support.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 #include "c_evaluate.h"
 #include "segway.hpp"
 #include "segway_float.hpp"
@@ -73,11 +72,11 @@ TEST_CASE("the fixed-point headers stay within their stated bounds of the double
   // Q15 carries 2^-15 of each scale: memberships within half a step, the
   // quotient truncated, the output scale 24 V: 0.73 mV a step. The largest
   // differences seen on these points are 1.2 mV and 0.019 µV; the bounds leave room.
-  const auto model = test::segway_model();
+  test::Reference interpreter(test::segway_model());
   double worst15 = 0, worst31 = 0;
   std::size_t points = 0;
   const auto visit = [&](const std::vector<double>& x) {
-    const auto reference = fuzzy::evaluate(model, x);
+    const auto reference = interpreter(x);
     double q15[2], q31[2];
     c_segway_q15_evaluate(x.data(), q15);
     c_segway_q31_evaluate(x.data(), q31);

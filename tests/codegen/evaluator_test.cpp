@@ -10,7 +10,6 @@
 #include <random>
 
 #include "../support.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 TEST_CASE("the evaluator equals the interpreter for each operator triple", "[evaluator]") {
   const auto [conjunction, aggregation, defuzzifier] = GENERATE(table<std::string, std::string, std::string>({
@@ -37,11 +36,12 @@ if a is M then y is P
 )",
                                                   conjunction, aggregation, defuzzifier));
   fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  test::Reference reference(model);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-4.0, 4.0);
   for (int n = 0; n < 20'000; ++n) {
     const std::vector<double> x{u(rng), u(rng), n % 97 == 0 ? std::nan("") : u(rng)};
-    const auto expected = fuzzy::evaluate(model, x);
+    const auto expected = reference(x);
     const auto got = evaluator.evaluate(x);
     for (std::size_t o = 0; o < 2; ++o) {
       INFO(conjunction << "/" << aggregation << "/" << defuzzifier << " output " << o << " at " << x[0] << ", " << x[1] << ", " << x[2]);

@@ -11,7 +11,6 @@
 #include "../support.hpp"
 #include "everything.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 #include "mirrored.hpp"
 #include "partial.hpp"
 #include "segway.hpp"
@@ -41,11 +40,12 @@ void for_each_segway_point(F&& visit) {
 TEST_CASE("generated header == interpreter == evaluator, bit for bit, on the thesis's controller", "[codegen][segway]") {
   const auto model = test::segway_model();
   fuzzy::Evaluator evaluator(fuzzy::compile(model));
-  fuzzy::Trace trace;
+  test::Reference reference(model);
+  const auto& trace = reference.trace();
   std::vector<double> in_process(2);
   std::size_t points = 0, mismatches = 0;
   for_each_segway_point([&](const std::vector<double>& x) {
-    fuzzy::evaluate(model, x, trace);
+    reference(x);
     evaluator.evaluate(x, in_process);
     const auto header = segway::evaluate(segway::Inputs{x[0], x[1], x[2], x[3], x[4]});
     const bool ok = same_bits(header.e_right, trace.outputs[0]) && same_bits(header.e_left, trace.outputs[1]) &&
@@ -63,10 +63,11 @@ TEST_CASE("the float header stays within 2e-5 V of the interpreter", "[codegen][
   // Float memberships carry ~6e-8 relative error, which the 48 V span of the
   // singletons scales to a few microvolts: 5.0e-6 V was the largest seen.
   const auto model = test::segway_model();
-  fuzzy::Trace trace;
+  test::Reference reference(model);
+  const auto& trace = reference.trace();
   double worst = 0.0;
   for_each_segway_point([&](const std::vector<double>& x) {
-    fuzzy::evaluate(model, x, trace);
+    reference(x);
     const auto f = segway_float::evaluate(segway_float::Inputs{static_cast<float>(x[0]), static_cast<float>(x[1]),
                                                                static_cast<float>(x[2]), static_cast<float>(x[3]),
                                                                static_cast<float>(x[4])});
@@ -123,8 +124,9 @@ void check_model(const std::string& file, Evaluate&& header) {
   const auto source = fuzzy::dsl::read_source(test::repository_path("tests/dsl/cases/good/" + file));
   const auto model = test::model_from(source.text, file);
   fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  test::Reference reference(model);
   for (const auto& x : random_inputs(model, 5000)) {
-    const auto expected = fuzzy::evaluate(model, x);
+    const auto expected = reference(x);
     const auto generated = header(x);
     const auto in_process = evaluator.evaluate(x);
     for (std::size_t o = 0; o < expected.size(); ++o) {

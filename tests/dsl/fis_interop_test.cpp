@@ -20,7 +20,6 @@
 #include "../support.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/export.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 namespace {
 
@@ -42,10 +41,7 @@ std::vector<std::vector<double>> octave_evalfis(const fuzzy::Model& model, const
   return outputs;
 }
 
-bool some_rule_fired(const fuzzy::Trace& trace, std::size_t output) {
-  const auto& a = trace.activations[output];
-  return std::any_of(a.begin(), a.end(), [](double x) { return x > 0; });
-}
+bool some_rule_fired(const fuzzy::SystemTrace& trace, std::size_t output) { return !trace.activated[output].empty(); }
 
 }  // namespace
 
@@ -63,10 +59,11 @@ TEST_CASE("Octave's evalfis running the FIS export of the thesis's rules agrees 
   REQUIRE(points.size() == 160);
   const auto fis = octave_evalfis(model, points);
 
-  fuzzy::Trace trace;
+  test::Reference reference(model);
+  const auto& trace = reference.trace();
   double worst = 0, worst_thesis = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
-    fuzzy::evaluate(model, points[p], trace);
+    reference(points[p]);
     const auto& x = points[p];
     const auto thesis = oracle::anexo_b({x[0], x[1], x[2], x[3], x[4]});
     REQUIRE(fis[p].size() == 2);
@@ -92,10 +89,11 @@ TEST_CASE("Octave's evalfis agrees with fuzzc on product, sum, weighted sum, tra
   for (const double t : {-10.0, 0.0, 5.0, 10.0, 20.0, 30.0, 40.0, 40.5}) candidates.push_back({t, 20.0, 60.0});
   // The map leaves holes; where an output fires no rule, fuzzc gives its
   // default and Octave's toolkit stops with an error, so those points stay out.
-  fuzzy::Trace trace;
+  test::Reference reference(model);
+  const auto& trace = reference.trace();
   std::vector<std::vector<double>> points;
   for (const auto& x : candidates) {
-    fuzzy::evaluate(model, x, trace);
+    reference(x);
     bool all_fired = true;
     for (std::size_t o = 0; o < model.outputs.size(); ++o) all_fired = all_fired && some_rule_fired(trace, o);
     if (all_fired) points.push_back(x);
@@ -105,7 +103,7 @@ TEST_CASE("Octave's evalfis agrees with fuzzc on product, sum, weighted sum, tra
 
   double worst = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
-    fuzzy::evaluate(model, points[p], trace);
+    reference(points[p]);
     REQUIRE(fis[p].size() == model.outputs.size());
     for (std::size_t o = 0; o < model.outputs.size(); ++o)
       worst = std::max(worst, std::abs(fis[p][o] - trace.outputs[o]) / std::max(1.0, std::abs(trace.outputs[o])));

@@ -14,7 +14,6 @@
 #include "../support.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/export.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 TEST_CASE("fuzzylite running the FLL export agrees with fuzzc and with Anexo B", "[export][fll]") {
   if (std::system("command -v fuzzylite > /dev/null 2>&1") != 0) {
@@ -46,7 +45,8 @@ TEST_CASE("fuzzylite running the FLL export agrees with fuzzc and with Anexo B",
                                           dir.string());
   REQUIRE(std::system(command.c_str()) == 0);
   std::ifstream out(dir / "out.fld");
-  fuzzy::Trace trace;
+  test::Reference reference(model);
+  const auto& trace = reference.trace();
   double worst = 0, worst_thesis = 0;
   std::size_t worst_row = 0;
   std::size_t rows = 0;
@@ -54,7 +54,7 @@ TEST_CASE("fuzzylite running the FLL export agrees with fuzzc and with Anexo B",
     std::istringstream values(line);
     double right = 0, left = 0;
     values >> right >> left;
-    fuzzy::evaluate(model, points[rows], trace);
+    reference(points[rows]);
     const auto thesis = oracle::anexo_b({points[rows][0], points[rows][1], points[rows][2], points[rows][3], points[rows][4]});
     const double gap = std::max(std::abs(right - trace.outputs[0]), std::abs(left - trace.outputs[1]));
     if (gap > worst) worst = gap, worst_row = rows;

@@ -96,7 +96,7 @@ double trapz_centroid(const std::vector<double>& x, const std::vector<double>& y
 /// Octave's linspace grid, integrated by trapz.
 double octave_mamdani(const fuzzy::System& system, const fuzzy::SystemTrace& trace, const fuzzy::SystemState& state, std::size_t o) {
   const auto& out = system.outputs[o];
-  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
+  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
   const fuzzy::AggregatedSet set{trace.activated[o], out.aggregation, &context};
   std::vector<double> x, y;
   const int n = fuzzy::dsl::fis_sample_points;
@@ -113,7 +113,7 @@ double octave_mamdani(const fuzzy::System& system, const fuzzy::SystemTrace& tra
 double octave_sugeno(const fuzzy::System& system, const fuzzy::SystemTrace& trace, const fuzzy::SystemState& state, std::size_t o, bool& merged) {
   const auto& out = system.outputs[o];
   REQUIRE(out.aggregation != fuzzy::no_operator);  // the examples all give an AggMethod
-  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values};
+  const fuzzy::TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
   std::map<double, double> at;  // value -> merged degree
   merged = false;
   for (const auto& a : trace.activated[o]) {

@@ -14,7 +14,6 @@
 #include "../support.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/csv.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 using Catch::Matchers::WithinAbs;
 
@@ -23,12 +22,12 @@ namespace {
 constexpr double tolerance = 1e-12;
 oracle::AnexoBOutputs thesis(const std::vector<double>& x) { return oracle::anexo_b({x[0], x[1], x[2], x[3], x[4]}); }
 
-void check_against_thesis(const fuzzy::Model& model, const std::vector<double>& x, fuzzy::Trace& trace) {
-  fuzzy::evaluate(model, x, trace);
+void check_against_thesis(test::Reference& reference, const std::vector<double>& x) {
+  const auto& y = reference(x);
   const auto expected = thesis(x);
-  if (std::abs(trace.outputs[0] - expected.outputd) > tolerance || std::abs(trace.outputs[1] - expected.outpute) > tolerance) {
+  if (std::abs(y[0] - expected.outputd) > tolerance || std::abs(y[1] - expected.outpute) > tolerance) {
     FAIL_CHECK(fmt::format("at ({}, {}, {}, {}, {}): ours ({}, {}), Anexo B ({}, {})", x[0], x[1], x[2], x[3], x[4],
-                           trace.outputs[0], trace.outputs[1], expected.outputd, expected.outpute));
+                           y[0], y[1], expected.outputd, expected.outpute));
   }
 }
 
@@ -56,20 +55,18 @@ TEST_CASE("segway.fuzzy declares the thesis's controller", "[segway]") {
 }
 
 TEST_CASE("segway.fuzzy equals Anexo B on a grid through every breakpoint", "[segway][oracle]") {
-  const auto model = test::segway_model();
-  fuzzy::Trace trace;
+  test::Reference reference(test::segway_model());
   std::size_t points = 0;
   test::for_each_probe_point([&](const std::vector<double>& x) {
-    check_against_thesis(model, x, trace);
+    check_against_thesis(reference, x);
     ++points;
   });
   CHECK(points >= 10'000);
 }
 
 TEST_CASE("segway.fuzzy equals Anexo B at random points well beyond the limits", "[segway][oracle]") {
-  const auto model = test::segway_model();
-  fuzzy::Trace trace;
-  for (const auto& x : test::random_points(20'000)) check_against_thesis(model, x, trace);
+  test::Reference reference(test::segway_model());
+  for (const auto& x : test::random_points(20'000)) check_against_thesis(reference, x);
 }
 
 TEST_CASE("the golden map outputs agree with Anexo B", "[segway][golden]") {
@@ -98,9 +95,9 @@ TEST_CASE("a byte-order mark and CRLF line ends give the same model", "[segway]"
     CHECK(windows.rules[r].conditions == plain.rules[r].conditions);
     CHECK(windows.rules[r].term == plain.rules[r].term);
   }
+  test::Reference from_windows(windows), from_plain(plain);
   for (const double phi3 : {-0.02, -0.004, 0.0, 0.007})
-    CHECK(fuzzy::evaluate(windows, std::vector{phi3, 0.01, -0.2, 0.3, 0.05}) ==
-          fuzzy::evaluate(plain, std::vector{phi3, 0.01, -0.2, 0.3, 0.05}));
+    CHECK(from_windows(std::vector{phi3, 0.01, -0.2, 0.3, 0.05}) == from_plain(std::vector{phi3, 0.01, -0.2, 0.3, 0.05}));
 }
 
 TEST_CASE("rules/segway_tuned.fuzzy is the thesis's controller with other numbers: the same terms, shapes and rules", "[segway][tuned]") {

@@ -11,7 +11,7 @@
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/program.hpp"
 
 int main(int argc, char** argv) {
@@ -32,11 +32,13 @@ int main(int argc, char** argv) {
   const auto rows = fuzzy::csv::numbers(fuzzy::csv::parse(points.text), names);
 
   fuzzy::Evaluator evaluator(fuzzy::compile(*model));
+  const fuzzy::System system = fuzzy::to_system(*model);
+  fuzzy::SystemState state = fuzzy::initial_state(system);
   std::string out;
   for (const auto& name : names) out += name + ",";
   for (const auto& output : model->outputs) out += output.name + (&output == &model->outputs.back() ? "\n" : ",");
   for (const auto& row : rows) {
-    const std::vector<double> reference = fuzzy::evaluate(*model, row);
+    const std::vector<double> reference = fuzzy::evaluate(system, row, state);
     const std::vector<double> flat = evaluator.evaluate(row);
     for (std::size_t o = 0; o < reference.size(); ++o) {
       if (!(reference[o] == flat[o]) && !(reference[o] != reference[o] && flat[o] != flat[o])) {

@@ -1,5 +1,3 @@
-#include "fuzzy/engine/interpreter.hpp"
-
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -45,20 +43,21 @@ TEST_CASE("each operator combination, worked by hand", "[interpreter]") {
   }));
   INFO(operators);
   const auto model = test::model_from(two_input_model(operators));
-  const auto y = fuzzy::evaluate(model, std::vector{0.8, 0.4});
+  const auto y = test::Reference(model)(std::vector{0.8, 0.4});
   CHECK_THAT(y.at(0), WithinAbs(expected, 1e-15));
 }
 
 TEST_CASE("the trace holds every intermediate value", "[interpreter]") {
-  const auto model = test::model_from(two_input_model(""));
-  fuzzy::Trace trace;
-  fuzzy::evaluate(model, std::vector{0.8, 0.4}, trace);
-  CHECK_THAT(trace.memberships[0][1], WithinAbs(0.8, 1e-15));
-  CHECK_THAT(trace.memberships[1][0], WithinAbs(0.6, 1e-15));
-  REQUIRE(trace.strengths.size() == 3);
-  CHECK_THAT(trace.strengths[0], WithinAbs(0.4, 1e-15));
-  CHECK_THAT(trace.activations[0][0], WithinAbs(0.6, 1e-15));  // NEG
-  CHECK_THAT(trace.activations[0][1], WithinAbs(0.4, 1e-15));  // POS
+  test::Reference reference(test::model_from(two_input_model("")));
+  reference(std::vector{0.8, 0.4});
+  const auto& trace = reference.trace();
+  REQUIRE(trace.degrees.at(0).size() == 3);
+  CHECK_THAT(trace.degrees[0][0], WithinAbs(0.4, 1e-15));  // min(a is H 0.8, b is H 0.4)
+  CHECK_THAT(trace.degrees[0][1], WithinAbs(0.2, 1e-15));  // a is L
+  CHECK_THAT(trace.degrees[0][2], WithinAbs(0.6, 1e-15));  // b is L
+  const auto& y = reference.system().outputs[0];
+  CHECK_THAT(fuzzy::term_activation(y, trace.activated[0], 0, {}), WithinAbs(0.6, 1e-15));  // NEG
+  CHECK_THAT(fuzzy::term_activation(y, trace.activated[0], 1, {}), WithinAbs(0.4, 1e-15));  // POS
 }
 
 TEST_CASE("when no rule fires the output takes its default, NaN if none", "[interpreter]") {
@@ -67,12 +66,12 @@ TEST_CASE("when no rule fires the output takes its default, NaN if none", "[inte
   SECTION("no default: NaN") {
     const auto model = test::model_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
                                         "output y { POS = 3 }\nif a is H and b is H then y is POS\n");
-    CHECK(std::isnan(fuzzy::evaluate(model, inputs).at(0)));
+    CHECK(std::isnan(test::Reference(model)(inputs).at(0)));
   }
   SECTION("a default") {
     const auto model = test::model_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
                                         "output y { POS = 3 default = 7.5 }\nif a is H and b is H then y is POS\n");
-    CHECK(fuzzy::evaluate(model, inputs).at(0) == 7.5);
+    CHECK(test::Reference(model)(inputs).at(0) == 7.5);
   }
 }
 
@@ -80,28 +79,28 @@ TEST_CASE("a NaN input fires none of the rules that test it", "[interpreter]") {
   const auto model = test::model_from(two_input_model("", "default = 100"));
   SECTION("the other input's rules still fire") {
     // Only 'b is L' (0.6) can fire: y = NEG.
-    CHECK_THAT(fuzzy::evaluate(model, std::vector{quiet_nan, 0.4}).at(0), WithinAbs(-1.0, 1e-15));
+    CHECK_THAT(test::Reference(model)(std::vector{quiet_nan, 0.4}).at(0), WithinAbs(-1.0, 1e-15));
   }
-  SECTION("nothing fires: the default") { CHECK(fuzzy::evaluate(model, std::vector{quiet_nan, quiet_nan}).at(0) == 100.0); }
+  SECTION("nothing fires: the default") { CHECK(test::Reference(model)(std::vector{quiet_nan, quiet_nan}).at(0) == 100.0); }
 }
 
 TEST_CASE("infinite inputs saturate the shoulders", "[interpreter]") {
   const auto model = test::model_from(two_input_model(""));
-  CHECK(fuzzy::evaluate(model, std::vector{infinity, infinity}).at(0) == 3.0);
-  CHECK(fuzzy::evaluate(model, std::vector{-infinity, infinity}).at(0) == -1.0);
-  CHECK(fuzzy::evaluate(model, std::vector{1e300, 1e300}) == fuzzy::evaluate(model, std::vector{infinity, infinity}));
+  CHECK(test::Reference(model)(std::vector{infinity, infinity}).at(0) == 3.0);
+  CHECK(test::Reference(model)(std::vector{-infinity, infinity}).at(0) == -1.0);
+  CHECK(test::Reference(model)(std::vector{1e300, 1e300}) == test::Reference(model)(std::vector{infinity, infinity}));
 }
 
 TEST_CASE("the thesis's weighted average counts Z in the denominator", "[interpreter][segway]") {
   // phi3 = L/2: phi3 is Z 0.5 and P 0.5; all else 0, so Z. Table 6, row Z: phi3 Z -> Z, phi3 P -> PS.
   // (0.5 * 0 + 0.5 * 12) / (0.5 + 0.5) = 6; without Z in the denominator it would be 12.
   const auto model = test::segway_model();
-  const auto y = fuzzy::evaluate(model, std::vector{0.0055, 0.0, 0.0, 0.0, 0.0});
+  const auto y = test::Reference(model)(std::vector{0.0055, 0.0, 0.0, 0.0, 0.0});
   CHECK_THAT(y.at(0), WithinAbs(6.0, 1e-12));
   CHECK_THAT(y.at(1), WithinAbs(6.0, 1e-12));
 }
 
 TEST_CASE("a wrong number of inputs is refused", "[interpreter]") {
   const auto model = test::model_from(two_input_model(""));
-  CHECK_THROWS_AS(fuzzy::evaluate(model, std::vector{1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(test::Reference(model)(std::vector{1.0}), std::invalid_argument);
 }

@@ -24,7 +24,6 @@
 #include "fuzzy/engine/evaluator.hpp"
 #include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 
 namespace {
 
@@ -71,7 +70,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Inputs from the file's own breakpoints, a little off them, and the special values.
   const double specials[] = {0.0, -0.0, 1e300, -1e300, INFINITY, -INFINITY, NAN};
   std::vector<double> x(model->inputs.size()), expected, got(model->outputs.size());
-  fuzzy::Trace trace;
+  const fuzzy::System system = fuzzy::to_system(*model);
+  fuzzy::SystemState state = fuzzy::initial_state(system);
+  fuzzy::SystemTrace trace;
   for (std::size_t round = 0; round < 12; ++round) {
     for (std::size_t i = 0; i < x.size(); ++i) {
       const auto& terms = model->inputs[i].terms;
@@ -79,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       x[i] = round < 5 ? (bp.empty() ? 0.0 : bp[round % bp.size()] * (1 + 1e-9 * static_cast<double>(round)))
                        : specials[(round + i) % 7];
     }
-    fuzzy::evaluate(*model, x, trace);
+    fuzzy::evaluate(system, x, state, trace);
     evaluator.evaluate(x, got);
     for (std::size_t o = 0; o < got.size(); ++o)
       if (!same_bits(got[o], trace.outputs[o])) std::abort();

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "../support.hpp"
-#include "fuzzy/engine/interpreter.hpp"
 #include "fuzzy/plot/model_plots.hpp"
 #include "png.hpp"
 #include "png_reader.hpp"
@@ -31,11 +30,12 @@ TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") 
   fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0, 0.3, -0.2, 0.1}, 41};
   const auto maps = fuzzy::plot::surfaces(model, request);
   REQUIRE(maps.size() == 2);
+  test::Reference reference(model);
   for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
     std::vector<double> x = request.inputs;
     x[0] = maps[0].x.low + (maps[0].x.high - maps[0].x.low) * static_cast<double>(i) / 40;
     x[1] = maps[0].y.low + (maps[0].y.high - maps[0].y.low) * static_cast<double>(j) / 40;
-    const auto y = fuzzy::evaluate(model, x);
+    const auto y = reference(x);
     CHECK(maps[0].values[j * 41 + i] == y[0]);
     CHECK(maps[1].values[j * 41 + i] == y[1]);
   }

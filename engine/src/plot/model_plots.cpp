@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/interpreter.hpp"
+#include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/program.hpp"
 
 namespace fuzzy::plot {
@@ -185,12 +185,15 @@ std::string maps_svg(const Model& model, const std::vector<RuleMap>& maps) {
 }
 
 std::string explain_svg(const Model& model, const std::vector<double>& inputs, std::size_t rule_rows) {
-  Trace trace;
-  evaluate(model, inputs, trace);
+  const System system = to_system(model);
+  SystemState state = initial_state(system);
+  SystemTrace trace;
+  evaluate(system, inputs, state, trace);
+  const std::vector<double>& strengths = trace.degrees.at(0);
   std::vector<std::size_t> fired;
   for (std::size_t r = 0; r < model.rules.size(); ++r)
-    if (trace.strengths[r] > 0) fired.push_back(r);
-  std::stable_sort(fired.begin(), fired.end(), [&](auto a, auto b) { return trace.strengths[a] > trace.strengths[b]; });
+    if (strengths[r] > 0) fired.push_back(r);
+  std::stable_sort(fired.begin(), fired.end(), [&](auto a, auto b) { return strengths[a] > strengths[b]; });
   const std::size_t shown = std::min(fired.size(), rule_rows);
 
   const std::size_t columns = model.inputs.size() + 1;
@@ -204,7 +207,7 @@ std::string explain_svg(const Model& model, const std::vector<double>& inputs, s
         continue;
       }
       const auto& term = input.terms[rule.conditions[i]];
-      const double degree = trace.memberships[i][rule.conditions[i]];
+      const double degree = membership(term.ramps, inputs[i]);
       const Interval view = view_of(input);
       Panel p = panel(fmt::format("{} is {}: {:.3g}", input.name, term.name, degree), k + 1 == shown ? with_unit(input.name, input.unit) : "", "");
       p.x_range = view;
@@ -229,9 +232,9 @@ std::string explain_svg(const Model& model, const std::vector<double>& inputs, s
     const auto& output = model.outputs[rule.output];
     const auto& concluded = output.terms[rule.term];
     // "line 72, Table 6: phi3 is Z and ..." -> "line 72, Table 6": the panels above say the rest.
-    Panel p = panel(fmt::format("{} is {}: {:.3g}", output.name, concluded.name, trace.strengths[fired[k]]),
+    Panel p = panel(fmt::format("{} is {}: {:.3g}", output.name, concluded.name, strengths[fired[k]]),
                     rule.origin.substr(0, rule.origin.find(':')), "",
-                    {stems("#1e8449", {concluded.value}, {trace.strengths[fired[k]]}, 2.5)});
+                    {stems("#1e8449", {concluded.value}, {strengths[fired[k]]}, 2.5)});
     p.x_range = values_view(output);
     p.y_range = Interval{0, 1.05};
     panels.push_back(std::move(p));
@@ -242,9 +245,10 @@ std::string explain_svg(const Model& model, const std::vector<double>& inputs, s
     p.x_range = values_view(output);
     p.y_range = Interval{0, 1.05};
     for (std::size_t t = 0; t < output.terms.size(); ++t) {
-      if (!(trace.activations[o][t] > 0)) continue;
-      p.series.push_back(stems("#1e8449", {output.terms[t].value}, {trace.activations[o][t]}, 2.5));
-      p.annotations.push_back(Annotation{output.terms[t].value, trace.activations[o][t], output.terms[t].name, "#1e8449"});
+      const double activation = term_activation(system.outputs[o], trace.activated[o], t, system.tolerance);
+      if (!(activation > 0)) continue;
+      p.series.push_back(stems("#1e8449", {output.terms[t].value}, {activation}, 2.5));
+      p.annotations.push_back(Annotation{output.terms[t].value, activation, output.terms[t].name, "#1e8449"});
     }
     p.series.push_back(line(input_marker, {trace.outputs[o], trace.outputs[o]}, {0, 1.05}, 2.0));
     panels.push_back(std::move(p));

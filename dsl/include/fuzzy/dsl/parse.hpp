@@ -26,11 +26,12 @@ namespace fuzzy::dsl {
 
 /// What any readable file means as a System: an FLL file (by its `.fll`
 /// extension) as fuzzylite reads it, a FIS file (`.fis`) as MATLAB's evalfis
-/// means it, a .fuzzy file under `semantics fuzzylite`.
-/// A .fuzzy file in fuzzc's own semantics is an error here (a Model, not a System).
+/// means it, a .fuzzy file under `semantics fuzzylite` or `matlab`, and any other
+/// .fuzzy file in fuzzc's own semantics (Semantics::fuzzc, through its Model).
 [[nodiscard]] std::optional<System> load_system(const Source& source, Diagnostics& diagnostics);
 
-/// Whether a file is read as a System: .fll, .fis, or a .fuzzy file that declares `semantics fuzzylite`.
+/// Whether a file means what another tool computes: .fll, .fis, or a .fuzzy
+/// file that declares a `semantics` (the commands that read only a Model refuse it).
 [[nodiscard]] bool is_system_file(const Source& source);
 
 }  // namespace fuzzy::dsl

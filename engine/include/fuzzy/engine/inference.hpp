@@ -46,6 +46,12 @@ struct SystemTrace {
   std::vector<std::vector<std::vector<double>>> conditions;
 };
 
+/// The activation of the output's term `term` from what was `activated` for
+/// it: the output's aggregation over them (their sum without one), from 0.
+/// What a chained rule tests, and under fuzzc semantics what is averaged.
+[[nodiscard]] double term_activation(const SystemOutput& output, std::span<const Activated> activated, std::size_t term,
+                                     const Tolerance& tolerance);
+
 /// Evaluates `system` at `inputs` (one per input, declaration order),
 /// advancing `state`. Throws std::invalid_argument on a size mismatch.
 void evaluate(const System& system, std::span<const double> inputs, SystemState& state, SystemTrace& trace);

@@ -12,6 +12,7 @@
 
 #include "fuzzy/engine/operators.hpp"
 #include "fuzzy/engine/shapes.hpp"
+#include "fuzzy/engine/system.hpp"
 
 namespace fuzzy {
 
@@ -74,5 +75,10 @@ struct Model {
   [[nodiscard]] std::optional<std::size_t> input_index(std::string_view name) const noexcept;
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
 };
+
+/// The model as a System in fuzzc's semantics (Semantics::fuzzc): each shape
+/// as the fuzzylite class its ShapeSpec names, each singleton a Constant, one
+/// rule block whose rules conjoin their conditions in input order.
+[[nodiscard]] System to_system(const Model& model);
 
 }  // namespace fuzzy

@@ -26,6 +26,24 @@ namespace fuzzy {
 
 inline constexpr std::size_t no_operator = std::numeric_limits<std::size_t>::max();
 
+/// Whose meaning a system has. fuzzylite: Engine::process, as the interpreter's
+/// header says. matlab: MATLAB's evalfis for a FIS (its readers set the
+/// tolerance to 0, every comparison exact, and each output's default to the
+/// middle of its range): when no rule of the system fires, every output takes
+/// its default; otherwise every output is defuzzified, even one that no fired
+/// rule concludes (an empty set: the defuzzifier says what that gives). A
+/// conclusion's hedges (Octave's codes) start from the rule's firing degree,
+/// not from what the conclusions before it made of it.
+/// fuzzc: the thesis's controller, a .fuzzy file without a `semantics` line
+/// (tolerance 0). Input terms are Triangle, Trapezoid or Ramp, each computed as
+/// clamp(min(r0(x), r1(x)), 0, 1) with ramps r(x) = (x - anchor) · slope whose
+/// slopes are reciprocals (fuzzy/engine/shapes.hpp), so NaN belongs to no term.
+/// Outputs hold Constant terms; each term's activation is its aggregation (or
+/// the sum) over the rules concluding it, in file order, and the weighted
+/// average or sum runs over terms, not rules: Σ act·value (terms whose value
+/// is not 0) and Σ act, each added in pairwise order (fuzzy/engine/pairwise.hpp).
+enum class Semantics : unsigned char { fuzzylite, matlab, fuzzc };
+
 struct Term;
 
 /// What a term's value may depend on beyond its argument: Linear reads the
@@ -34,7 +52,12 @@ struct TermContext {
   Tolerance tolerance;
   std::span<const double> inputs;
   std::span<const double> outputs;
+  Semantics semantics = Semantics::fuzzylite;
 };
+
+/// A fuzzc input term's membership: clamp(min(r0(x), r1(x)), 0, 1), its ramps
+/// those of the shape it was written as (Triangle, Trapezoid, Ramp).
+[[nodiscard]] double fuzzc_membership(const Term& term, double x);
 
 /// How a term class takes its parameters.
 enum class TermArity : unsigned char {
@@ -70,6 +93,7 @@ struct Term {
   Formula formula;                 ///< TermArity::formula only
 
   [[nodiscard]] double membership(double x, const TermContext& context) const {
+    if (context.semantics == Semantics::fuzzc && !term_specs()[spec].takagi_sugeno) return fuzzc_membership(*this, x);
     return term_specs()[spec].membership(*this, x, context);
   }
   [[nodiscard]] double tsukamoto(double w, double low, double high, const TermContext& context) const {
@@ -240,6 +264,7 @@ struct Defuzzifier {
 
 struct SystemInput {
   std::string name;
+  std::string unit;  ///< fuzzc semantics: as the file gives it, else empty
   std::string description;
   std::string origin;  ///< where it was declared, e.g. "Laundry.fll:2"
   bool enabled = true;
@@ -252,6 +277,7 @@ struct SystemInput {
 
 struct SystemOutput {
   std::string name;
+  std::string unit;
   std::string description;
   std::string origin;
   bool enabled = true;
@@ -315,16 +341,6 @@ struct RuleBlock {
   std::vector<SystemRule> rules;
   bool operator==(const RuleBlock&) const = default;
 };
-
-/// Whose meaning a system has. fuzzylite: Engine::process, as the interpreter's
-/// header says. matlab: MATLAB's evalfis for a FIS (its readers set the
-/// tolerance to 0, every comparison exact, and each output's default to the
-/// middle of its range): when no rule of the system fires, every output takes
-/// its default; otherwise every output is defuzzified, even one that no fired
-/// rule concludes (an empty set: the defuzzifier says what that gives). A
-/// conclusion's hedges (Octave's codes) start from the rule's firing degree,
-/// not from what the conclusions before it made of it.
-enum class Semantics : unsigned char { fuzzylite, matlab };
 
 struct System {
   std::string name;
