@@ -32,7 +32,7 @@ target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
 # fuzzc_plot — SVG figures: the simulator's plots and a rule file's pictures.
 # Used by fuzzc and segway-sim; not installed.
 find_package(ZLIB REQUIRED)
-add_library(fuzzc_plot src/plot/svg.cpp src/plot/png.cpp src/plot/model_plots.cpp)
+add_library(fuzzc_plot src/plot/svg.cpp src/plot/png.cpp src/plot/plots.cpp)
 add_library(fuzzc::plot ALIAS fuzzc_plot)
 target_link_libraries(fuzzc_plot PUBLIC fuzzc::engine PRIVATE fmt::fmt ZLIB::ZLIB)
 

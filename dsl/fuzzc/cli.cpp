@@ -10,6 +10,8 @@
 
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/output_file.hpp"
+#include "fuzzy/engine/system_checks.hpp"
+#include "fuzzy/plot/plots.hpp"
 
 namespace fuzzc {
 
@@ -63,24 +65,14 @@ std::vector<double> every_input(const std::vector<std::string>& names, std::stri
   return x;
 }
 
-namespace {
-std::vector<std::string> input_names(const fuzzy::Model& model) {
+std::vector<std::string> names_of(const std::vector<fuzzy::SystemInput>& inputs) {
   std::vector<std::string> names;
-  for (const auto& in : model.inputs) names.push_back(in.name);
+  for (const auto& in : inputs) names.push_back(in.name);
   return names;
 }
-}  // namespace
 
-std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
-  return input_settings(input_names(model), model.system, line, command);
-}
-
-std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command) {
-  return every_input(input_names(model), model.system, line, command);
-}
-
-double held_value(const fuzzy::InputVariable& input) {
-  const fuzzy::Range e = fuzzy::extent(input);
+double held_value(const fuzzy::System& system, const fuzzy::SystemInput& input) {
+  const fuzzy::plot::Interval e = fuzzy::plot::input_span(system, input);
   return e.low <= 0 && 0 <= e.high ? 0.0 : (e.low + e.high) / 2;
 }
 
@@ -96,7 +88,7 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
 
 fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
   // The commands that read every file, as the refusals below list them.
-  static constexpr std::string_view every_file = "check, eval, explain, table, compile, ir, fmt, import and export read every file";
+  static constexpr std::string_view every_file = "check, eval, explain, table, plot, report, compile, ir, fmt, import and export read every file";
   if (path.ends_with(".fll") || path.ends_with(".fis")) {
     fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} system ({})\n",
                path, path.ends_with(".fll") ? "FLL" : "FIS", path.ends_with(".fll") ? "fuzzylite" : "MATLAB", every_file);
@@ -124,13 +116,18 @@ bool is_system_file(const std::string& path) {
   }
 }
 
-fuzzy::System load_system(const std::string& path) {
+fuzzy::System load_system(const std::string& path, std::vector<std::string>* warnings) {
   const auto source = read_or_report(path);
   if (!source) throw InputError(path);
   fuzzy::dsl::Diagnostics diagnostics;
   auto system = fuzzy::dsl::load_system(*source, diagnostics);
   report(*source, diagnostics);
   if (!system) throw InputError(path);
+  if (warnings) {
+    for (const auto& d : diagnostics.items())
+      if (d.severity == fuzzy::dsl::Severity::warning) warnings->push_back(fuzzy::dsl::format(*source, d));
+    for (const auto& w : fuzzy::warnings(*system)) warnings->push_back(fmt::format("{}: warning: {}", w.origin, w.message));
+  }
   return std::move(*system);
 }
 

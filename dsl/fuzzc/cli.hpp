@@ -58,8 +58,9 @@ bool is_system_file(const std::string& path);
 void report_at_origin(const std::string& origin, const std::string& fallback_file, const std::string& message);
 
 /// Reads any file as a System (fuzzy::dsl::load_system), printing every diagnostic;
-/// throws InputError when there was an error.
-fuzzy::System load_system(const std::string& path);
+/// throws InputError when there was an error. With `warnings`, also appends
+/// there every warning `fuzzc check` gives (without colour).
+fuzzy::System load_system(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// fuzzy::write_atomically, printing why it failed: exit_ok, or exit_bad_input after the message.
 int write_or_report(const std::string& path, const std::string& text);
@@ -89,23 +90,22 @@ class CommandLine {
   std::vector<std::string> positional_;
 };
 
-/// The values of `--set INPUT=VALUE` (nan and inf accepted), one per input of
-/// `model` in declaration order, NaN where none was given. Throws UsageError
-/// naming `command` for a malformed setting or a name that is not an input.
-[[nodiscard]] std::vector<double> input_settings(const fuzzy::Model& model, const CommandLine& line, std::string_view command);
-
-/// input_settings, requiring every input to be set.
-[[nodiscard]] std::vector<double> every_input(const fuzzy::Model& model, const CommandLine& line, std::string_view command);
-
-/// The same for inputs named `names` of the system `system`.
+/// The values of `--set INPUT=VALUE` (nan and inf accepted), one per input
+/// named `names` of the system `system` in declaration order, NaN where none
+/// was given. Throws UsageError naming `command` for a malformed setting or a
+/// name that is not an input.
 [[nodiscard]] std::vector<double> input_settings(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
                                                  std::string_view command);
+/// input_settings, requiring every input to be set.
 [[nodiscard]] std::vector<double> every_input(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
                                               std::string_view command);
 
+/// The inputs' names, in declaration order.
+[[nodiscard]] std::vector<std::string> names_of(const std::vector<fuzzy::SystemInput>& inputs);
+
 /// The value an input is held at in a surface when none is given: 0, or the
-/// middle of its range when 0 lies outside it.
-[[nodiscard]] double held_value(const fuzzy::InputVariable& input);
+/// middle of where its terms matter (fuzzy::plot::input_span) when 0 lies outside.
+[[nodiscard]] double held_value(const fuzzy::System& system, const fuzzy::SystemInput& input);
 
 /// --resolution N (samples along each axis of a surface, 2 .. 4001), `fallback` when not given.
 [[nodiscard]] std::size_t resolution_option(const CommandLine& line, std::string_view command, std::size_t fallback);

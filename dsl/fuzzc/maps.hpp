@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzzy/plot/model_plots.hpp"
+#include "fuzzy/plot/plots.hpp"
 
 namespace fuzzc {
 

@@ -29,7 +29,7 @@ class Run {
     } else if (p.on_output) {
       mu = activation_of(p.variable, p.term);
     } else {
-      mu = system_.inputs[p.variable].terms[p.term].membership(context_.inputs[p.variable], context_);
+      mu = trace_.memberships[p.variable][p.term];
     }
     for (std::size_t h = p.hedges.size(); h-- > 0;)
       if (!hedges[p.hedges[h].spec].replaces_term) mu = p.hedges[h].apply(mu, context_.tolerance);
@@ -196,6 +196,13 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
     const SystemInput& in = system.inputs[i];
     trace.inputs[i] = in.lock_range ? lock_to_range(inputs[i], in.low, in.high) : inputs[i];
   }
+  const TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
+  trace.memberships.resize(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto& terms = system.inputs[i].terms;
+    trace.memberships[i].resize(terms.size());
+    for (std::size_t t = 0; t < terms.size(); ++t) trace.memberships[i][t] = terms[t].membership(trace.inputs[i], context);
+  }
   trace.activated.resize(system.outputs.size());
   for (auto& a : trace.activated) a.clear();
   trace.degrees.resize(system.blocks.size());
@@ -203,7 +210,6 @@ void evaluate(const System& system, std::span<const double> inputs, SystemState&
   for (auto& f : trace.fired) f.clear();
   if (trace.record_conditions) trace.conditions.resize(system.blocks.size());
 
-  const TermContext context{system.tolerance, trace.inputs, state.values, system.semantics};
   Run run(system, trace, context);
   for (std::size_t b = 0; b < system.blocks.size(); ++b)
     if (system.blocks[b].enabled) run.run_block(b);

@@ -124,6 +124,9 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
   fuzzc_cli_test(explain_fis EXIT 0
     STDOUT "block 1 \\(conjunction einstein_product, disjunction einstein_sum, implication einstein_product, activation General\\): 4 of 4 rules fired\n.*Age is not Old\\^3 = 0.999829.*Percentage-In-Stocks \\(aggregation einstein_sum, defuzzifier centroid over 101 points\\)"
     COMMAND $<TARGET_FILE:fuzzc> explain ${octave_examples}/investment_portfolio.fis --set Age=40 --set Risk-Tolerance=6)
+  fuzzc_cli_test(plot_fis_surface EXIT 0
+    STDOUT "Investment-Portfolio: control surface.*>Percentage-In-Stocks over Age and Risk-Tolerance</text>"
+    COMMAND $<TARGET_FILE:fuzzc> plot ${octave_examples}/investment_portfolio.fis --what surface --resolution 21)
   fuzzc_cli_test(export_fis_from_fis EXIT 0
     STDOUT "Type='sugeno'.*AggMethod='sum'.*\\[Rules\\]\n1.30 1.30, 1.30 1.20 1 \\(1\\) : 1\n"
     COMMAND $<TARGET_FILE:fuzzc> export ${octave_examples}/sugeno_tip_calculator.fis --to fis -o -)
@@ -160,8 +163,18 @@ fuzzc_cli_test(explain_fll EXIT 0
   STDOUT "Dirt is not high = 0.5\n.*Detergent \\(aggregation Maximum, defuzzifier MeanOfMaximum 500\\)\n  activated, in firing order: less_than_usual 0.5, usual 0.5\n  aggregated set:\n    x   0  8   16        24   32   40   48   56   64   72  80\n    μ   0  0  0.2  0.466667  0.5  0.5  0.5  0.5  0.5  0.4   0\n  Detergent = 47.519999999999996\n"
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
 fuzzc_cli_test(fll_elsewhere EXIT 1
-  STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system"
-  COMMAND $<TARGET_FILE:fuzzc> plot ${fuzzylite_examples}/mamdani/Laundry.fll -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.svg)
+  STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system \\(check, eval, explain, table, plot, report, compile, ir, fmt, import and export read every file\\)"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${fuzzylite_examples}/mamdani/Laundry.fll -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
+# Pictures of every system: a fuzzylite Mamdani system's sets, its rule viewer with the implied and aggregated sets.
+fuzzc_cli_test(plot_fll_memberships EXIT 0
+  STDOUT "Laundry: membership functions.*>less_than_usual</text>.*>more_than_usual</text>"
+  COMMAND $<TARGET_FILE:fuzzc> plot ${fuzzylite_examples}/mamdani/Laundry.fll)
+fuzzc_cli_test(plot_fll_explain EXIT 0
+  STDOUT "Laundry: 3 of 6 rules fired at Load = 1.5, Dirt = 3.*>Dirt is not high: 0.5</text>.*>Detergent = 47.52</text>"
+  COMMAND $<TARGET_FILE:fuzzc> plot ${fuzzylite_examples}/mamdani/Laundry.fll --what explain --set Load=1.5 --set Dirt=3)
+fuzzc_cli_test(report_fll EXIT 0
+  STDOUT "<h1>Laundry</h1>.*small = discrete\\(0, 1, 1, 1, 2, 0.8, 5, 0\\).*6 rules in 1 block<semicolon> fuzzylite's semantics.*warning: term 'more_than_usual'.*Control surfaces"
+  COMMAND $<TARGET_FILE:fuzzc> report ${fuzzylite_examples}/mamdani/Laundry.fll -o - --resolution 21)
 # A file without maps: its rules, each with where it was written.
 fuzzc_cli_test(table_fll_lists_rules EXIT 0
   STDOUT "^block 1: 6 rules\n    1  if Load is small and Dirt is not high then Detergent is less_than_usual  \\([^)]*Laundry.fll:41\\)\n.*    5  if Detergent is usual or Detergent is less_than_usual then Cycle is short  \\([^)]*:45\\)\n"
@@ -170,8 +183,11 @@ fuzzc_cli_test(explain_imported_spelling EXIT 0
   STDOUT "block 1 \\(conjunction minimum, disjunction maximum, implication minimum, activation general\\): 2 of 6 rules fired"
   COMMAND $<TARGET_FILE:fuzzc> explain tests/golden/Laundry.fuzzy --set Load=1 --set Dirt=1)
 fuzzc_cli_test(semantics_elsewhere EXIT 1
-  STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\); this command reads only files in fuzzc's own semantics so far"
-  COMMAND $<TARGET_FILE:fuzzc> plot tests/golden/approximation.fuzzy -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.svg)
+  STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\)<semicolon> this command reads only files in fuzzc's own semantics so far\n.*note: check, eval"
+  COMMAND $<TARGET_FILE:fuzzc> tune tests/golden/approximation.fuzzy -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
+fuzzc_cli_test(plot_imported_takagi_sugeno EXIT 0
+  STDOUT "approximation: membership functions.*>NEAR_1</text>.*not drawn, as they vary with the inputs: "
+  COMMAND $<TARGET_FILE:fuzzc> plot tests/golden/approximation.fuzzy --what memberships)
 
 fuzzc_cli_test(help EXIT 0 STDOUT "usage: fuzzc COMMAND" COMMAND $<TARGET_FILE:fuzzc> --help)
 fuzzc_cli_test(eval_help EXIT 0 STDOUT "usage: fuzzc eval FILE.fuzzy\\|FILE.fll\\|FILE.fis --csv IN.csv" COMMAND $<TARGET_FILE:fuzzc> eval --help)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "../support.hpp"
-#include "fuzzy/plot/model_plots.hpp"
+#include "fuzzy/plot/plots.hpp"
 #include "png.hpp"
 #include "png_reader.hpp"
 
@@ -28,7 +28,7 @@ TEST_CASE("a heatmap's PNG reads back to the pixels written", "[plot]") {
 TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") {
   const auto model = test::segway_model();
   fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0, 0.3, -0.2, 0.1}, 41};
-  const auto maps = fuzzy::plot::surfaces(model, request);
+  const auto maps = fuzzy::plot::surfaces(fuzzy::to_system(model), request);
   REQUIRE(maps.size() == 2);
   test::Reference reference(model);
   for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
@@ -47,7 +47,7 @@ TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") 
 
 TEST_CASE("the membership plot names every term and draws each singleton", "[plot]") {
   const auto model = test::segway_model();
-  const std::string svg = fuzzy::plot::memberships_svg(model);
+  const std::string svg = fuzzy::plot::memberships_svg(fuzzy::to_system(model));
   for (const auto& input : model.inputs)
     for (const auto& term : input.terms) CHECK(contains(svg, ">" + term.name + "</text>"));
   for (const auto& term : model.outputs[0].terms) CHECK(contains(svg, ">" + term.name + "</text>"));
@@ -59,7 +59,7 @@ TEST_CASE("a rule map's cells take the colour of their term's value", "[plot]") 
   const auto model = test::segway_model();
   const fuzzy::plot::RuleMap map{"Table 9", "vel_right", "phi3", {"N", "Z", "P"}, {"N", "Z", "P"},
                                  {"NS", "PSZ", "PS", "Z", "PS", "PM", "PS", "PM", "PB"}, 0};
-  const std::string svg = fuzzy::plot::maps_svg(model, {map});
+  const std::string svg = fuzzy::plot::maps_svg(fuzzy::to_system(model), {map});
   CHECK(fuzzy::plot::diverging_colour(24, 24) == "#b2182b");
   CHECK(fuzzy::plot::diverging_colour(-24, 24) == "#2166ac");
   CHECK(fuzzy::plot::diverging_colour(0, 24) == "#f7f7f7");
@@ -70,8 +70,52 @@ TEST_CASE("a rule map's cells take the colour of their term's value", "[plot]") 
 
 TEST_CASE("the rule viewer draws the rules that fired and the result", "[plot]") {
   const auto model = test::segway_model();
-  const std::string svg = fuzzy::plot::explain_svg(model, {0.0055, 0, 0, 0, 0});
+  const std::string svg = fuzzy::plot::explain_svg(fuzzy::to_system(model), {0.0055, 0, 0, 0, 0});
   CHECK(contains(svg, "4 of 162 rules fired"));
   CHECK(contains(svg, ">e_right = 6</text>"));
   CHECK(contains(svg, ">phi3 is P: 0.5</text>"));
+}
+
+namespace {
+fuzzy::System laundry() {
+  const auto source = fuzzy::dsl::read_source("/usr/share/doc/fuzzylite/examples/mamdani/Laundry.fll");
+  fuzzy::dsl::Diagnostics diagnostics;
+  auto system = fuzzy::dsl::load_system(source, diagnostics);
+  REQUIRE(system);
+  return std::move(*system);
+}
+}  // namespace
+
+TEST_CASE("a fuzzylite Mamdani system: every term drawn over its range, the surface the interpreter's", "[plot][fuzzylite]") {
+  const auto system = laundry();
+  const std::string svg = fuzzy::plot::memberships_svg(system);
+  for (const auto& v : system.inputs)
+    for (const auto& term : v.terms) CHECK(contains(svg, ">" + term.name + "</text>"));
+  for (const auto& v : system.outputs)
+    for (const auto& term : v.terms) CHECK(contains(svg, ">" + term.name + "</text>"));
+
+  fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0}, 21};
+  const auto maps = fuzzy::plot::surfaces(system, request);
+  REQUIRE(maps.size() == 2);
+  CHECK(maps[0].x.low == system.inputs[0].low);  // a fuzzylite input is drawn over its range
+  CHECK(maps[0].x.high == system.inputs[0].high);
+  for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {10, 10}, {3, 17}, {20, 5}}) {
+    const std::vector<double> x{maps[0].x.low + (maps[0].x.high - maps[0].x.low) * static_cast<double>(i) / 20,
+                                maps[0].y.low + (maps[0].y.high - maps[0].y.low) * static_cast<double>(j) / 20};
+    fuzzy::SystemState state = fuzzy::initial_state(system);
+    const auto y = fuzzy::evaluate(system, x, state);
+    const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };  // no rule fires at 0, 0: NaN
+    CHECK(same(maps[0].values[j * 21 + i], y[0]));
+    CHECK(same(maps[1].values[j * 21 + i], y[1]));
+  }
+}
+
+TEST_CASE("the rule viewer of a Mamdani system draws the implied and the aggregated sets", "[plot][fuzzylite]") {
+  const auto system = laundry();
+  const std::string svg = fuzzy::plot::explain_svg(system, {1.5, 3});
+  CHECK(contains(svg, "3 of 6 rules fired"));  // two for Detergent, and Cycle's chained on them
+  CHECK(contains(svg, ">Load is small: 0.9</text>"));
+  CHECK(contains(svg, ">Dirt is not high: 0.5</text>"));  // the proposition's degree, after its hedge
+  CHECK(contains(svg, ">Detergent = 47.52</text>"));
+  CHECK(contains(svg, R"(fill="#1e8449")"));  // the implied and aggregated sets are filled
 }

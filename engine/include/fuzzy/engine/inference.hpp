@@ -36,6 +36,7 @@ struct SystemState {
 /// Every intermediate value of one evaluation, for `fuzzc explain` and tests.
 struct SystemTrace {
   std::vector<double> inputs;                  ///< after lock-range
+  std::vector<std::vector<double>> memberships;  ///< [input][term] at those values, as the rules read them
   std::vector<std::vector<double>> degrees;    ///< [block][rule], after the weight (and the activation method)
   std::vector<std::vector<Firing>> fired;      ///< [block] in firing order, as triggered
   std::vector<std::vector<Activated>> activated;  ///< [output] in firing order

@@ -76,6 +76,14 @@ struct Model {
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
 };
 
+/// A fuzzc-semantics input term as the .fuzzy file writes it: its shape and
+/// breakpoints (the inverse of to_system's: Ramp(b, a) falling is shoulder_left(a, b)).
+struct FuzzcShape {
+  std::size_t shape;  ///< into shape_specs
+  std::vector<double> breakpoints;
+};
+[[nodiscard]] FuzzcShape fuzzc_shape(const Term& term);
+
 /// The model as a System in fuzzc's semantics (Semantics::fuzzc): each shape
 /// as the fuzzylite class its ShapeSpec names, each singleton a Constant, one
 /// rule block whose rules conjoin their conditions in input order.
