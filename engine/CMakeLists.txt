@@ -10,7 +10,7 @@ add_library(fuzzc_engine
   src/formula.cpp
   src/system_specs.cpp
   src/inference.cpp
-  src/fuzzc_membership.cpp
+  src/fuzzc_semantics.cpp
   src/system_checks.cpp
   src/system_program.cpp
   src/system_program_eval.cpp

@@ -84,25 +84,19 @@ int run_compile(Args args) {
     throw UsageError(fmt::format("compile: --scalar is double or float (or, with --lang c, q15 or q31), not '{}'", options.scalar));
   }
 
+  const fuzzy::System system = load_system(rules);
   std::string header;
-  if (is_system_file(rules)) {
-    if (language != "c++") throw UsageError("compile: a fuzzylite or MATLAB system is written as C++ only (drop --lang c)");
-    const fuzzy::System system = load_system(rules);
-    try {
-      header = fuzzy::generate_header(fuzzy::compile(system), options);
-    } catch (const fuzzy::SystemCompileError& e) {
-      report_at_origin(e.origin, rules, e.what());
-      return exit_bad_input;
-    } catch (const fuzzy::CodegenError& e) {
-      report_at_origin(e.origin, rules, e.what());
-      return exit_bad_input;
-    }
-    return write_or_report(out_path, header);
-  }
-  const fuzzy::Model model = load_model(rules);
   try {
-    const fuzzy::Program program = fuzzy::compile(model);
-    header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
+    if (system.semantics == fuzzy::Semantics::fuzzc) {
+      const fuzzy::Program program = fuzzy::compile_fuzzc(system);
+      header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
+    } else {
+      if (language != "c++") throw UsageError("compile: a fuzzylite or MATLAB system is written as C++ only (drop --lang c)");
+      header = fuzzy::generate_header(fuzzy::compile(system), options);
+    }
+  } catch (const fuzzy::SystemCompileError& e) {
+    report_at_origin(e.origin, rules, e.what());
+    return exit_bad_input;
   } catch (const fuzzy::CodegenError& e) {
     report_at_origin(e.origin, rules, e.what());
     return exit_bad_input;
@@ -112,16 +106,13 @@ int run_compile(Args args) {
 
 int run_ir(Args args) {
   const std::string file = CommandLine("ir", args, {}).file();
+  const fuzzy::System system = load_system(file);
   std::string text;
-  if (is_system_file(file)) {
-    try {
-      text = fuzzy::dump(fuzzy::compile(load_system(file)));
-    } catch (const fuzzy::SystemCompileError& e) {
-      report_at_origin(e.origin, file, e.what());
-      return exit_bad_input;
-    }
-  } else {
-    text = fuzzy::dump(fuzzy::compile(load_model(file)));
+  try {
+    text = system.semantics == fuzzy::Semantics::fuzzc ? fuzzy::dump(fuzzy::compile_fuzzc(system)) : fuzzy::dump(fuzzy::compile(system));
+  } catch (const fuzzy::SystemCompileError& e) {
+    report_at_origin(e.origin, file, e.what());
+    return exit_bad_input;
   }
   std::fwrite(text.data(), 1, text.size(), stdout);
   return exit_ok;

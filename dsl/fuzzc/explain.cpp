@@ -9,7 +9,7 @@
 #include "fuzzy/dsl/spelling.hpp"
 #include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/operators.hpp"
+#include "fuzzy/engine/model.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzc {
@@ -40,7 +40,7 @@ std::string number(double x) { return fmt::format("{:.6g}", x); }
 void explain_by_term(const fuzzy::System& system, std::size_t o, std::span<const fuzzy::Activated> activated, double value,
                      const std::string& aggregation) {
   const auto& out = system.outputs[o];
-  fmt::print("\n{}{}: activations ({})\n", out.name, unit_of(out.unit), aggregation == "none" ? "sum" : aggregation);
+  fmt::print("\n{}{}: activations ({})\n", out.name, unit_of(out.unit), aggregation);
   for (std::size_t t = 0; t < out.terms.size(); ++t)
     fmt::print("  {:<6} = {:<8} {}\n", out.terms[t].name, fuzzy::shortest(out.terms[t].parameters[0]),
                number(fuzzy::term_activation(out, activated, t, system.tolerance)));
@@ -60,19 +60,19 @@ int explain_system(const std::string& path, const CommandLine& line) {
   const bool fuzzc = system.semantics == fuzzy::Semantics::fuzzc;
   const auto norm_name = [&](std::span<const fuzzy::NormSpec> specs, std::span<const fuzzy::FisNorm> fis_names, std::size_t index) {
     if (index == fuzzy::no_operator) return std::string("none");
-    if (fuzzc) {  // the .fuzzy file's own words, min and max
-      for (const auto& c : fuzzy::conjunction_specs)
-        if (c.fll == specs[index].keyword) return std::string(c.keyword);
-      for (const auto& a : fuzzy::aggregation_specs)
-        if (a.fll_disjunction == specs[index].keyword) return std::string(a.keyword);
-    }
     if (fis_file)
       for (const fuzzy::FisNorm& n : fis_names)
         if (n.norm == specs[index].keyword) return std::string(n.fis);
     return word(specs[index].keyword);
   };
-  const auto tnorm_name = [&](std::size_t index) { return norm_name(fuzzy::tnorm_specs(), fuzzy::fis_tnorms(), index); };
-  const auto snorm_name = [&](std::size_t index) { return norm_name(fuzzy::snorm_specs(), fuzzy::fis_snorms(), index); };
+  // fuzzc's own files name their one conjunction and aggregation as they write them: min, max.
+  const fuzzy::Operators fuzzc_ops = fuzzc ? fuzzy::fuzzc_operators(system) : fuzzy::Operators{};
+  const auto tnorm_name = [&](std::size_t index) {
+    return fuzzc ? std::string(fuzzy::conjunction_specs[fuzzc_ops.conjunction].keyword) : norm_name(fuzzy::tnorm_specs(), fuzzy::fis_tnorms(), index);
+  };
+  const auto snorm_name = [&](std::size_t index) {
+    return fuzzc ? std::string(fuzzy::aggregation_specs[fuzzc_ops.aggregation].keyword) : norm_name(fuzzy::snorm_specs(), fuzzy::fis_snorms(), index);
+  };
 
   std::vector<std::string> names;
   for (const auto& in : system.inputs) names.push_back(in.name);

@@ -3,6 +3,10 @@
 #include <optional>
 #include <tuple>
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 #include "fuzzy/engine/program.hpp"
 
 namespace fuzzy {
@@ -81,50 +85,58 @@ bool is_lattice(const Operators& ops) {
 
 }  // namespace
 
-Program compile(const Model& model) {
+Program compile_fuzzc(const System& system) {
+  if (system.semantics != Semantics::fuzzc) throw std::invalid_argument("compile_fuzzc: '" + system.name + "' is not in fuzzc's semantics");
   Program program;
-  program.system = model.system;
-  program.source = model.source;
-  program.rule_count = model.rules.size();
-  program.operators = model.operators;
+  program.system = system.name;
+  program.source = system.source;
+  program.operators = fuzzc_operators(system);
 
-  std::vector<std::vector<Slot>> term_slot(model.inputs.size());
-  for (std::size_t i = 0; i < model.inputs.size(); ++i) {
-    program.inputs.push_back({model.inputs[i].name, model.inputs[i].unit, model.inputs[i].origin, extent(model.inputs[i])});
-    for (const auto& term : model.inputs[i].terms) {
+  std::vector<std::vector<Slot>> term_slot(system.inputs.size());
+  for (std::size_t i = 0; i < system.inputs.size(); ++i) {
+    const SystemInput& input = system.inputs[i];
+    program.inputs.push_back({input.name, input.unit, input.origin, fuzzc_extent(input)});
+    for (const Term& term : input.terms) {
+      const FuzzcShape shape = fuzzc_shape(term);
       term_slot[i].push_back(Program::membership_slot(program.memberships.size()));
-      program.memberships.push_back({static_cast<std::uint32_t>(i), term.name, term.ramps});
+      program.memberships.push_back({static_cast<std::uint32_t>(i), term.name, shape_specs[shape.shape].ramps(shape.breakpoints)});
     }
   }
 
   // The rules of each output term, in file order, as cubes of membership slots
   // (ascending slot order is input declaration order).
-  std::vector<std::vector<std::vector<Cube>>> cubes(model.outputs.size());
-  for (std::size_t o = 0; o < model.outputs.size(); ++o) {
-    const auto& output = model.outputs[o];
+  std::vector<std::vector<std::vector<Cube>>> cubes(system.outputs.size());
+  for (std::size_t o = 0; o < system.outputs.size(); ++o) {
+    const SystemOutput& output = system.outputs[o];
     auto& out = program.outputs.emplace_back();
     out.name = output.name;
     out.unit = output.unit;
     out.origin = output.origin;
     out.default_value = output.default_value;
-    for (const auto& term : output.terms) {
-      auto& t = out.terms.emplace_back();
-      t.name = term.name;
-      t.value = term.value;
-    }
+    for (const Term& term : output.terms) out.terms.push_back({term.name, term.parameters.at(0), Program::zero_slot, {}});
     cubes[o].resize(output.terms.size());
   }
-  for (const Rule& rule : model.rules) {
-    Cube cube;
-    for (std::size_t i = 0; i < rule.conditions.size(); ++i)
-      if (rule.conditions[i] != any_term) cube.push_back(term_slot[i][rule.conditions[i]]);
-    cubes[rule.output][rule.term].push_back(std::move(cube));
-    program.outputs[rule.output].terms[rule.term].rules.push_back(rule.origin);
-  }
+  for (const RuleBlock& block : system.blocks)
+    for (const SystemRule& rule : block.rules) {
+      ++program.rule_count;
+      Cube cube;
+      std::string tested;
+      for (const Condition& c : rule.nodes)
+        if (c.kind == Condition::Kind::proposition && c.proposition.term != no_term) {
+          const SystemInput& input = system.inputs[c.proposition.variable];
+          cube.push_back(term_slot[c.proposition.variable][c.proposition.term]);
+          tested += fmt::format("{}{} is {}", tested.empty() ? "" : " and ", input.name, input.terms[c.proposition.term].name);
+        }
+      std::sort(cube.begin(), cube.end());
+      const Conclusion& conclusion = rule.conclusions.at(0);
+      cubes[conclusion.output][conclusion.term].push_back(std::move(cube));
+      // "line 72, Table 6: phi3 is Z and ...", as the header's comments name the rules.
+      program.outputs[conclusion.output].terms[conclusion.term].rules.push_back(rule.origin + ": " + tested);
+    }
 
   Builder builder(program);
-  const bool lattice = is_lattice(model.operators);
-  for (std::size_t o = 0; o < model.outputs.size(); ++o) {
+  const bool lattice = is_lattice(program.operators);
+  for (std::size_t o = 0; o < system.outputs.size(); ++o) {
     for (std::size_t t = 0; t < cubes[o].size(); ++t) {
       auto& rules = cubes[o][t];
       if (rules.empty()) continue;  // activation stays the constant 0

@@ -84,6 +84,13 @@ struct FuzzcShape {
 };
 [[nodiscard]] FuzzcShape fuzzc_shape(const Term& term);
 
+/// A fuzzc-semantics input's extent: its range (if it has one) widened to hold
+/// every breakpoint, the breakpoints' span without one; beyond it each membership is constant.
+[[nodiscard]] Range fuzzc_extent(const SystemInput& input);
+
+/// The operators of a System in fuzzc's semantics, by the .fuzzy file's names.
+[[nodiscard]] Operators fuzzc_operators(const System& system);
+
 /// The model as a System in fuzzc's semantics (Semantics::fuzzc): each shape
 /// as the fuzzylite class its ShapeSpec names, each singleton a Constant, one
 /// rule block whose rules conjoin their conditions in input order.

@@ -85,8 +85,12 @@ struct OperationCount {
 };
 [[nodiscard]] OperationCount count_operations(const Program& program);
 
-/// Compiles a model into the flat IR.
-[[nodiscard]] Program compile(const Model& model);
+/// Compiles a System in fuzzc's semantics (Semantics::fuzzc) into the flat IR;
+/// throws std::invalid_argument for any other semantics.
+[[nodiscard]] Program compile_fuzzc(const System& system);
+
+/// A model's System (to_system), compiled.
+[[nodiscard]] inline Program compile(const Model& model) { return compile_fuzzc(to_system(model)); }
 
 /// The program as text, one line per slot: for people and golden files.
 [[nodiscard]] std::string dump(const Program& program);
