@@ -12,7 +12,7 @@ FuzzyliteEngine::FuzzyliteEngine(const fuzzy::Model& model) {
   // and the voltage by millivolts. A tolerance far below the data's scale
   // makes it compute the thesis's arithmetic; it does not change its speed.
   fl::fuzzylite::setMachEps(1e-14);
-  engine_.reset(fl::FllImporter().fromString(fuzzy::export_fll(model)));
+  engine_.reset(fl::FllImporter().fromString(fuzzy::export_fll(fuzzy::to_system(model))));
   std::string status;
   if (!engine_->isReady(&status)) throw std::runtime_error("fuzzylite engine not ready: " + status);
   for (std::size_t i = 0; i < engine_->numberOfInputVariables(); ++i) inputs_.push_back(engine_->getInputVariable(i));

@@ -1,21 +1,23 @@
-# fuzzc::engine — the lowered model, the membership shapes and operators, and
-# the reference interpreter. Knows nothing of the DSL.
+# fuzzc::engine — the System (model/: every semantics, term class, hedge, norm
+# and defuzzifier, one list each), its reference interpreter (interpreter/),
+# the flat IRs with their compilers and in-process evaluators (ir/), and the
+# CSV and atomic-output helpers (io/). Knows nothing of the DSL.
 add_library(fuzzc_engine
-  src/model.cpp
-  src/csv.cpp
-  src/output_file.cpp
-  src/compile.cpp
-  src/dump.cpp
-  src/evaluator.cpp
-  src/formula.cpp
-  src/system_specs.cpp
-  src/inference.cpp
-  src/fuzzc_semantics.cpp
-  src/system_checks.cpp
-  src/system_program.cpp
-  src/system_program_eval.cpp
-  src/fis_names.cpp
-  src/mirror.cpp
+  src/model/model.cpp
+  src/model/fuzzc_semantics.cpp
+  src/model/system_specs.cpp
+  src/model/formula.cpp
+  src/model/fis_names.cpp
+  src/model/system_checks.cpp
+  src/interpreter/inference.cpp
+  src/ir/compile.cpp
+  src/ir/mirror.cpp
+  src/ir/dump.cpp
+  src/ir/evaluator.cpp
+  src/ir/system_program.cpp
+  src/ir/system_program_eval.cpp
+  src/io/csv.cpp
+  src/io/output_file.cpp
 )
 add_library(fuzzc::engine ALIAS fuzzc_engine)
 target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -23,9 +25,22 @@ target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_compile_features(fuzzc_engine PUBLIC cxx_std_20)
 target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
-# fuzzc::codegen — writes a Program as a standalone C++17 header, and a Model
-# in fuzzylite's FLL or MATLAB's FIS.
-add_library(fuzzc_codegen src/codegen_common.cpp src/codegen.cpp src/codegen_c.cpp src/system_codegen.cpp src/system_samples.cpp src/system_rule_lanes.cpp src/system_writing.cpp src/system_code.cpp src/system_support.cpp src/export_fll.cpp src/export_system_fll.cpp src/export_fis.cpp src/export_system_fis.cpp)
+# fuzzc::codegen — the header writers (codegen/: C++17 and C99 from fuzzc's IR,
+# C++17 from the System's) and the exporters to fuzzylite's FLL and MATLAB's FIS (export/).
+add_library(fuzzc_codegen
+  src/codegen/codegen_common.cpp
+  src/codegen/codegen.cpp
+  src/codegen/codegen_c.cpp
+  src/codegen/system_codegen.cpp
+  src/codegen/system_samples.cpp
+  src/codegen/system_rule_lanes.cpp
+  src/codegen/system_writing.cpp
+  src/codegen/system_code.cpp
+  src/codegen/system_support.cpp
+  src/export/export_system_fll.cpp
+  src/export/export_fis.cpp
+  src/export/export_system_fis.cpp
+)
 add_library(fuzzc::codegen ALIAS fuzzc_codegen)
 target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
 

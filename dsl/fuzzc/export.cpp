@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <array>
-
 #include "cli.hpp"
 #include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/output_file.hpp"
@@ -37,34 +34,22 @@ the same constructs). For fuzzc's own semantics:
 '-o -' writes to standard output; OUT is replaced only once complete.
 )";
 
-namespace {
-
-/// A format and its writers: from fuzzc's own semantics, and from a System.
-struct Format {
-  std::string_view name;
-  std::string (*write)(const fuzzy::Model&);
-  std::string (*write_system)(const fuzzy::System&);  ///< FLL: fuzzylite's systems, FIS: MATLAB's
-};
-constexpr std::array formats{Format{"fll", fuzzy::export_fll, fuzzy::export_fll}, Format{"fis", fuzzy::export_fis, fuzzy::export_fis}};
-
-}  // namespace
 
 int run_export(Args args) {
   const CommandLine line("export", args, {"--to", "-o"});
   const std::string rules = line.file();
   const std::string name = line.value("--to");
   const std::string out_path = line.value("-o");
-  const auto format = std::find_if(formats.begin(), formats.end(), [&](const Format& f) { return f.name == name; });
-  if (format == formats.end())
+  if (name != "fll" && name != "fis")
     throw UsageError(name.empty() ? "export: give the format with --to fll or --to fis"
                                   : fmt::format("export: unknown format '{}'; fll and fis are supported", name));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
   try {
-    if (is_system_file(rules)) {
-      const fuzzy::System system = load_system(rules);
-      fuzzy::write_atomically(out_path, format->write_system(system));
+    if (name == "fis" && !is_system_file(rules)) {  // fuzzc's own semantics to FIS still goes through its Model
+      fuzzy::write_atomically(out_path, fuzzy::export_fis(load_model(rules)));
     } else {
-      fuzzy::write_atomically(out_path, format->write(load_model(rules)));
+      const fuzzy::System system = load_system(rules);
+      fuzzy::write_atomically(out_path, name == "fll" ? fuzzy::export_fll(system) : fuzzy::export_fis(system));
     }
   } catch (const fuzzy::ExportError& e) {
     fmt::print(stderr, "{}: error: cannot export to {}: {}\n", rules, name, e.what());

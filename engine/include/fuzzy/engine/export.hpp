@@ -9,16 +9,15 @@
 
 namespace fuzzy {
 
-/// The model in fuzzylite's FLL. fuzzylite's Takagi–Sugeno average runs over
-/// rules, fuzzc's over output terms after aggregating their rules; with max
-/// aggregation each output term becomes one rule whose antecedent joins its
-/// rules with `or` (Maximum), with sum one rule per rule. Either way fuzzylite
-/// computes fuzzc's value, except that it treats activations below its
-/// tolerance (1e-6 by default) as 0.
-[[nodiscard]] std::string export_fll(const Model& model);
-
-/// A fuzzylite System back in FLL, every number the shortest text that reads
-/// back to the same double: fuzzylite reading it computes what `system` means.
+/// A System in FLL, every number the shortest text that reads back to the same
+/// double: fuzzylite reading it computes what `system` means. A fuzzylite
+/// system is written key for key; one in fuzzc's semantics as the fuzzylite
+/// system that computes its values (fuzzylite's Takagi–Sugeno average runs
+/// over rules, fuzzc's over output terms after aggregating their rules: with
+/// max aggregation each output term becomes one rule whose antecedent joins its
+/// rules with `or`, with sum one rule per rule), except that fuzzylite treats
+/// activations below its tolerance (1e-6 by default) as 0; a MATLAB system
+/// throws ExportError.
 [[nodiscard]] std::string export_fll(const System& system);
 
 /// A model the target format cannot express with fuzzc's meaning.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzzy/engine/export.hpp"
+#include "fuzzy/engine/model.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzy {
@@ -106,9 +107,60 @@ std::string output_text(const SystemOutput& o) {
   return out;
 }
 
+/// `b`'s condition joined to `a`'s with a disjunction: b's nodes after a's, then the `or` of the two roots.
+void disjoin(std::vector<Condition>& a, const std::vector<Condition>& b) {
+  const std::size_t left = a.size() - 1, offset = a.size();
+  for (Condition c : b) {
+    if (c.kind != Condition::Kind::proposition) c.left += offset, c.right += offset;
+    a.push_back(c);
+  }
+  a.push_back({Condition::Kind::disjunction, {}, left, a.size() - 1});
+}
+
+/// A system in fuzzc's semantics as fuzzylite computes it. fuzzylite's
+/// Takagi–Sugeno average runs over rules, fuzzc's over output terms after
+/// aggregating their rules: with max aggregation each output term becomes one
+/// rule whose antecedent joins its rules with `or` (Maximum), with sum one rule
+/// per rule, grouped by term. Inputs range over their extent, outputs over
+/// their values. fuzzylite then computes fuzzc's value, except that it treats
+/// activations below its tolerance (1e-6 by default) as 0.
+System fuzzylite_equivalent(const System& fuzzc) {
+  System s = fuzzc;
+  s.semantics = Semantics::fuzzylite;
+  s.tolerance = Tolerance{};
+  for (SystemInput& in : s.inputs) {
+    const Range extent = fuzzc_extent(in);
+    in.low = extent.low, in.high = extent.high;
+  }
+  for (SystemOutput& out : s.outputs) {
+    out.low = INFINITY, out.high = -INFINITY;
+    for (const Term& t : out.terms) out.low = std::min(out.low, t.parameters[0]), out.high = std::max(out.high, t.parameters[0]);
+    out.aggregation = no_operator;
+  }
+  RuleBlock& block = s.blocks.front();
+  block.name = "rules";
+  block.disjunction = fuzzc.outputs.empty() ? no_operator : fuzzc.outputs.front().aggregation;
+  block.rules.clear();
+  for (std::size_t o = 0; o < fuzzc.outputs.size(); ++o)
+    for (std::size_t t = 0; t < fuzzc.outputs[o].terms.size(); ++t) {
+      SystemRule* joined = nullptr;
+      for (const SystemRule& rule : fuzzc.blocks.front().rules) {
+        if (rule.conclusions.front().output != o || rule.conclusions.front().term != t) continue;
+        if (joined != nullptr && block.disjunction != no_operator) {
+          disjoin(joined->nodes, rule.nodes);
+          continue;
+        }
+        joined = &block.rules.emplace_back(rule);
+      }
+    }
+  for (SystemRule& rule : block.rules) rule.text = rule_text(s, rule, Grouping::every);
+  return s;
+}
+
 }  // namespace
 
 std::string export_fll(const System& system) {
+  if (system.semantics == Semantics::fuzzc) return export_fll(fuzzylite_equivalent(system));
   // Its tolerance, sample grid, defuzzifiers and no-rule-fired default are MATLAB's, not fuzzylite's.
   if (system.semantics == Semantics::matlab)
     throw ExportError(fmt::format("{} means what MATLAB's evalfis computes, which an FLL file cannot say; export it to FIS instead", system.source));
