@@ -20,7 +20,9 @@ file(RELATIVE_PATH FUZZC_PC_TO_PREFIX /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 configure_file(cmake/templates/fuzzc.pc.in ${PROJECT_BINARY_DIR}/fuzzc.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/fuzzc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT development)
 
-install(FILES docs/language.md DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzc COMPONENT tools)
+# The manual, one page per topic (the README is the repository's front page).
+file(GLOB manual_pages ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${manual_pages} DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzc COMPONENT tools)
 install(DIRECTORY docs/editors DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzc COMPONENT tools)
 
 # cpack -G DEB: fuzzc (the two commands, man pages, docs) and fuzzc-dev (headers,

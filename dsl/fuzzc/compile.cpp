@@ -59,7 +59,7 @@ A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
   }
 
 bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs; in float within
-the bounds the README states of them. Refused, at
+the bounds docs/codegen.md states of them. Refused, at
 their line: an integral output over a term that reads the variables, a
 Discrete term with its x out of order.
 

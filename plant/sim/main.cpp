@@ -361,7 +361,7 @@ int main_job() {
   fmt::print("\nThe same on the nonlinear plant (docs/plant.md), voltages saturated at ±24 V; lqr is K_ot as\n");
   fmt::print("state feedback, lqr-corrected the 100 Hz LQR designed on the corrected linear model. M1 limit:\n");
   fmt::print("also without the user falling (|phi3| or |phi1 + phi3| past pi/2); held 300 s: the same over 300 s.\n");
-  fmt::print("fuzzy-tuned: rules/segway_tuned.fuzzy, the thesis's rules with the numbers 'fuzzc tune' found (README).\n\n");
+  fmt::print("fuzzy-tuned: rules/segway_tuned.fuzzy, the thesis's rules with the numbers 'fuzzc tune' found (docs/simulation.md).\n\n");
   print_table({"fuzzy", "fuzzy-tuned", "lqr", "lqr-corrected"}, nonlinear, dir, "nonlinear_", 300.0);
   fmt::print("\nPlots: {0}/<controller>_q<q>.svg and {0}/nonlinear_<controller>_q<q>.svg (angles, wheel speeds,\n"
              "voltages, commands, the user's silhouette).\n", dir);

@@ -13,7 +13,7 @@ foreach(file bin/fuzzc bin/segway-sim
              lib/cmake/fuzzc/fuzzcConfig.cmake lib/cmake/fuzzc/fuzzcConfigVersion.cmake lib/cmake/fuzzc/fuzzcTargets.cmake
              lib/cmake/fuzzc/FuzzcGenerate.cmake lib/pkgconfig/fuzzc.pc
              share/man/man1/fuzzc.1 share/man/man1/segway-sim.1
-             share/fuzzc/language.md share/fuzzc/editors/README.md share/fuzzc/editors/fuzzy.vim)
+             share/fuzzc/language.md share/fuzzc/codegen.md share/fuzzc/editors/README.md share/fuzzc/editors/fuzzy.vim)
   if(NOT EXISTS ${PREFIX}/${file})
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()

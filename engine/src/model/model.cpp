@@ -52,7 +52,12 @@ System to_system(const Model& model) {
     s.defuzzifier.family = Defuzzifier::Family::weighted;
     s.defuzzifier.spec = *find_spec(weighted_defuzzifier_specs(), weighted.substr(0, weighted.find(' ')));
     s.defuzzifier.type = WeightedType::takagi_sugeno;
-    for (const OutputTerm& t : out.terms) s.terms.push_back({t.name, spec_of("Constant"), {t.value}});
+    for (const OutputTerm& t : out.terms) {
+      Term& term = s.terms.emplace_back();
+      term.name = t.name;
+      term.spec = spec_of("Constant");
+      term.parameters = {t.value};
+    }
   }
   RuleBlock& block = system.blocks.emplace_back();
   block.conjunction = *find_spec(tnorm_specs(), conjunction_specs[model.operators.conjunction].fll);
