@@ -39,20 +39,14 @@ int run_check(Args args) {
     fuzzy::dsl::Diagnostics diagnostics;
     std::string summary;
     std::size_t warnings = 0;
-    if (fuzzy::dsl::is_system_file(*source)) {
-      const auto system = fuzzy::dsl::load_system(*source, diagnostics);
-      report(*source, diagnostics);
-      if (system) {
-        for (const auto& w : fuzzy::warnings(*system)) fmt::print(stderr, "{}: warning: {}\n", w.origin, w.message), ++warnings;
-        std::size_t rules = 0;
-        for (const auto& b : system->blocks) rules += b.rules.size();
-        summary = fmt::format("; {} rules in {} block{}, {} inputs, {} outputs", rules, system->blocks.size(),
-                              system->blocks.size() == 1 ? "" : "s", system->inputs.size(), system->outputs.size());
-      }
-    } else {
-      const auto model = fuzzy::dsl::load(*source, diagnostics);
-      report(*source, diagnostics);
-      if (model) summary = fmt::format("; {} rules, {} inputs, {} outputs", model->rules.size(), model->inputs.size(), model->outputs.size());
+    const auto system = fuzzy::dsl::load_system(*source, diagnostics);
+    report(*source, diagnostics);
+    if (system) {
+      for (const auto& w : fuzzy::warnings(*system)) fmt::print(stderr, "{}: warning: {}\n", w.origin, w.message), ++warnings;
+      std::size_t rules = 0;
+      for (const auto& b : system->blocks) rules += b.rules.size();
+      summary = fmt::format("; {} rules in {} block{}, {} inputs, {} outputs", rules, system->blocks.size(), system->blocks.size() == 1 ? "" : "s",
+                            system->inputs.size(), system->outputs.size());
     }
     for (const auto& d : diagnostics.items()) warnings += d.severity == fuzzy::dsl::Severity::warning;
     const std::size_t errors = diagnostics.error_count();

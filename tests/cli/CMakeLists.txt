@@ -294,7 +294,7 @@ fuzzc_cli_test(sim_model EXIT 0 WORKDIR ${sim_dir}
 fuzzc_cli_test(sim_help EXIT 0 WORKDIR ${sim_dir} STDOUT "usage: segway-sim" COMMAND $<TARGET_FILE:segway-sim> --help)
 
 # fuzzc check
-fuzzc_cli_test(check_clean EXIT 0 STDOUT "segway.fuzzy: 0 errors, 0 warnings; 162 rules, 5 inputs, 2 outputs"
+fuzzc_cli_test(check_clean EXIT 0 STDOUT "segway.fuzzy: 0 errors, 0 warnings; 162 rules in 1 block, 5 inputs, 2 outputs"
   COMMAND $<TARGET_FILE:fuzzc> check ${segway})
 fuzzc_cli_test(check_warnings EXIT 0 STDOUT "out_of_range.fuzzy: 0 errors, 2 warnings; 3 rules"
   STDERR "out_of_range.fuzzy:7:3: warning: term 'far' of input 'x' is 0 all over 0 .. 10"
