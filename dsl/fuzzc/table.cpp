@@ -1,4 +1,4 @@
-// fuzzc table FILE.fuzzy [--markdown]: each rule map as the thesis prints its tables.
+// fuzzc table FILE [--markdown]: each rule map as the thesis prints its tables, or the rules of a file without maps.
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 
 namespace fuzzc {
 
-const std::string_view table_help = R"(usage: fuzzc table FILE.fuzzy [--markdown]
+const std::string_view table_help = R"(usage: fuzzc table FILE.fuzzy|FILE.fll|FILE.fis [--markdown]
 
 Prints each rule map of FILE.fuzzy as a grid: its title (the comment above it),
 the outputs and the 'when' clause, then the row terms down and the column terms
