@@ -21,7 +21,8 @@ target_compile_features(fuzzc_plant PUBLIC cxx_std_20)
 
 # segway-sim: the closed-loop comparison, with the fuzzy controllers that fuzzc
 # generates from rules/segway.fuzzy and rules/segway_tuned.fuzzy at build time.
-add_executable(segway-sim sim/main.cpp sim/plots.cpp)
+add_executable(segway-sim sim/main.cpp sim/main_job.cpp sim/run.cpp sim/model.cpp sim/limits.cpp sim/sweep.cpp sim/rhs.cpp sim/montecarlo.cpp
+  sim/controllers.cpp sim/options.cpp sim/plots.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(segway-sim PRIVATE fuzzc::plant fuzzc::engine fuzzc::plot fmt::fmt Threads::Threads)
 fuzzc_generate(TARGET segway-sim RULES ${PROJECT_SOURCE_DIR}/rules/segway.fuzzy)
