@@ -39,10 +39,10 @@ namespace {
 using namespace fuzzy::plant;
 using Inputs5 = std::array<double, 5>;
 
-const fuzzy::Model& model() {
-  static const fuzzy::Model m = [] {
+const fuzzy::System& model() {
+  static const fuzzy::System m = [] {
     fuzzy::dsl::Diagnostics diagnostics;
-    auto loaded = fuzzy::dsl::load(fuzzy::dsl::read_source(FUZZC_SEGWAY_RULES), diagnostics);
+    auto loaded = fuzzy::dsl::load_system(fuzzy::dsl::read_source(FUZZC_SEGWAY_RULES), diagnostics);
     if (!loaded) throw std::runtime_error("cannot load " FUZZC_SEGWAY_RULES);
     return std::move(*loaded);
   }();
@@ -97,7 +97,7 @@ void step_fuzzylite(benchmark::State& state) {
 }
 
 void step_interpreter(benchmark::State& state) {
-  const fuzzy::System system = fuzzy::to_system(model());
+  const fuzzy::System system = model();
   fuzzy::SystemState memory = fuzzy::initial_state(system);
   fuzzy::SystemTrace trace;
   step_benchmark(state, [&](const Inputs5& x) {
@@ -107,7 +107,7 @@ void step_interpreter(benchmark::State& state) {
 }
 
 void step_evaluator(benchmark::State& state) {
-  fuzzy::Evaluator evaluator(fuzzy::compile(model()));
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model()));
   std::array<double, 2> out{};
   step_benchmark(state, [&](const Inputs5& x) {
     evaluator.evaluate(x, out);
@@ -352,9 +352,9 @@ void hold_benchmark(benchmark::State& state, const BatchFuzzyController& control
 
 void hold300s_evaluator(benchmark::State& state) {
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto tuned = fuzzy::dsl::load(fuzzy::dsl::read_source(FUZZC_SEGWAY_TUNED_RULES), diagnostics);
+  const auto tuned = fuzzy::dsl::load_system(fuzzy::dsl::read_source(FUZZC_SEGWAY_TUNED_RULES), diagnostics);
   if (!tuned) throw std::runtime_error("cannot load " FUZZC_SEGWAY_TUNED_RULES);
-  fuzzy::Evaluator evaluator(fuzzy::compile(*tuned));
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(*tuned));
   hold_benchmark(state, [&](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
     std::array<double, 5> x{};
     std::array<double, 2> e{};
@@ -402,7 +402,7 @@ namespace {
 /// every evaluator must agree with the interpreter.
 void cross_check() {
   bench::FuzzyliteEngine engine(model());
-  const fuzzy::System system = fuzzy::to_system(model());
+  const fuzzy::System system = model();
   fuzzy::SystemState memory = fuzzy::initial_state(system);
   fuzzy::SystemTrace trace;
   std::array<double, 2> peer{};

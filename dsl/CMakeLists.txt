@@ -1,5 +1,5 @@
 # fuzzc::dsl — the .fuzzy front end: PEGTL grammar, syntax tree, diagnostics and
-# the semantic pass that lowers a file into fuzzc::engine's Model.
+# the semantic passes that lower a file into fuzzc::engine's System.
 add_library(fuzzc_dsl
   src/diagnostics.cpp
   src/parse.cpp

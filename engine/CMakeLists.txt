@@ -3,7 +3,6 @@
 # the flat IRs with their compilers and in-process evaluators (ir/), and the
 # CSV and atomic-output helpers (io/). Knows nothing of the DSL.
 add_library(fuzzc_engine
-  src/model/model.cpp
   src/model/fuzzc_semantics.cpp
   src/model/system_specs.cpp
   src/model/formula.cpp
@@ -14,6 +13,7 @@ add_library(fuzzc_engine
   src/ir/mirror.cpp
   src/ir/dump.cpp
   src/ir/evaluator.cpp
+  src/ir/system_evaluator.cpp
   src/ir/system_program.cpp
   src/ir/system_program_eval.cpp
   src/io/csv.cpp
@@ -38,7 +38,7 @@ add_library(fuzzc_codegen
   src/codegen/system_code.cpp
   src/codegen/system_support.cpp
   src/export/export_system_fll.cpp
-  src/export/export_fis.cpp
+  src/export/export_fuzzc_fis.cpp
   src/export/export_system_fis.cpp
 )
 add_library(fuzzc::codegen ALIAS fuzzc_codegen)

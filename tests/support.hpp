@@ -1,5 +1,5 @@
 #pragma once
-// Helpers the tests share: load a model from text or from the repository.
+// Helpers the tests share: load a system from text or from the repository.
 
 #include <catch2/catch.hpp>
 
@@ -13,27 +13,26 @@
 namespace test {
 
 /// Loads .fuzzy text that must be valid; fails the test with the diagnostics otherwise.
-inline fuzzy::Model model_from(const std::string& text, const std::string& name = "test.fuzzy") {
+inline fuzzy::System system_from(const std::string& text, const std::string& name = "test.fuzzy") {
   const fuzzy::dsl::Source source{name, text};
   fuzzy::dsl::Diagnostics diagnostics;
-  auto model = fuzzy::dsl::load(source, diagnostics);
+  auto system = fuzzy::dsl::load_system(source, diagnostics);
   INFO(fuzzy::dsl::format(source, diagnostics));
-  REQUIRE(model.has_value());
-  return std::move(*model);
+  REQUIRE(system.has_value());
+  return std::move(*system);
 }
 
 inline std::string repository_path(const std::string& relative) { return std::string(FUZZC_SOURCE_DIR) + "/" + relative; }
 
-inline fuzzy::Model segway_model() {
+inline fuzzy::System segway_system() {
   const auto source = fuzzy::dsl::read_source(repository_path("rules/segway.fuzzy"));
-  return model_from(source.text, source.name);
+  return system_from(source.text, source.name);
 }
 
-/// The reference interpreter on a .fuzzy model: its System in fuzzc's
-/// semantics (fuzzy::to_system), converted once and evaluated per point.
+/// The reference interpreter on a system, evaluated point by point on one state.
 class Reference {
  public:
-  explicit Reference(const fuzzy::Model& model) : system_(fuzzy::to_system(model)), state_(fuzzy::initial_state(system_)) {}
+  explicit Reference(fuzzy::System system) : system_(std::move(system)), state_(fuzzy::initial_state(system_)) {}
   /// The outputs at `x`; `trace()` holds every intermediate value until the next call.
   const std::vector<double>& operator()(std::span<const double> x) {
     fuzzy::evaluate(system_, x, state_, trace_);

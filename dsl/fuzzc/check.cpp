@@ -6,7 +6,6 @@
 
 #include "cli.hpp"
 #include "fuzzy/dsl/parse.hpp"
-#include "fuzzy/engine/system_checks.hpp"
 
 namespace fuzzc {
 
@@ -42,7 +41,6 @@ int run_check(Args args) {
     const auto system = fuzzy::dsl::load_system(*source, diagnostics);
     report(*source, diagnostics);
     if (system) {
-      for (const auto& w : fuzzy::warnings(*system)) fmt::print(stderr, "{}: warning: {}\n", w.origin, w.message), ++warnings;
       std::size_t rules = 0;
       for (const auto& b : system->blocks) rules += b.rules.size();
       summary = fmt::format("; {} rules in {} block{}, {} inputs, {} outputs", rules, system->blocks.size(), system->blocks.size() == 1 ? "" : "s",

@@ -10,7 +10,6 @@
 
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/output_file.hpp"
-#include "fuzzy/engine/system_checks.hpp"
 #include "fuzzy/plot/plots.hpp"
 
 namespace fuzzc {
@@ -65,12 +64,6 @@ std::vector<double> every_input(const std::vector<std::string>& names, std::stri
   return x;
 }
 
-std::vector<std::string> names_of(const std::vector<fuzzy::SystemInput>& inputs) {
-  std::vector<std::string> names;
-  for (const auto& in : inputs) names.push_back(in.name);
-  return names;
-}
-
 double held_value(const fuzzy::System& system, const fuzzy::SystemInput& input) {
   const fuzzy::plot::Interval e = fuzzy::plot::input_span(system, input);
   return e.low <= 0 && 0 <= e.high ? 0.0 : (e.low + e.high) / 2;
@@ -86,36 +79,6 @@ std::size_t resolution_option(const CommandLine& line, std::string_view command,
   return static_cast<std::size_t>(n);
 }
 
-fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings) {
-  // The commands that read every file, as the refusals below list them.
-  static constexpr std::string_view every_file = "check, eval, explain, table, plot, report, compile, ir, fmt, import and export read every file";
-  if (path.ends_with(".fll") || path.ends_with(".fis")) {
-    fmt::print(stderr, "{}: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an {} file is a {} system ({})\n",
-               path, path.ends_with(".fll") ? "FLL" : "FIS", path.ends_with(".fll") ? "fuzzylite" : "MATLAB", every_file);
-    throw InputError(path);
-  }
-  const auto source = read_or_report(path);
-  if (!source) throw InputError(path);
-  fuzzy::dsl::Diagnostics diagnostics;
-  auto model = fuzzy::dsl::load(*source, diagnostics);
-  report(*source, diagnostics);
-  if (!model && fuzzy::dsl::is_system_file(*source)) fmt::print(stderr, "note: {}\n", every_file);
-  if (!model) throw InputError(path);
-  if (warnings)
-    for (const auto& d : diagnostics.items())
-      if (d.severity == fuzzy::dsl::Severity::warning) warnings->push_back(fuzzy::dsl::format(*source, d));
-  return std::move(*model);
-}
-
-bool is_system_file(const std::string& path) {
-  if (path.ends_with(".fll") || path.ends_with(".fis")) return true;
-  try {
-    return fuzzy::dsl::is_system_file(fuzzy::dsl::read_source(path));
-  } catch (const std::runtime_error&) {
-    return false;  // the command's load says why, once
-  }
-}
-
 fuzzy::System load_system(const std::string& path, std::vector<std::string>* warnings) {
   const auto source = read_or_report(path);
   if (!source) throw InputError(path);
@@ -126,7 +89,6 @@ fuzzy::System load_system(const std::string& path, std::vector<std::string>* war
   if (warnings) {
     for (const auto& d : diagnostics.items())
       if (d.severity == fuzzy::dsl::Severity::warning) warnings->push_back(fuzzy::dsl::format(*source, d));
-    for (const auto& w : fuzzy::warnings(*system)) warnings->push_back(fmt::format("{}: warning: {}", w.origin, w.message));
   }
   return std::move(*system);
 }

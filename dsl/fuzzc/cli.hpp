@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fuzzy/dsl/diagnostics.hpp"
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "fuzzy/engine/system.hpp"
 
 namespace fuzzc {
@@ -41,15 +41,6 @@ std::optional<fuzzy::dsl::Source> read_or_report(const std::string& path);
 
 /// Prints every diagnostic to stderr.
 void report(const fuzzy::dsl::Source& source, const fuzzy::dsl::Diagnostics& diagnostics);
-
-/// Parses and lowers `path`, printing every diagnostic; throws InputError when
-/// there was an error (warnings alone do not stop it). With `warnings`, also
-/// appends each warning there as it was printed (without colour).
-fuzzy::Model load_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
-
-/// Whether `path` means what another tool computes: an .fll or .fis file, or
-/// a .fuzzy file that declares a `semantics` (fuzzc's own semantics also gives a Model).
-bool is_system_file(const std::string& path);
 
 /// Prints `message` as an error at `origin` ("file:line", as a System's parts
 /// record where they were read, or "file:line:column"), with that line of the
@@ -99,9 +90,6 @@ class CommandLine {
 /// input_settings, requiring every input to be set.
 [[nodiscard]] std::vector<double> every_input(const std::vector<std::string>& names, std::string_view system, const CommandLine& line,
                                               std::string_view command);
-
-/// The inputs' names, in declaration order.
-[[nodiscard]] std::vector<std::string> names_of(const std::vector<fuzzy::SystemInput>& inputs);
 
 /// The value an input is held at in a surface when none is given: 0, or the
 /// middle of where its terms matter (fuzzy::plot::input_span) when 0 lies outside.

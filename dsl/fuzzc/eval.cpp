@@ -77,9 +77,7 @@ void write_table(const std::vector<std::string>& inputs, const std::vector<std::
 
 int eval_system(const std::string& path, const std::string& table_path) {
   const fuzzy::System system = load_system(path);
-  std::vector<std::string> inputs, outputs;
-  for (const auto& in : system.inputs) inputs.push_back(in.name);
-  for (const auto& out : system.outputs) outputs.push_back(out.name);
+  const std::vector<std::string> inputs = fuzzy::names_of(system.inputs), outputs = fuzzy::names_of(system.outputs);
   const auto rows = read_rows(table_path, inputs);
   if (!rows) return exit_bad_input;
   fuzzy::SystemState state = fuzzy::initial_state(system);

@@ -9,7 +9,7 @@
 #include "fuzzy/dsl/spelling.hpp"
 #include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzc {
@@ -74,9 +74,7 @@ int explain_system(const std::string& path, const CommandLine& line) {
     return fuzzc ? std::string(fuzzy::aggregation_specs[fuzzc_ops.aggregation].keyword) : norm_name(fuzzy::snorm_specs(), fuzzy::fis_snorms(), index);
   };
 
-  std::vector<std::string> names;
-  for (const auto& in : system.inputs) names.push_back(in.name);
-  const std::vector<double> x = every_input(names, system.name, line, "explain");
+  const std::vector<double> x = every_input(fuzzy::names_of(system.inputs), system.name, line, "explain");
   fuzzy::SystemState state = fuzzy::initial_state(system);
   fuzzy::SystemTrace trace;
   trace.record_conditions = true;

@@ -30,7 +30,10 @@ the same constructs). For fuzzc's own semantics:
             shoulders become trapezoids reaching past it; FIS tools take inputs
             only inside the Range (clip them: fuzzc's memberships are constant
             beyond it). FIS has no default value: where no rule fires,
-            Octave's toolkit stops with an error.
+            Octave's toolkit stops with an error. With several outputs MATLAB
+            divides each output's average by every rule's firing strength, so
+            its values differ from fuzzc's (Octave's do not): a warning, and
+            a comment in the file, say so.
 '-o -' writes to standard output; OUT is replaced only once complete.
 )";
 
@@ -45,12 +48,10 @@ int run_export(Args args) {
                                   : fmt::format("export: unknown format '{}'; fll and fis are supported", name));
   if (out_path.empty()) throw UsageError("export: name the output with -o OUT");
   try {
-    if (name == "fis" && !is_system_file(rules)) {  // fuzzc's own semantics to FIS still goes through its Model
-      fuzzy::write_atomically(out_path, fuzzy::export_fis(load_model(rules)));
-    } else {
-      const fuzzy::System system = load_system(rules);
-      fuzzy::write_atomically(out_path, name == "fll" ? fuzzy::export_fll(system) : fuzzy::export_fis(system));
-    }
+    const fuzzy::System system = load_system(rules);
+    fuzzy::write_atomically(out_path, name == "fll" ? fuzzy::export_fll(system) : fuzzy::export_fis(system));
+    if (name == "fis")
+      for (const std::string& w : fuzzy::fis_export_warnings(system)) fmt::print(stderr, "{}: warning: {}\n", rules, w);
   } catch (const fuzzy::ExportError& e) {
     fmt::print(stderr, "{}: error: cannot export to {}: {}\n", rules, name, e.what());
     return exit_bad_input;

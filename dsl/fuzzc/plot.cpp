@@ -50,7 +50,7 @@ fuzzy::plot::SurfaceRequest surface_request(const fuzzy::System& system, const C
   r.x = input_named(system, line.value("--x"), 0);
   r.y = input_named(system, line.value("--y"), r.x == 0 ? 1 : 0);
   if (r.x == r.y) throw UsageError("plot: --x and --y name the same input");
-  r.inputs = input_settings(names_of(system.inputs), system.name, line, "plot");
+  r.inputs = input_settings(fuzzy::names_of(system.inputs), system.name, line, "plot");
   for (std::size_t i = 0; i < r.inputs.size(); ++i)
     if (std::isnan(r.inputs[i])) r.inputs[i] = held_value(system, system.inputs[i]);
   if (const auto name = line.value("--output"); !name.empty()) {
@@ -86,7 +86,7 @@ int run_plot(Args args) {
     }
     svg = fuzzy::plot::maps_svg(system, maps);
   }
-  if (what == "explain") svg = fuzzy::plot::explain_svg(system, every_input(names_of(system.inputs), system.name, line, "plot"));
+  if (what == "explain") svg = fuzzy::plot::explain_svg(system, every_input(fuzzy::names_of(system.inputs), system.name, line, "plot"));
   return write_or_report(output, svg);
 }
 

@@ -9,7 +9,7 @@
 
 #include "cli.hpp"
 #include "fuzzy/dsl/spelling.hpp"
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "fuzzy/engine/shortest.hpp"
 #include "fuzzy/plot/plots.hpp"
 #include "maps.hpp"

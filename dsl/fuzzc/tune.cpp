@@ -2,9 +2,10 @@
 // with NLopt on the nonlinear plant, the rules kept as they are.
 //
 // A candidate is FILE's text with new numbers in place, loaded like any file
-// and run by the in-process evaluator (fuzzy::Evaluator): it reads the IR, so
-// a candidate changes without recompiling, and it equals the generated header
-// bit for bit (tests/engine), so the scores hold for the header too.
+// (in any semantics) and run by the in-process evaluator (fuzzy::SystemEvaluator):
+// it reads the IR, so a candidate changes without recompiling, and it equals
+// the generated header bit for bit (tests/engine), so the scores hold for the
+// header too.
 
 #include <fmt/format.h>
 
@@ -21,7 +22,6 @@
 #include "fuzzy/dsl/parameters.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/program.hpp"
 #include "fuzzy/plant/holding.hpp"
 #include "fuzzy/plant/parallel.hpp"
 
@@ -31,10 +31,12 @@ const std::string_view tune_help = R"(usage: fuzzc tune FILE.fuzzy --vary GROUP 
 
 Searches the numbers of a controller for the two-wheeled vehicle (a file that
 reads phi3, phi3_dot, vel_right, vel_left and curv and sets e_right and
-e_left, as rules/segway.fuzzy does) on the nonlinear plant at 100 Hz, its
-rules kept as they are: NLopt's global search, then a local one from the best
-point found, seeded and reproducible. Writes FILE's text with only the
-numbers changed (fmt-canonical) and prints a report of the search.
+e_left, as rules/segway.fuzzy does, in fuzzc's own semantics or under
+'semantics fuzzylite|matlab') on the nonlinear plant at 100 Hz, its rules
+kept as they are: NLopt's global search, then a local one from the best point
+found, seeded and reproducible. Writes FILE's text with only the numbers
+changed (fmt-canonical) and prints a report of the search. An .fll or .fis
+controller is tuned once imported (fuzzc import).
 
 what may move:
   --vary TARGET[,TARGET...][=LOW:HIGH]
@@ -110,7 +112,7 @@ struct Wiring {
   std::array<std::size_t, 2> outputs{};  ///< e_right, e_left
 };
 
-Wiring wiring_of(const fuzzy::Model& model, const std::string& path) {
+Wiring wiring_of(const fuzzy::System& model, const std::string& path) {
   constexpr std::array<std::string_view, 5> inputs{"phi3", "phi3_dot", "vel_right", "vel_left", "curv"};
   constexpr std::array<std::string_view, 2> outputs{"e_right", "e_left"};
   Wiring w;
@@ -137,8 +139,8 @@ Wiring wiring_of(const fuzzy::Model& model, const std::string& path) {
 /// A candidate's controller: the evaluator of its program, wired to the vehicle.
 class Controller {
  public:
-  Controller(const fuzzy::Program& program, Wiring wiring)
-      : evaluator_(program), wiring_(wiring), in_(evaluator_.input_count()), out_(evaluator_.output_count()) {}
+  Controller(fuzzy::SystemEvaluator evaluator, Wiring wiring)
+      : evaluator_(std::move(evaluator)), wiring_(wiring), in_(evaluator_.input_count()), out_(evaluator_.output_count()) {}
 
   std::array<double, 2> operator()(const plant::WheelInputs& w) {
     const std::array<double, 5> signals{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv};
@@ -155,7 +157,7 @@ class Controller {
   }
 
  private:
-  fuzzy::Evaluator evaluator_;
+  fuzzy::SystemEvaluator evaluator_;
   Wiring wiring_;
   std::vector<double> in_, out_;
 };
@@ -230,9 +232,9 @@ class Tuning {
     const auto texts_now = texts(factors);
     if (!ordered(texts_now)) return s;
     fuzzy::dsl::Diagnostics diagnostics;
-    const auto model = fuzzy::dsl::load({source_.name, fuzzy::dsl::with_numbers(source_, sites_, texts_now)}, diagnostics);
-    if (!model) return s;
-    const fuzzy::Program program = fuzzy::compile(*model);
+    const auto system = fuzzy::dsl::load_system({source_.name, fuzzy::dsl::with_numbers(source_, sites_, texts_now)}, diagnostics);
+    if (!system) return s;
+    const fuzzy::SystemEvaluator program(*system);
     s.users.resize(people_.size());
     plant::parallel_for(people_.size(), [&](std::size_t u) { s.users[u] = scenario(program, people_[u], settings_.users[u]); });
     double excess = 0, integral = 0, tracking = 0, chatter = 0, voltage = 0;
@@ -276,7 +278,7 @@ class Tuning {
     return true;
   }
 
-  [[nodiscard]] UserScore scenario(const fuzzy::Program& program, const plant::Parameters& p, double q) const {
+  [[nodiscard]] UserScore scenario(const fuzzy::SystemEvaluator& program, const plant::Parameters& p, double q) const {
     Controller controller(program, wiring_);
     plant::Trajectory t;
     const plant::Scenario thesis = plant::thesis_scenario(q);
@@ -299,7 +301,7 @@ class Tuning {
   }
 
   /// holds() over the cores: run i on thread i mod threads, each with its own evaluator.
-  [[nodiscard]] std::vector<char> spread(const fuzzy::Program& program, const std::vector<plant::HoldingRun>& runs) const {
+  [[nodiscard]] std::vector<char> spread(const fuzzy::SystemEvaluator& program, const std::vector<plant::HoldingRun>& runs) const {
     const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(runs.size(), 1));
     std::vector<char> verdict(runs.size());
     plant::parallel_for(threads, [&](std::size_t t) {
@@ -558,8 +560,18 @@ int run_tune(Args args) {
   const auto local_algorithm = local == "none" ? nlopt::LN_BOBYQA : algorithm_named("--local", local, false);
   const auto seed = static_cast<unsigned long>(number_option(line, "--seed", 1));
 
-  const auto model = load_model(path);
-  const Wiring wiring = wiring_of(model, path);
+  if (path.ends_with(".fll") || path.ends_with(".fis")) {
+    fmt::print(stderr, "{}: error: tune writes a .fuzzy file with new numbers; import this one first (fuzzc import {} -o FILE.fuzzy)\n", path,
+               path);
+    throw InputError(path);
+  }
+  const fuzzy::System controller = load_system(path);
+  const Wiring wiring = wiring_of(controller, path);
+  if (fuzzy::SystemEvaluator(controller).stateful()) {
+    fmt::print(stderr, "{}: error: its outputs keep state from one evaluation to the next (lock-previous, or a disabled output); tune runs "
+                       "many vehicles through one evaluator and takes controllers without state only\n", path);
+    throw InputError(path);
+  }
   auto source = read_or_report(path);
   if (!source) throw InputError(path);
   fuzzy::dsl::Diagnostics diagnostics;

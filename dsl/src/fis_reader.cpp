@@ -405,6 +405,8 @@ class Reader {
       return error(mf.list_byte, fmt::format("'{}' {}", entry->fis, problem)), std::nullopt;
     Term t;
     t.name = std::string(mf.name.text);
+    const Position at = position_at(source_.text, mf.name.byte);
+    t.origin = fmt::format("{}:{}:{}", source_.name, at.line, at.column);
     t.spec = *find_spec(term_specs(), entry->term);
     if (entry->count == 0) {
       t.parameters = p;

@@ -15,6 +15,7 @@
 
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/engine/spec_list.hpp"
+#include "suggestion.hpp"
 #include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
@@ -233,6 +234,8 @@ class Reader {
     if (w.size() < 2) return error(value.byte, "expected a term as 'NAME Class PARAMETERS...'");
     Term t;
     t.name = valid_name(w[0].text);
+    const Position at = position_at(source_.text, value.byte);
+    t.origin = fmt::format("{}:{}:{}", source_.name, at.line, at.column);
     if (t.name.empty()) return error(w[0].byte, "expected the term's name");
     for (const Term& other : terms)
       if (other.name == t.name) return error(w[0].byte, fmt::format("a term named '{}' is already declared in this variable", t.name));
@@ -398,7 +401,7 @@ class Reader {
         p.on_output = true;  // a chained system: the activation this output has so far
         p.variable = *o;
       } else {
-        return fail(name.byte, fmt::format("unknown variable '{}'", name.text));
+        return fail(name.byte, fmt::format("unknown variable '{}'{}", name.text, suggestion(name.text, variable_names(system_))));
       }
       if (!keyword("is", fmt::format("expected 'is' after '{}'", name.text))) return false;
       if (!hedges_and_term(p.on_output, p.variable, p.hedges, p.term, true)) return false;
@@ -425,7 +428,7 @@ class Reader {
       if (!w) return fail(end_byte_, "expected a term");
       const auto t = index_by_name(terms, w->text);
       if (!t && reader_.unreadable(output, variable, w->text)) return false;  // its own error is reported
-      if (!t) return fail(w->byte, fmt::format("unknown term '{}'", w->text));
+      if (!t) return fail(w->byte, fmt::format("unknown term '{}'{}", w->text, suggestion(w->text, names_of(terms))));
       term = *t;
       ++at_;
       return true;

@@ -1,5 +1,6 @@
-// The semantic pass: resolves names, checks what the grammar cannot, and
-// produces the engine's Model. Every message points at the token it is about.
+// The semantic pass of a file in fuzzc's own semantics: resolves names, checks
+// what the grammar cannot, and produces the System it means (Semantics::fuzzc).
+// Every message points at the token it is about.
 
 #include <fmt/format.h>
 
@@ -7,47 +8,16 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
 #include <unordered_map>
 
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "fuzzy/engine/shortest.hpp"
 #include "fuzzy/engine/spec_list.hpp"
+#include "suggestion.hpp"
 
 namespace fuzzy::dsl {
 namespace {
-
-/// Combinations checked for coverage at most, per output.
-constexpr std::size_t coverage_limit = 1'000'000;
-/// Uncovered combinations listed per output.
-constexpr std::size_t uncovered_listed = 10;
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-/// " (did you mean 'x'?)" when one candidate is close enough to be a typo.
-template <class Names>
-std::string suggestion(std::string_view wrong, const Names& candidates) {
-  std::string_view best;
-  std::size_t best_distance = std::max<std::size_t>(2, wrong.size() / 3) + 1;
-  for (const auto& candidate : candidates) {
-    const std::size_t d = edit_distance(wrong, candidate);
-    if (d < best_distance) best_distance = d, best = candidate;
-  }
-  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
-}
 
 template <class Terms>
 std::string term_list(const Terms& terms) {
@@ -66,15 +36,11 @@ class Lowering {
   /// "file:line:column", as the model keeps where a variable is declared.
   std::string origin(const Position& at) const { return fmt::format("{}:{}:{}", source_.name, at.line, at.column); }
 
-  std::optional<Model> run(const ast::File& file) {
-    model_.system = file.system.text;
-    model_.source = source_.name;
-    if (file.semantics) {
-      diag_.error(file.semantics->position, fmt::format("this file means what {} computes (semantics {}); this command reads only "
-                                                        "files in fuzzc's own semantics so far",
-                                                        file.semantics->text == "matlab" ? "MATLAB's evalfis" : "fuzzylite", file.semantics->text));
-      return std::nullopt;
-    }
+  std::optional<System> run(const ast::File& file) {
+    system_.name = file.system.text;
+    system_.source = source_.name;
+    system_.semantics = Semantics::fuzzc;
+    system_.tolerance.epsilon = 0.0;
     refuse_fuzzylite_constructs(file);
     if (diag_.has_errors()) return std::nullopt;
     for (const auto& d : file.declarations) {
@@ -82,17 +48,16 @@ class Lowering {
       if (const auto* output = std::get_if<ast::OutputDecl>(&d)) declare(*output);
       if (const auto* op = std::get_if<ast::OperatorDecl>(&d)) declare(*op);
     }
-    if (model_.inputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no input", model_.system));
-    if (model_.outputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no output", model_.system));
+    if (system_.inputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no input", system_.name));
+    if (system_.outputs.empty()) diag_.error(file.system.position, fmt::format("system '{}' declares no output", system_.name));
     for (const auto& d : file.declarations) {
       if (const auto* rule = std::get_if<ast::RuleDecl>(&d)) add(*rule);
       if (const auto* map = std::get_if<ast::MapDecl>(&d)) add(*map);
     }
     if (diag_.has_errors()) return std::nullopt;
-    warn_unused();
-    warn_partitions();
-    warn_uncovered();
-    return std::move(model_);
+    warn_partitions();  // unused terms and uncovered combinations: fuzzy::warnings, for every System
+    finish();
+    return std::move(system_);
   }
 
  private:
@@ -105,7 +70,14 @@ class Lowering {
     std::size_t rule = 0;
     Position at;
   };
-  using Conditions = std::vector<std::size_t>;
+  /// A rule's condition on an input that it does not test.
+  static constexpr std::size_t any_term = no_term;
+  using Conditions = std::vector<std::size_t>;  ///< per input (declaration order): a term index or any_term
+  struct Rule {
+    Conditions conditions;
+    std::size_t output = 0, term = 0;
+    std::string origin;  ///< "line 72, Table 6"
+  };
 
   // ---- what only `semantics fuzzylite` has ---------------------------------
 
@@ -199,72 +171,75 @@ class Lowering {
   }
 
   void declare(const ast::InputDecl& decl) {
-    InputVariable input{.name = decl.name.text, .unit = decl.unit.value_or(""), .origin = origin(decl.name.position), .range = std::nullopt, .terms = {}};
+    SystemInput input;
+    input.name = decl.name.text, input.unit = decl.unit.value_or(""), input.origin = origin(decl.name.position);
     if (decl.range_low && decl.range_high) {
       const auto low = finite(*decl.range_low, "range end");
       const auto high = finite(*decl.range_high, "range end");
       if (low && high && !(*low < *high))
         diag_.error(decl.range_low->position, fmt::format("empty range: {} is not below {}", decl.range_low->text, decl.range_high->text));
       else if (low && high)
-        input.range = Range{*low, *high};
+        input.low = *low, input.high = *high;
     }
     if (decl.terms.empty()) diag_.error(decl.name.position, fmt::format("input '{}' has no terms", decl.name.text));
     unique_terms(decl.terms, decl.name.text);
     // A term whose shape is wrong is still declared, so rules naming it do not add errors of their own.
-    for (const auto& t : decl.terms) {
-      InputTerm term{.name = t.name.text, .shape = 0, .breakpoints = {}, .ramps = {}};
-      lower_shape(t, term);
-      input.terms.push_back(std::move(term));
-    }
-    if (!declare_variable(decl.name, false, model_.inputs.size())) return;
+    for (const auto& t : decl.terms) input.terms.push_back(lower_shape(t));
+    if (!declare_variable(decl.name, false, system_.inputs.size())) return;
     input_terms_declared_.emplace_back();
     for (const auto& t : decl.terms) input_terms_declared_.back().push_back(t.name.position);
-    model_.inputs.push_back(std::move(input));
+    system_.inputs.push_back(std::move(input));
   }
 
-  void lower_shape(const ast::InputTerm& t, InputTerm& term) {
+  /// The term a shape means: the fuzzylite class its ShapeSpec names, its breakpoints in that
+  /// class's order. A term whose shape is wrong keeps its name alone.
+  Term lower_shape(const ast::InputTerm& t) {
+    Term term;
+    term.name = t.name.text, term.spec = *find_spec(term_specs(), "Constant"), term.origin = origin(t.name.position);
     const auto shape = find_spec(shape_specs, t.shape.text);
     if (!shape) {
       diag_.error(t.shape.position, fmt::format("unknown shape '{}'; the shapes are {}", t.shape.text, keywords_of(shape_specs)));
-      return;
+      return term;
     }
     const ShapeSpec& spec = shape_specs[*shape];
     if (t.breakpoints.size() != spec.arity) {
       diag_.error(t.shape.position, fmt::format("'{}' takes {} breakpoints ({}), got {}", spec.keyword, spec.arity,
                                                 spec.parameters, t.breakpoints.size()));
-      return;
+      return term;
     }
     bool all_finite = true;
+    std::vector<double> breakpoints;
     for (const auto& b : t.breakpoints) {
-      const auto value = finite(b, "breakpoint");
-      all_finite = all_finite && value.has_value();
-      term.breakpoints.push_back(b.value);
+      all_finite = finite(b, "breakpoint").has_value() && all_finite;
+      breakpoints.push_back(b.value);
     }
-    if (!all_finite) return;
-    if (!spec.ordered(term.breakpoints)) {
+    if (!all_finite) return term;
+    if (!spec.ordered(breakpoints)) {
       std::string written;
       for (const auto& b : t.breakpoints) written += (written.empty() ? "" : ", ") + b.text;
       diag_.error(t.shape.position, fmt::format("the breakpoints of '{}' must satisfy {}; got {}", spec.keyword, spec.order, written));
-      return;
+      return term;
     }
-    term.shape = *shape;
-    term.ramps = spec.ramps(term.breakpoints);
+    term.spec = *find_spec(term_specs(), spec.fll_class);
+    for (std::size_t k = 0; k < spec.arity; ++k) term.parameters.push_back(breakpoints[spec.fll_order[k]]);
+    return term;
   }
 
   void declare(const ast::OutputDecl& decl) {
-    OutputVariable output{.name = decl.name.text, .unit = decl.unit.value_or(""), .origin = origin(decl.name.position), .terms = {}};
+    SystemOutput output;
+    output.name = decl.name.text, output.unit = decl.unit.value_or(""), output.origin = origin(decl.name.position);
     if (decl.default_value)
       if (const auto value = finite(*decl.default_value, "default")) output.default_value = *value;
     if (decl.terms.empty()) diag_.error(decl.name.position, fmt::format("output '{}' has no terms", decl.name.text));
     unique_terms(decl.terms, decl.name.text);
     for (const auto& t : decl.terms) {
       (void)finite(t.value, "value");
-      output.terms.push_back({t.name.text, t.value.value});
+      Term& term = output.terms.emplace_back();
+      term.name = t.name.text, term.spec = *find_spec(term_specs(), "Constant"), term.parameters = {t.value.value};
+      term.origin = origin(t.name.position);
     }
-    if (!declare_variable(decl.name, true, model_.outputs.size())) return;
-    output_terms_declared_.emplace_back();
-    for (const auto& t : decl.terms) output_terms_declared_.back().push_back(t.name.position);
-    model_.outputs.push_back(std::move(output));
+    if (!declare_variable(decl.name, true, system_.outputs.size())) return;
+    system_.outputs.push_back(std::move(output));
   }
 
   template <class Specs>
@@ -283,9 +258,9 @@ class Lowering {
   }
 
   void declare(const ast::OperatorDecl& decl) {
-    if (decl.keyword.text == "conjunction") choose(decl, conjunction_specs, model_.operators.conjunction);
-    if (decl.keyword.text == "aggregation") choose(decl, aggregation_specs, model_.operators.aggregation);
-    if (decl.keyword.text == "defuzzifier") choose(decl, defuzzifier_specs, model_.operators.defuzzifier);
+    if (decl.keyword.text == "conjunction") choose(decl, conjunction_specs, operators_.conjunction);
+    if (decl.keyword.text == "aggregation") choose(decl, aggregation_specs, operators_.aggregation);
+    if (decl.keyword.text == "defuzzifier") choose(decl, defuzzifier_specs, operators_.defuzzifier);
   }
 
   // ---- name resolution ----------------------------------------------------
@@ -321,9 +296,9 @@ class Lowering {
 
   /// Where else a term of this name is declared, to explain a term used on the wrong variable.
   std::string owner_of(std::string_view term) const {
-    for (const auto& v : model_.inputs)
+    for (const auto& v : system_.inputs)
       if (term_index(v.terms, term)) return fmt::format("input '{}'", v.name);
-    for (const auto& v : model_.outputs)
+    for (const auto& v : system_.outputs)
       if (term_index(v.terms, term)) return fmt::format("output '{}'", v.name);
     return {};
   }
@@ -341,10 +316,10 @@ class Lowering {
   }
 
   std::optional<std::size_t> input_term(std::size_t input, const ast::Name& term) {
-    return resolve_term(model_.inputs[input], term, "input");
+    return resolve_term(system_.inputs[input], term, "input");
   }
   std::optional<std::size_t> output_term(std::size_t output, const ast::Name& term) {
-    return resolve_term(model_.outputs[output], term, "output");
+    return resolve_term(system_.outputs[output], term, "output");
   }
 
   /// Sets conditions[input] = term, rejecting a second test of the same input.
@@ -381,40 +356,40 @@ class Lowering {
     std::string out;
     for (std::size_t i = 0; i < conditions.size(); ++i) {
       if (conditions[i] == any_term) continue;
-      out += fmt::format("{}{} is {}", out.empty() ? "" : " and ", model_.inputs[i].name, model_.inputs[i].terms[conditions[i]].name);
+      out += fmt::format("{}{} is {}", out.empty() ? "" : " and ", system_.inputs[i].name, system_.inputs[i].terms[conditions[i]].name);
     }
     return out;
   }
 
   /// Adds a rule unless an identical condition already concludes the same output.
   void emit(Rule rule, Position at) {
-    const auto [it, inserted] = rule_sites_.try_emplace({rule.output, rule.conditions}, RuleSite{model_.rules.size(), at});
+    const auto [it, inserted] = rule_sites_.try_emplace({rule.output, rule.conditions}, RuleSite{rules_.size(), at});
     if (!inserted) {
-      const Rule& first = model_.rules[it->second.rule];
-      const auto& terms = model_.outputs[rule.output].terms;
+      const Rule& first = rules_[it->second.rule];
+      const auto& terms = system_.outputs[rule.output].terms;
       if (first.term != rule.term) {
-        diag_.error(at, fmt::format("'{}' is given two values when {}: {} here, {} before", model_.outputs[rule.output].name,
+        diag_.error(at, fmt::format("'{}' is given two values when {}: {} here, {} before", system_.outputs[rule.output].name,
                                     describe(rule.conditions), terms[rule.term].name, terms[first.term].name));
         diag_.note(it->second.at, fmt::format("{} is concluded here", terms[first.term].name));
       } else {
         diag_.warning(at, fmt::format("this rule repeats an earlier one ({} then {} is {})", describe(rule.conditions),
-                                      model_.outputs[rule.output].name, terms[rule.term].name));
+                                      system_.outputs[rule.output].name, terms[rule.term].name));
         diag_.note(it->second.at, "the earlier rule");
       }
       return;
     }
-    model_.rules.push_back(std::move(rule));
+    rules_.push_back(std::move(rule));
   }
 
   void add(const ast::RuleDecl& decl) {
-    Conditions conditions(model_.inputs.size(), any_term);
-    std::vector<Position> tested_at(model_.inputs.size());
+    Conditions conditions(system_.inputs.size(), any_term);
+    std::vector<Position> tested_at(system_.inputs.size());
     bool ok = clauses(decl.conditions, conditions, tested_at);
     for (const auto& c : decl.conclusions) {
       const auto output = resolve(c.variable, true, "a rule concludes an output");
       const auto term = output ? output_term(*output, c.term) : std::nullopt;
       if (!ok || !term) continue;
-      emit({conditions, *output, *term, fmt::format("line {}: {}", decl.position.line, describe(conditions))}, c.variable.position);
+      emit({conditions, *output, *term, fmt::format("line {}", decl.position.line)}, c.variable.position);
     }
   }
 
@@ -456,8 +431,8 @@ class Lowering {
         diag_.error(map.row_variables[k].position, fmt::format("'{}' cannot be both the rows and the columns", map.column_variable.text));
         return;
       }
-    Conditions base(model_.inputs.size(), any_term);
-    std::vector<Position> tested_at(model_.inputs.size());
+    Conditions base(system_.inputs.size(), any_term);
+    std::vector<Position> tested_at(system_.inputs.size());
     if (!clauses(map.when, base, tested_at)) return;
     for (std::size_t k = 0; k < rows.size(); ++k)
       for (const std::size_t axis : {rows[k], *column})
@@ -497,7 +472,7 @@ class Lowering {
           Conditions conditions = base;
           conditions[rows[k]] = row_terms[k];
           conditions[*column] = *columns[c];
-          std::string origin = fmt::format("line {}{}: {}", cell.position.line, title.empty() ? "" : ", " + title, describe(conditions));
+          std::string origin = fmt::format("line {}{}", cell.position.line, title.empty() ? "" : ", " + title);
           emit({std::move(conditions), outputs[k], *term, std::move(origin)}, cell.position);
         }
       }
@@ -506,40 +481,10 @@ class Lowering {
 
   // ---- warnings -----------------------------------------------------------
 
-  void warn_unused() {
-    std::vector<std::vector<bool>> input_used(model_.inputs.size());
-    std::vector<std::vector<bool>> output_used(model_.outputs.size());
-    for (std::size_t i = 0; i < model_.inputs.size(); ++i) input_used[i].assign(model_.inputs[i].terms.size(), false);
-    for (std::size_t o = 0; o < model_.outputs.size(); ++o) output_used[o].assign(model_.outputs[o].terms.size(), false);
-    for (const Rule& rule : model_.rules) {
-      output_used[rule.output][rule.term] = true;
-      for (std::size_t i = 0; i < rule.conditions.size(); ++i)
-        if (rule.conditions[i] != any_term) input_used[i][rule.conditions[i]] = true;
-    }
-    const auto report = [&](const auto& variables, const auto& used, const auto& declared, std::string_view kind,
-                            std::string_view whole, std::string_view part) {
-      for (std::size_t v = 0; v < variables.size(); ++v) {
-        if (std::none_of(used[v].begin(), used[v].end(), [](bool u) { return u; })) {
-          diag_.warning(variables_.at(variables[v].name).declared, fmt::format("{} '{}' {}", kind, variables[v].name, whole));
-          continue;
-        }
-        for (std::size_t t = 0; t < used[v].size(); ++t)
-          if (!used[v][t])
-            diag_.warning(declared[v][t], fmt::format("term '{}' of {} '{}' {}", variables[v].terms[t].name, kind, variables[v].name, part));
-      }
-    };
-    report(model_.inputs, input_used, input_terms_declared_, "input", "is tested by no rule", "is tested by no rule");
-    report(model_.outputs, output_used, output_terms_declared_, "output", "is concluded by no rule; it always takes its default",
-           "is concluded by no rule");
-  }
-
   /// The interval an input is judged over: its range, else its breakpoints' span.
-  static Range span_of(const InputVariable& input) {
-    if (input.range) return *input.range;
-    Range r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const auto& t : input.terms)
-      for (const double b : t.breakpoints) r.low = std::min(r.low, b), r.high = std::max(r.high, b);
-    return r;
+  static Range span_of(const SystemInput& input) {
+    if (std::isfinite(input.low)) return {input.low, input.high};
+    return fuzzc_extent(input);
   }
 
   /// Two checks per input over its range: a term that is 0 all over it (its
@@ -547,12 +492,12 @@ class Lowering {
   /// Memberships are piecewise linear with kinks only at breakpoints, so their
   /// sum is checked at every breakpoint in the range and at its ends.
   void warn_partitions() {
-    for (std::size_t i = 0; i < model_.inputs.size(); ++i) {
-      const auto& input = model_.inputs[i];
+    for (std::size_t i = 0; i < system_.inputs.size(); ++i) {
+      const auto& input = system_.inputs[i];
       const Range range = span_of(input);
       std::vector<double> points{range.low, range.high};
       for (const auto& t : input.terms)
-        for (const double b : t.breakpoints)
+        for (const double b : t.parameters)
           if (b > range.low && b < range.high) points.push_back(b);
       std::sort(points.begin(), points.end());
       points.erase(std::unique(points.begin(), points.end()), points.end());
@@ -561,9 +506,9 @@ class Lowering {
       for (std::size_t k = 0; k + 1 < corners; ++k) points.push_back((points[k] + points[k + 1]) / 2);
 
       for (std::size_t t = 0; t < input.terms.size(); ++t) {
-        const bool somewhere = std::any_of(points.begin(), points.end(), [&](double x) { return membership(input.terms[t].ramps, x) > 0; });
+        const bool somewhere = std::any_of(points.begin(), points.end(), [&](double x) { return fuzzc_membership(input.terms[t], x) > 0; });
         if (somewhere) continue;
-        const auto rules = std::count_if(model_.rules.begin(), model_.rules.end(), [&](const Rule& r) { return r.conditions[i] == t; });
+        const auto rules = std::count_if(rules_.begin(), rules_.end(), [&](const Rule& r) { return r.conditions[i] == t; });
         diag_.warning(input_terms_declared_[i][t],
                       fmt::format("term '{}' of input '{}' is 0 all over {} .. {}, so the {} testing it never {} there",
                                   input.terms[t].name, input.name, shortest(range.low), shortest(range.high),
@@ -571,7 +516,7 @@ class Lowering {
       }
       for (std::size_t k = 0; k < corners; ++k) {
         double sum = 0;
-        for (const auto& term : input.terms) sum += membership(term.ramps, points[k]);
+        for (const auto& term : input.terms) sum += fuzzc_membership(term, points[k]);
         if (std::abs(sum - 1) <= 1e-9) continue;
         diag_.warning(variables_.at(input.name).declared,
                       fmt::format("the memberships of '{}' add up to {} at {}, not 1 (checked at every breakpoint in {} .. {})",
@@ -581,69 +526,49 @@ class Lowering {
     }
   }
 
-  /// Every combination of the terms of the inputs an output's rules test should
-  /// meet at least one rule; list the ones that do not.
-  void warn_uncovered() {
-    for (std::size_t o = 0; o < model_.outputs.size(); ++o) {
-      std::vector<std::size_t> tested;  // inputs this output's rules test
-      std::set<Conditions> exact;       // rules that test all of them
-      std::vector<const Rule*> partial;
-      for (std::size_t i = 0; i < model_.inputs.size(); ++i)
-        if (std::any_of(model_.rules.begin(), model_.rules.end(), [&](const Rule& r) { return r.output == o && r.conditions[i] != any_term; }))
-          tested.push_back(i);
-      if (tested.empty()) continue;
-      std::size_t combinations = 1;
-      for (const std::size_t i : tested) {
-        combinations *= model_.inputs[i].terms.size();
-        if (combinations > coverage_limit) break;
+  /// The rules into the System's one block, each output's operators set: the
+  /// .fuzzy file's names as the norms and the weighted defuzzifier they are.
+  void finish() {
+    const std::string_view disjunction = aggregation_specs[operators_.aggregation].fll_disjunction;
+    const std::string_view weighted = defuzzifier_specs[operators_.defuzzifier].fll;
+    for (SystemOutput& out : system_.outputs) {
+      out.aggregation = disjunction.empty() ? no_operator : *find_spec(snorm_specs(), disjunction);
+      out.defuzzifier = {.family = Defuzzifier::Family::weighted,
+                         .spec = *find_spec(weighted_defuzzifier_specs(), weighted.substr(0, weighted.find(' '))),
+                         .type = WeightedType::takagi_sugeno};
+    }
+    RuleBlock& block = system_.blocks.emplace_back();
+    block.conjunction = *find_spec(tnorm_specs(), conjunction_specs[operators_.conjunction].fll);
+    for (Rule& r : rules_) {
+      SystemRule& rule = block.rules.emplace_back();
+      rule.origin = std::move(r.origin);
+      for (std::size_t i = 0; i < r.conditions.size(); ++i) {  // conjoined in input order, as the thesis folds them
+        if (r.conditions[i] == any_term) continue;
+        rule.nodes.push_back({Condition::Kind::proposition, {false, i, r.conditions[i], {}}});
+        if (rule.nodes.size() > 1)
+          rule.nodes.push_back({Condition::Kind::conjunction, {}, rule.nodes.size() == 2 ? 0 : rule.nodes.size() - 2, rule.nodes.size() - 1});
       }
-      if (combinations > coverage_limit) continue;
-      for (const Rule& r : model_.rules) {
-        if (r.output != o) continue;
-        if (std::all_of(tested.begin(), tested.end(), [&](std::size_t i) { return r.conditions[i] != any_term; }))
-          exact.insert(r.conditions);
-        else
-          partial.push_back(&r);
-      }
-      Conditions combo(model_.inputs.size(), any_term);
-      for (const std::size_t i : tested) combo[i] = 0;
-      std::vector<std::string> uncovered;
-      std::size_t uncovered_count = 0;
-      for (std::size_t n = 0; n < combinations; ++n) {
-        const bool covered = exact.count(combo) > 0 || std::any_of(partial.begin(), partial.end(), [&](const Rule* r) {
-                               return std::all_of(tested.begin(), tested.end(), [&](std::size_t i) {
-                                 return r->conditions[i] == any_term || r->conditions[i] == combo[i];
-                               });
-                             });
-        if (!covered && uncovered_count++ < uncovered_listed) uncovered.push_back(describe(combo));
-        for (const std::size_t i : tested) {  // next combination, odometer order
-          if (++combo[i] < model_.inputs[i].terms.size()) break;
-          combo[i] = 0;
-        }
-      }
-      if (uncovered_count == 0) continue;
-      const auto& name = model_.outputs[o].name;
-      diag_.warning(variables_.at(name).declared,
-                    fmt::format("{} of {} combinations of input terms fire no rule for '{}'{}", uncovered_count, combinations, name,
-                                std::isnan(model_.outputs[o].default_value) ? " (and it has no default)" : ""));
-      for (const auto& u : uncovered) diag_.note({}, fmt::format("not covered: {}", u));
-      if (uncovered_count > uncovered.size()) diag_.note({}, fmt::format("and {} more", uncovered_count - uncovered.size()));
+      if (rule.nodes.empty()) rule.nodes.push_back({Condition::Kind::proposition, {false, 0, no_term, {}}});
+      rule.conclusions.push_back({r.output, r.term, {}});
+      rule.text = rule_text(system_, rule, Grouping::needed);
     }
   }
 
   const Source& source_;
   Diagnostics& diag_;
-  Model model_;
+  System system_;
+  Operators operators_;
+  std::vector<Rule> rules_;
   std::map<std::string, Variable, std::less<>> variables_;
   std::vector<std::vector<Position>> input_terms_declared_;
-  std::vector<std::vector<Position>> output_terms_declared_;
   std::map<std::string, Position, std::less<>> operators_set_;
   std::map<std::pair<std::size_t, Conditions>, RuleSite> rule_sites_;
 };
 
 }  // namespace
 
-std::optional<Model> lower(const ast::File& file, const Source& source, Diagnostics& diagnostics) {
+std::optional<System> lower(const ast::File& file, const Source& source, Diagnostics& diagnostics) {
+  if (file.semantics) return lower_system(file, source, diagnostics);
   return Lowering(source, diagnostics).run(file);
 }
 

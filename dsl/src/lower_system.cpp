@@ -15,6 +15,7 @@
 #include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/spec_list.hpp"
 #include "matlab_checks.hpp"
+#include "suggestion.hpp"
 #include "system_syntax.hpp"
 
 namespace fuzzy::dsl {
@@ -253,6 +254,7 @@ class SystemLowering {
     }
     Term t;
     t.name = name.text;
+    t.origin = fmt::format("{}:{}:{}", source_.name, name.position.line, name.position.column);
     if (shaped == nullptr) {  // `name = 0.5`: a Constant
       t.spec = *find_spelled(term_specs(), "constant", fuzzy_spelling);
       if (!std::isfinite(value->value)) error(value->position, fmt::format("value '{}' is not a finite number", value->text));
@@ -308,7 +310,7 @@ class SystemLowering {
   std::optional<Variable> variable(const ast::Name& name) {
     const auto it = variables_.find(name.text);
     if (it != variables_.end()) return it->second;
-    error(name.position, fmt::format("unknown variable '{}'", name.text));
+    error(name.position, fmt::format("unknown variable '{}'{}", name.text, suggestion(name.text, variable_names(system_))));
     return std::nullopt;
   }
 
@@ -333,8 +335,9 @@ class SystemLowering {
     if (const auto index = index_by_name(terms, term.text)) return index;
     std::string list;
     for (const auto& t : terms) list += (list.empty() ? "" : ", ") + t.name;
-    error(term.position, fmt::format("{} '{}' has no term '{}'; its terms are {}", v.is_output ? "output" : "input",
-                                     v.is_output ? system_.outputs[v.index].name : system_.inputs[v.index].name, term.text, list));
+    error(term.position, fmt::format("{} '{}' has no term '{}'{}; its terms are {}", v.is_output ? "output" : "input",
+                                     v.is_output ? system_.outputs[v.index].name : system_.inputs[v.index].name, term.text,
+                                     suggestion(term.text, names_of(terms)), list));
     return std::nullopt;
   }
 

@@ -1,12 +1,16 @@
 #include <fmt/format.h>
 #include <tao/pegtl.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+
 
 #include "actions.hpp"
 #include "errors.hpp"
 #include "fuzzy/dsl/fis.hpp"
 #include "fuzzy/dsl/fll.hpp"
 #include "fuzzy/dsl/parse.hpp"
+#include "fuzzy/engine/system_checks.hpp"
 #include "grammar.hpp"
 
 namespace fuzzy::dsl {
@@ -26,6 +30,32 @@ std::size_t next_declaration(const std::string& text, std::size_t byte) {
     if (tao::pegtl::parse<grammar::declaration_start>(probe)) return first;
   }
   return std::string::npos;
+}
+
+/// Where a System's origin ("file:line" or "file:line:column") is in `source`:
+/// a line alone points at its first word. No place for an origin elsewhere.
+Position position_of(const Source& source, const std::string& origin) {
+  if (!origin.starts_with(source.name + ":")) return {};
+  char* end = nullptr;
+  const std::size_t line = std::strtoul(origin.c_str() + source.name.size() + 1, &end, 10);
+  const std::size_t column = *end == ':' ? std::strtoul(end + 1, nullptr, 10) : 0;
+  if (line == 0) return {};
+  std::size_t byte = 0;
+  for (std::size_t l = 1; l < line; ++l) {
+    byte = source.text.find('\n', byte);
+    if (byte == std::string::npos) return {};
+    ++byte;
+  }
+  byte = column > 0 ? byte + column - 1 : source.text.find_first_not_of(" \t", byte);
+  return position_at(source.text, std::min(byte, source.text.size()));
+}
+
+std::optional<System> read(const Source& source, Diagnostics& diagnostics) {
+  if (source.name.ends_with(".fll")) return read_fll(source, diagnostics);
+  if (source.name.ends_with(".fis")) return read_fis(source, diagnostics);
+  auto file = parse(source, diagnostics);
+  if (!file) return std::nullopt;
+  return lower(*file, source, diagnostics);
 }
 
 }  // namespace
@@ -66,27 +96,13 @@ std::optional<ast::File> parse(const Source& source, Diagnostics& diagnostics) {
 }
 
 std::optional<System> load_system(const Source& source, Diagnostics& diagnostics) {
-  if (source.name.ends_with(".fll")) return read_fll(source, diagnostics);
-  if (source.name.ends_with(".fis")) return read_fis(source, diagnostics);
-  auto file = parse(source, diagnostics);
-  if (!file) return std::nullopt;
-  if (file->semantics) return lower_system(*file, source, diagnostics);
-  const auto model = lower(*file, source, diagnostics);
-  if (!model) return std::nullopt;
-  return to_system(*model);
-}
-
-bool is_system_file(const Source& source) {
-  if (source.name.ends_with(".fll") || source.name.ends_with(".fis")) return true;
-  Diagnostics ignored;
-  const auto file = parse(source, ignored);
-  return file && file->semantics;
-}
-
-std::optional<Model> load(const Source& source, Diagnostics& diagnostics) {
-  auto file = parse(source, diagnostics);
-  if (!file) return std::nullopt;
-  return lower(*file, source, diagnostics);
+  auto system = read(source, diagnostics);
+  if (system)
+    for (const SystemWarning& w : warnings(*system)) {
+      diagnostics.warning(position_of(source, w.origin), w.message);
+      for (const std::string& note : w.notes) diagnostics.note({}, note);
+    }
+  return system;
 }
 
 }  // namespace fuzzy::dsl

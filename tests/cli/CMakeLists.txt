@@ -148,23 +148,38 @@ fuzzc_cli_test(table_hedged_labels EXIT 0
 # check and explain on fuzzylite systems
 # A FIS's Mamdani output: 101 points miss a term 1 wide, and a term reaching past the range is cut.
 fuzzc_cli_test(check_fis_sampling EXIT 0
-  STDERR "narrow_output_term.fis:19: warning: the number of points 101 samples term 'spike' of output 'y' at 0 points \\(it is 0.99 wide\\); give at least 405\n.*narrow_output_term.fis:19: warning: term 'wide' of output 'y' is 1 just beyond the range's end at 100"
+  STDERR "narrow_output_term.fis:19:1: warning: the number of points 101 samples term 'spike' of output 'y' at 0 points \\(it is 0.99 wide\\); give at least 405\n.*narrow_output_term.fis:19:1: warning: term 'wide' of output 'y' is 1 just beyond the range's end at 100"
   COMMAND $<TARGET_FILE:fuzzc> check ${data}/narrow_output_term.fis)
 fuzzc_cli_test(check_fll EXIT 0
-  STDERR "Laundry.fll:14: warning: term 'more_than_usual' of output 'Detergent' is 1 just beyond the range's end at 80"
+  STDERR "Laundry.fll:14:1: warning: term 'more_than_usual' of output 'Detergent' is 1 just beyond the range's end at 80"
   STDOUT "Laundry.fll: 0 errors, 3 warnings; 6 rules in 1 block, 2 inputs, 2 outputs\n$"
   COMMAND $<TARGET_FILE:fuzzc> check ${fuzzylite_examples}/mamdani/Laundry.fll)
+# The warnings of every semantics: terms no rule uses, and combinations no rule covers, at the term's place.
+fuzzc_cli_test(check_fll_unused_terms EXIT 0
+  STDERR "^unused_terms.fll:6:9: warning: term 'spare' of input 'a' is tested by no rule\n    6 \\|   term: spare Triangle 0 0.5 1\n      \\|         \\^\nunused_terms.fll:7:1: warning: input 'b' is tested by no rule\n.*unused_terms.fll:15:9: warning: term 'half' of output 'y' is concluded by no rule\n.*unused_terms.fll:10:1: warning: 1 of 3 combinations of input terms fire no rule for 'y' \\(and it has no default\\)\n.*unused_terms.fll: note: not covered: a is spare\n$"
+  STDOUT "^unused_terms.fll: 0 errors, 4 warnings<semicolon> 2 rules in 1 block, 2 inputs, 1 outputs\n$"
+  WORKDIR ${PROJECT_SOURCE_DIR}/tests/cli/data
+  COMMAND $<TARGET_FILE:fuzzc> check unused_terms.fll)
+fuzzc_cli_test(check_fll_did_you_mean EXIT 1
+  STDERR "^misspelt_term.fll:21:17: error: unknown term 'hx' \\(did you mean 'hi'\\?\\)\n"
+  WORKDIR ${PROJECT_SOURCE_DIR}/tests/cli/data
+  COMMAND $<TARGET_FILE:fuzzc> check misspelt_term.fll)
 # fuzzylite reads a term it cannot invert at the degree; check says so, and it runs.
 fuzzc_cli_test(check_fll_tsukamoto_not_monotonic EXIT 0
-  STDERR "tsukamoto_not_monotonic.fll:19: warning: term 'peak' of output 'Forced' is not monotonic, so its Tsukamoto defuzzifier cannot invert it: fuzzylite takes the term's membership at the activation degree instead, and so does fuzzc\n"
+  STDERR "tsukamoto_not_monotonic.fll:19:1: warning: term 'peak' of output 'Forced' is not monotonic, so its Tsukamoto defuzzifier cannot invert it: fuzzylite takes the term's membership at the activation degree instead, and so does fuzzc\n"
   STDOUT "tsukamoto_not_monotonic.fll: 0 errors, 5 warnings; 5 rules in 1 block, 2 inputs, 2 outputs\n$"
   COMMAND $<TARGET_FILE:fuzzc> check tests/conformance/engines/tsukamoto_not_monotonic.fll)
 fuzzc_cli_test(explain_fll EXIT 0
   STDOUT "Dirt is not high = 0.5\n.*Detergent \\(aggregation Maximum, defuzzifier MeanOfMaximum 500\\)\n  activated, in firing order: less_than_usual 0.5, usual 0.5\n  aggregated set:\n    x   0  8   16        24   32   40   48   56   64   72  80\n    μ   0  0  0.2  0.466667  0.5  0.5  0.5  0.5  0.5  0.4   0\n  Detergent = 47.519999999999996\n"
   COMMAND $<TARGET_FILE:fuzzc> explain ${fuzzylite_examples}/mamdani/Laundry.fll --set Load=1.5 --set Dirt=3)
-fuzzc_cli_test(fll_elsewhere EXIT 1
-  STDERR "Laundry.fll: error: this command reads only .fuzzy files in fuzzc's own semantics so far; an FLL file is a fuzzylite system \\(check, eval, explain, table, plot, report, compile, ir, fmt, import and export read every file\\)"
-  COMMAND $<TARGET_FILE:fuzzc> tune ${fuzzylite_examples}/mamdani/Laundry.fll -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
+# fuzzc's rules conclude one output each, and MATLAB divides every output's average by all rules: the FIS export says so.
+fuzzc_cli_test(export_fis_several_outputs_warns EXIT 0
+  STDERR "^rules/segway.fuzzy: warning: MATLAB divides each output's Sugeno average by the firing strength of every rule, also of the rules that conclude another output"
+  COMMAND $<TARGET_FILE:fuzzc> export rules/segway.fuzzy --to fis -o ${CMAKE_CURRENT_BINARY_DIR}/segway_export.fis)
+# tune rewrites numbers in .fuzzy text: an FLL or FIS controller is imported first.
+fuzzc_cli_test(tune_fll_wants_import EXIT 1
+  STDERR "Laundry.fll: error: tune writes a .fuzzy file with new numbers<semicolon> import this one first \\(fuzzc import .*Laundry.fll -o FILE.fuzzy\\)"
+  COMMAND $<TARGET_FILE:fuzzc> tune ${fuzzylite_examples}/mamdani/Laundry.fll --vary Load -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
 # Pictures of every system: a fuzzylite Mamdani system's sets, its rule viewer with the implied and aggregated sets.
 fuzzc_cli_test(plot_fll_memberships EXIT 0
   STDOUT "Laundry: membership functions.*>less_than_usual</text>.*>more_than_usual</text>"
@@ -182,9 +197,19 @@ fuzzc_cli_test(table_fll_lists_rules EXIT 0
 fuzzc_cli_test(explain_imported_spelling EXIT 0
   STDOUT "block 1 \\(conjunction minimum, disjunction maximum, implication minimum, activation general\\): 2 of 6 rules fired"
   COMMAND $<TARGET_FILE:fuzzc> explain tests/golden/Laundry.fuzzy --set Load=1 --set Dirt=1)
-fuzzc_cli_test(semantics_elsewhere EXIT 1
-  STDERR "approximation.fuzzy:3:11: error: this file means what fuzzylite computes \\(semantics fuzzylite\\)<semicolon> this command reads only files in fuzzc's own semantics so far\n.*note: check, eval"
-  COMMAND $<TARGET_FILE:fuzzc> tune tests/golden/approximation.fuzzy -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
+fuzzc_cli_test(tune_needs_the_vehicles_signals EXIT 1
+  STDERR "approximation.fuzzy: error: it reads 1 input<semicolon> tune drives the vehicle: its controller reads phi3, phi3_dot, vel_right, vel_left and curv"
+  COMMAND $<TARGET_FILE:fuzzc> tune tests/golden/approximation.fuzzy --vary inputX -o ${CMAKE_CURRENT_BINARY_DIR}/not_written.fuzzy)
+# A vehicle controller in fuzzylite's semantics (the thesis's, exported and imported back) is tuned as fuzzylite computes it:
+# a short local search of the voltages on the scenario.
+fuzzc_cli_test(import_segway_fll EXIT 0
+  COMMAND $<TARGET_FILE:fuzzc> import tests/golden/segway.fll -o ${CMAKE_CURRENT_BINARY_DIR}/segway_fuzzylite.fuzzy)
+fuzzc_cli_test(tune_fuzzylite_semantics EXIT 0
+  STDOUT "\\| e_\\* \\| [0-9.]+ \\| -24 → .*\n.*\\| 1 \\| - → - \\| 0.1547 → "
+  COMMAND $<TARGET_FILE:fuzzc> tune ${CMAKE_CURRENT_BINARY_DIR}/segway_fuzzylite.fuzzy --vary e_* --objective scenario --global none
+          --local-evaluations 6 -o ${CMAKE_CURRENT_BINARY_DIR}/segway_fuzzylite_tuned.fuzzy)
+set_tests_properties(cli.import_segway_fll PROPERTIES FIXTURES_SETUP segway_fuzzylite)
+set_tests_properties(cli.tune_fuzzylite_semantics PROPERTIES FIXTURES_REQUIRED segway_fuzzylite)
 fuzzc_cli_test(plot_imported_takagi_sugeno EXIT 0
   STDOUT "approximation: membership functions.*>NEAR_1</text>.*not drawn, as they vary with the inputs: "
   COMMAND $<TARGET_FILE:fuzzc> plot tests/golden/approximation.fuzzy --what memberships)

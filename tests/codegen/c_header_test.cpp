@@ -72,7 +72,7 @@ TEST_CASE("the fixed-point headers stay within their stated bounds of the double
   // Q15 carries 2^-15 of each scale: memberships within half a step, the
   // quotient truncated, the output scale 24 V: 0.73 mV a step. The largest
   // differences seen on these points are 1.2 mV and 0.019 µV; the bounds leave room.
-  test::Reference interpreter(test::segway_model());
+  test::Reference interpreter(test::segway_system());
   double worst15 = 0, worst31 = 0;
   std::size_t points = 0;
   const auto visit = [&](const std::vector<double>& x) {

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "../support.hpp"
 
@@ -19,7 +20,7 @@ TEST_CASE("the evaluator equals the interpreter for each operator triple", "[eva
       {"prod", "sum", "weighted_sum"},
       {"min", "max", "weighted_sum"},
   }));
-  const auto model = test::model_from(fmt::format(R"(system ops
+  const auto model = test::system_from(fmt::format(R"(system ops
 input a {{ L = shoulder_left(0, 1)  M = triangle(0, 0.5, 1)  H = shoulder_right(0, 1) }}
 input b {{ L = shoulder_left(-2, 2)  H = trapezoid(-1, 1, 2, 3) }}
 input c {{ X = triangle(-1, 0, 1) }}
@@ -35,7 +36,7 @@ if a is M and b is H and c is X then y is Z
 if a is M then y is P
 )",
                                                   conjunction, aggregation, defuzzifier));
-  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
   test::Reference reference(model);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-4.0, 4.0);
@@ -51,7 +52,49 @@ if a is M then y is P
 }
 
 TEST_CASE("the evaluator refuses a wrong number of inputs", "[evaluator]") {
-  const auto model = test::model_from("system s\ninput a { X = triangle(0, 1, 2) }\noutput y { P = 1 }\nif a is X then y is P\n");
-  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  const auto model = test::system_from("system s\ninput a { X = triangle(0, 1, 2) }\noutput y { P = 1 }\nif a is X then y is P\n");
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
   CHECK_THROWS_AS(evaluator.evaluate(std::vector{1.0, 2.0}), std::invalid_argument);
+}
+
+TEST_CASE("SystemEvaluator runs any system on its IR: the interpreter's outputs, bit for bit, the state carried", "[evaluator]") {
+  const auto system = GENERATE(as<std::string>{}, "rules/segway.fuzzy", "tests/golden/approximation.fuzzy", "tests/golden/investment_portfolio.fuzzy",
+                               "tests/conformance/engines/tsukamoto_not_monotonic.fll");
+  const auto source = fuzzy::dsl::read_source(test::repository_path(system));
+  const auto loaded = test::system_from(source.text, source.name);
+  fuzzy::SystemEvaluator evaluator(loaded);
+  REQUIRE(evaluator.input_count() == loaded.inputs.size());
+  REQUIRE(evaluator.output_count() == loaded.outputs.size());
+  test::Reference reference(loaded);
+  std::mt19937_64 rng(11);
+  std::vector<double> x(loaded.inputs.size()), y(loaded.outputs.size());
+  for (int n = 0; n < 2'000; ++n) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& in = loaded.inputs[i];
+      const double low = std::isfinite(in.low) ? in.low : -1, high = std::isfinite(in.high) ? in.high : 1;
+      x[i] = std::uniform_real_distribution<double>(low - (high - low) / 4, high + (high - low) / 4)(rng);
+    }
+    evaluator.evaluate(x, y);
+    const auto& expected = reference(x);
+    for (std::size_t o = 0; o < y.size(); ++o) {
+      INFO(system << " output " << o << " at evaluation " << n);
+      REQUIRE(std::bit_cast<std::uint64_t>(y[o]) == std::bit_cast<std::uint64_t>(expected[o]));
+    }
+  }
+}
+
+TEST_CASE("SystemEvaluator says whether a system keeps state between evaluations", "[evaluator]") {
+  const auto stateless = test::system_from("system s\ninput a { X = triangle(0, 1, 2) }\noutput y { P = 1 }\nif a is X then y is P\n");
+  CHECK_FALSE(fuzzy::SystemEvaluator(stateless).stateful());
+  const auto locked = test::system_from(
+      "system s\nsemantics fuzzylite\ninput a range 0 .. 2 { X = triangle(0, 1, 2) }\n"
+      "output y range 0 .. 1 lock_previous { P = 1\n  defuzzifier weighted_average takagi_sugeno\n}\nconjunction minimum\nactivation general\n"
+      "if a is X then y is P\n");
+  fuzzy::SystemEvaluator evaluator(locked);
+  CHECK(evaluator.stateful());
+  std::vector<double> y(1);
+  evaluator.evaluate(std::vector{1.0}, y);
+  CHECK(y[0] == 1.0);
+  evaluator.evaluate(std::vector{5.0}, y);  // no rule fires: the last value is kept
+  CHECK(y[0] == 1.0);
 }

@@ -11,6 +11,7 @@
 #include "../support.hpp"
 #include "everything.hpp"
 #include "fuzzy/engine/evaluator.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "mirrored.hpp"
 #include "partial.hpp"
 #include "segway.hpp"
@@ -38,8 +39,8 @@ void for_each_segway_point(F&& visit) {
 }  // namespace
 
 TEST_CASE("generated header == interpreter == evaluator, bit for bit, on the thesis's controller", "[codegen][segway]") {
-  const auto model = test::segway_model();
-  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  const auto model = test::segway_system();
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
   test::Reference reference(model);
   const auto& trace = reference.trace();
   std::vector<double> in_process(2);
@@ -62,7 +63,7 @@ TEST_CASE("generated header == interpreter == evaluator, bit for bit, on the the
 TEST_CASE("the float header stays within 2e-5 V of the interpreter", "[codegen][segway]") {
   // Float memberships carry ~6e-8 relative error, which the 48 V span of the
   // singletons scales to a few microvolts: 5.0e-6 V was the largest seen.
-  const auto model = test::segway_model();
+  const auto model = test::segway_system();
   test::Reference reference(model);
   const auto& trace = reference.trace();
   double worst = 0.0;
@@ -71,12 +72,12 @@ TEST_CASE("the float header stays within 2e-5 V of the interpreter", "[codegen][
     const auto f = segway_float::evaluate(segway_float::Inputs{static_cast<float>(x[0]), static_cast<float>(x[1]),
                                                                static_cast<float>(x[2]), static_cast<float>(x[3]),
                                                                static_cast<float>(x[4])});
-    for (const auto& [ours, reference] : {std::pair{f.e_right, trace.outputs[0]}, std::pair{f.e_left, trace.outputs[1]}}) {
-      if (std::isnan(reference)) {
+    for (const auto& [ours, expected] : {std::pair{f.e_right, trace.outputs[0]}, std::pair{f.e_left, trace.outputs[1]}}) {
+      if (std::isnan(expected)) {
         CHECK(std::isnan(ours));
         continue;
       }
-      worst = std::max(worst, std::abs(static_cast<double>(ours) - reference));
+      worst = std::max(worst, std::abs(static_cast<double>(ours) - expected));
     }
   });
   INFO("largest difference " << worst << " V");
@@ -107,12 +108,12 @@ TEST_CASE("the batch forms equal the scalar evaluate", "[codegen][segway]") {
 namespace {
 
 /// Random inputs over each input's range (widened by half on each side).
-std::vector<std::vector<double>> random_inputs(const fuzzy::Model& model, std::size_t count) {
+std::vector<std::vector<double>> random_inputs(const fuzzy::System& model, std::size_t count) {
   std::mt19937_64 rng(99);
   std::vector<std::vector<double>> points(count);
   for (auto& x : points)
     for (const auto& input : model.inputs) {
-      const auto range = input.range.value_or(fuzzy::Range{input.terms.front().breakpoints.front(), input.terms.back().breakpoints.back()});
+      const auto range = fuzzy::fuzzc_extent(input);
       const double span = range.high - range.low;
       x.push_back(std::uniform_real_distribution<double>(range.low - span / 2, range.high + span / 2)(rng));
     }
@@ -122,8 +123,8 @@ std::vector<std::vector<double>> random_inputs(const fuzzy::Model& model, std::s
 template <class Evaluate>
 void check_model(const std::string& file, Evaluate&& header) {
   const auto source = fuzzy::dsl::read_source(test::repository_path("tests/dsl/cases/good/" + file));
-  const auto model = test::model_from(source.text, file);
-  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  const auto model = test::system_from(source.text, file);
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
   test::Reference reference(model);
   for (const auto& x : random_inputs(model, 5000)) {
     const auto expected = reference(x);

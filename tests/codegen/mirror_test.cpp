@@ -11,7 +11,7 @@
 
 namespace {
 
-std::optional<fuzzy::MirroredOutputs> mirror_of(const std::string& text) { return fuzzy::find_mirrored_outputs(fuzzy::compile(test::model_from(text))); }
+std::optional<fuzzy::MirroredOutputs> mirror_of(const std::string& text) { return fuzzy::find_mirrored_outputs(fuzzy::compile_fuzzc(test::system_from(text))); }
 
 /// The membership slot of `input`'s term `term`.
 fuzzy::Program::Slot slot_of(const fuzzy::Program& p, const std::string& input, const std::string& term) {
@@ -54,7 +54,7 @@ if tilt is Z and turn is N then u_left is PS
 }  // namespace
 
 TEST_CASE("the thesis's wheels are mirrored: vel_right for vel_left, the curvature's N and P swapped", "[mirror]") {
-  const auto program = fuzzy::compile(test::segway_model());
+  const auto program = fuzzy::compile_fuzzc(test::segway_system());
   const auto mirror = fuzzy::find_mirrored_outputs(program);
   REQUIRE(mirror);
   CHECK(program.outputs[mirror->first].name == "e_right");

@@ -7,7 +7,7 @@
 #include "../support.hpp"
 
 TEST_CASE("the IR computes each membership once and shares the rule minima", "[program]") {
-  const auto program = fuzzy::compile(test::segway_model());
+  const auto program = fuzzy::compile_fuzzc(test::segway_system());
   CHECK(program.memberships.size() == 15);
   CHECK(program.rule_count == 162);
   // Rule by rule, 162 rules of 4 conditions take 3 minima each, and the 18
@@ -23,7 +23,7 @@ TEST_CASE("the IR computes each membership once and shares the rule minima", "[p
 }
 
 TEST_CASE("steps only read slots computed before them", "[program]") {
-  const auto program = fuzzy::compile(test::segway_model());
+  const auto program = fuzzy::compile_fuzzc(test::segway_system());
   for (std::size_t s = 0; s < program.steps.size(); ++s) {
     CHECK(program.steps[s].a < program.step_slot(s));
     CHECK(program.steps[s].b < program.step_slot(s));

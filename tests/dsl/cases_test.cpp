@@ -56,7 +56,7 @@ std::vector<std::string> reported(const fuzzy::dsl::Diagnostics& diagnostics) {
 void check_case(const std::string& path, bool must_load) {
   const auto source = fuzzy::dsl::read_source(path);
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto model = fuzzy::dsl::load(source, diagnostics);
+  const auto model = fuzzy::dsl::load_system(source, diagnostics);
   INFO(fuzzy::dsl::format(source, diagnostics));
   CHECK(model.has_value() == must_load);
   CHECK(reported(diagnostics) == expected_in(source.text));
@@ -145,7 +145,7 @@ TEST_CASE("files under semantics matlab read, and export to a FIS that reads bac
       const auto system = fuzzy::dsl::load_system(source, diagnostics);
       INFO(fuzzy::dsl::format(source, diagnostics));
       REQUIRE(system.has_value());
-      CHECK(diagnostics.items().empty());
+      CHECK(reported(diagnostics) == expected_in(source.text));  // its warnings, as its '# expect: ' lines list them
       check_exports_to_same_fis(*system);
     }
   }
@@ -197,6 +197,6 @@ TEST_CASE("inputs with no text to hold a comment", "[dsl][cases]") {
       {"system", "1:7: error: expected the system's name after 'system'"},
   }));
   fuzzy::dsl::Diagnostics diagnostics;
-  CHECK_FALSE(fuzzy::dsl::load({"raw.fuzzy", text}, diagnostics).has_value());
+  CHECK_FALSE(fuzzy::dsl::load_system({"raw.fuzzy", text}, diagnostics).has_value());
   CHECK(reported(diagnostics) == std::vector<std::string>{expected});
 }

@@ -18,6 +18,7 @@
 #include "../points.hpp"
 #include "../octave.hpp"
 #include "../support.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/export.hpp"
 
@@ -26,14 +27,14 @@ namespace {
 namespace fs = std::filesystem;
 
 /// evalfis on `points`, each clipped to its input's Range first.
-std::vector<std::vector<double>> octave_evalfis(const fuzzy::Model& model, const std::vector<std::vector<double>>& points) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("fuzzc_fis_{}_{}", ::getpid(), model.system);
+std::vector<std::vector<double>> octave_evalfis(const fuzzy::System& model, const std::vector<std::vector<double>>& points) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("fuzzc_fis_{}_{}", ::getpid(), model.name);
   fs::create_directories(dir);
   std::ofstream(dir / "model.fis") << fuzzy::export_fis(model);
   std::vector<std::vector<double>> clipped = points;
   for (auto& x : clipped)
     for (std::size_t i = 0; i < x.size(); ++i) {
-      const auto range = fuzzy::extent(model.inputs[i]);
+      const auto range = fuzzy::fuzzc_extent(model.inputs[i]);
       x[i] = std::clamp(x[i], range.low, range.high);
     }
   auto outputs = test::octave_evalfis(dir / "model.fis", clipped);
@@ -50,7 +51,7 @@ TEST_CASE("Octave's evalfis running the FIS export of the thesis's rules agrees 
     WARN("Octave's fuzzy-logic-toolkit is not installed (Debian: apt-get install octave-fuzzy-logic-toolkit): FIS interop not checked");
     return;
   }
-  const auto model = test::segway_model();
+  const auto model = test::segway_system();
   auto points = test::random_points(100, 47);
   // 60 points spread over the 15^5 grid of breakpoints, their neighbours and far values.
   test::for_each_probe_point([&, n = 0](const std::vector<double>& x) mutable {
@@ -81,7 +82,7 @@ TEST_CASE("Octave's evalfis agrees with fuzzc on product, sum, weighted sum, tra
     return;
   }
   const auto source = fuzzy::dsl::read_source(test::repository_path("tests/dsl/cases/good/everything.fuzzy"));
-  const auto model = test::model_from(source.text, source.name);
+  const auto model = test::system_from(source.text, source.name);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> temperature(-20, 50), humidity(0, 80);
   std::vector<std::vector<double>> candidates;
@@ -113,19 +114,19 @@ TEST_CASE("Octave's evalfis agrees with fuzzc on product, sum, weighted sum, tra
 }
 
 TEST_CASE("the FIS export refuses what a FIS would mean differently", "[export][fis]") {
-  const auto shared = test::model_from(
+  const auto shared = test::system_from(
       "system s\ninput x { lo = shoulder_left(0, 1)  hi = shoulder_right(0, 1) }\noutput y { a = 1  b = 1 }\n"
       "if x is lo then y is a\nif x is hi then y is b\n");
   CHECK_THROWS_WITH(fuzzy::export_fis(shared), Catch::Contains("output 'y': terms 'a' and 'b' are both 1"));
   // With aggregation sum, merging equal values changes nothing.
-  const auto summed = test::model_from(
+  const auto summed = test::system_from(
       "system s\naggregation sum\ninput x { lo = shoulder_left(0, 1)  hi = shoulder_right(0, 1) }\noutput y { a = 1  b = 1 }\n"
       "if x is lo then y is a\nif x is hi then y is b\n");
   CHECK_THAT(fuzzy::export_fis(summed), Catch::Contains("AggMethod='sum'"));
 }
 
 TEST_CASE("FIS shoulders reach past the Range, which holds the declared range and every breakpoint", "[export][fis]") {
-  const auto model = test::model_from(
+  const auto model = test::system_from(
       "system s\ninput x range -5 .. 2 { lo = shoulder_left(-1, 0)  mid = trapezoid(-1, 0, 1, 3)  hi = shoulder_right(0, 1) }\n"
       "output y { a = 1  b = 2  c = 3 }\nif x is lo then y is a\nif x is mid then y is b\nif x is hi then y is c\n");
   const std::string fis = fuzzy::export_fis(model);

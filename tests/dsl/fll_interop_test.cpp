@@ -23,8 +23,8 @@ TEST_CASE("fuzzylite running the FLL export agrees with fuzzc and with Anexo B",
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / fmt::format("fuzzc_fll_{}", ::getpid());
   fs::create_directories(dir);
-  const auto model = test::segway_model();
-  std::ofstream(dir / "segway.fll") << fuzzy::export_fll(fuzzy::to_system(model));
+  const auto model = test::segway_system();
+  std::ofstream(dir / "segway.fll") << fuzzy::export_fll(model);
   // fuzzylite compares with a 1e-6 tolerance: within it of a vertex it takes a
   // triangle as 1 (at phi3 = 6.4e-7 that moves the voltage by 0.9 mV). That is
   // fuzzylite's arithmetic, not the export's meaning, so the points keep 1e-5

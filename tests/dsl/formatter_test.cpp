@@ -4,7 +4,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <bit>
 #include <filesystem>
 #include <tuple>
 
@@ -25,39 +24,14 @@ std::string format_text(const std::string& text, const std::string& name = "test
   return fuzzy::dsl::formatted(*file, source);
 }
 
-bool same_number(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-/// Everything a model means, leaving out where its rules were written.
-void require_same_meaning(const fuzzy::Model& a, const fuzzy::Model& b) {
-  REQUIRE(a.system == b.system);
+/// Everything a system means (fuzzy::same_meaning), and its names and units, leaving out where its rules were written.
+void require_same_meaning(const fuzzy::System& a, const fuzzy::System& b) {
+  REQUIRE(a.name == b.name);
   REQUIRE(a.inputs.size() == b.inputs.size());
-  for (std::size_t i = 0; i < a.inputs.size(); ++i) {
-    const auto &x = a.inputs[i], &y = b.inputs[i];
-    REQUIRE(std::tie(x.name, x.unit) == std::tie(y.name, y.unit));
-    REQUIRE(x.range.has_value() == y.range.has_value());
-    if (x.range) REQUIRE((same_number(x.range->low, y.range->low) && same_number(x.range->high, y.range->high)));
-    REQUIRE(x.terms.size() == y.terms.size());
-    for (std::size_t t = 0; t < x.terms.size(); ++t) {
-      REQUIRE(std::tie(x.terms[t].name, x.terms[t].shape) == std::tie(y.terms[t].name, y.terms[t].shape));
-      REQUIRE(std::equal(x.terms[t].breakpoints.begin(), x.terms[t].breakpoints.end(), y.terms[t].breakpoints.begin(),
-                         y.terms[t].breakpoints.end(), same_number));
-    }
-  }
+  for (std::size_t i = 0; i < a.inputs.size(); ++i) REQUIRE(a.inputs[i].unit == b.inputs[i].unit);
   REQUIRE(a.outputs.size() == b.outputs.size());
-  for (std::size_t o = 0; o < a.outputs.size(); ++o) {
-    const auto &x = a.outputs[o], &y = b.outputs[o];
-    REQUIRE(std::tie(x.name, x.unit) == std::tie(y.name, y.unit));
-    REQUIRE(same_number(x.default_value, y.default_value));
-    REQUIRE(x.terms.size() == y.terms.size());
-    for (std::size_t t = 0; t < x.terms.size(); ++t)
-      REQUIRE((x.terms[t].name == y.terms[t].name && same_number(x.terms[t].value, y.terms[t].value)));
-  }
-  REQUIRE(a.rules.size() == b.rules.size());
-  for (std::size_t r = 0; r < a.rules.size(); ++r)
-    REQUIRE(std::tie(a.rules[r].conditions, a.rules[r].output, a.rules[r].term) ==
-            std::tie(b.rules[r].conditions, b.rules[r].output, b.rules[r].term));
-  REQUIRE(std::tie(a.operators.conjunction, a.operators.aggregation, a.operators.defuzzifier) ==
-          std::tie(b.operators.conjunction, b.operators.aggregation, b.operators.defuzzifier));
+  for (std::size_t o = 0; o < a.outputs.size(); ++o) REQUIRE(a.outputs[o].unit == b.outputs[o].unit);
+  REQUIRE(fuzzy::same_meaning(a, b));
 }
 
 std::vector<std::string> comment_texts(const fuzzy::dsl::ast::File& file) {
@@ -112,7 +86,7 @@ TEST_CASE("fmt writes each construct in one layout", "[fmt]") {
 
 TEST_CASE("the blanks inside a unit's brackets are layout, not unit", "[fmt]") {
   const std::string written = "system s\ninput x [ rad/s ] { a = shoulder_left(0, 1) }\noutput y [\tV] { b = 1 }\nif x is a then y is b\n";
-  const auto model = test::model_from(written);
+  const auto model = test::system_from(written);
   CHECK(model.inputs[0].unit == "rad/s");
   CHECK(model.outputs[0].unit == "V");
   CHECK_THAT(format_text(written), Catch::Contains("input x [rad/s] {") && Catch::Contains("output y [V] {"));

@@ -6,6 +6,7 @@
 #include "fuzzy/dsl/parameters.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "../support.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 
 using fuzzy::dsl::NumberSite;
 
@@ -76,7 +77,7 @@ TEST_CASE("the file rewritten with new numbers keeps every other byte", "[parame
   const std::string tuned = fuzzy::dsl::with_numbers(source, s, texts);
   CHECK(tuned.find("input a range -0.25 .. 0.25 {  # the range counts\n  N = shoulder_left(-0.25, 0)\n") != std::string::npos);
   CHECK(tuned.find("output y { lo = -2  hi = 3 }") != std::string::npos);
-  const auto model = test::model_from(tuned);
-  CHECK(model.inputs[0].terms[1].breakpoints == std::vector<double>{0, 0.25});
-  CHECK(model.outputs[0].terms[1].value == 3);
+  const auto model = test::system_from(tuned);
+  CHECK(fuzzy::fuzzc_shape(model.inputs[0].terms[1]).breakpoints == std::vector<double>{0, 0.25});
+  CHECK(model.outputs[0].terms[1].parameters == std::vector<double>{3});
 }

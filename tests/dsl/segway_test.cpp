@@ -12,6 +12,7 @@
 
 #include "../points.hpp"
 #include "../support.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "anexo_b.hpp"
 #include "fuzzy/engine/csv.hpp"
 
@@ -36,11 +37,11 @@ void check_against_thesis(test::Reference& reference, const std::vector<double>&
 TEST_CASE("segway.fuzzy declares the thesis's controller", "[segway]") {
   const auto source = fuzzy::dsl::read_source(test::repository_path("rules/segway.fuzzy"));
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto model = fuzzy::dsl::load(source, diagnostics);
+  const auto model = fuzzy::dsl::load_system(source, diagnostics);
   REQUIRE(model);
   CHECK(diagnostics.items().empty());  // no warning either: every combination is covered, every term used
-  CHECK(model->system == "segway");
-  CHECK(model->rules.size() == 162);
+  CHECK(model->name == "segway");
+  CHECK(model->blocks.at(0).rules.size() == 162);
   std::vector<std::string> inputs, outputs;
   for (const auto& v : model->inputs) inputs.push_back(v.name);
   for (const auto& v : model->outputs) outputs.push_back(v.name);
@@ -48,14 +49,14 @@ TEST_CASE("segway.fuzzy declares the thesis's controller", "[segway]") {
   CHECK(outputs == std::vector<std::string>{"e_right", "e_left"});
   for (const auto& output : model->outputs) {
     std::vector<double> values;
-    for (const auto& t : output.terms) values.push_back(t.value);
+    for (const auto& t : output.terms) values.push_back(t.parameters.at(0));
     CHECK(values == std::vector<double>{-24, -18, -12, -1, 0, 1, 12, 18, 24});
     CHECK(std::isnan(output.default_value));
   }
 }
 
 TEST_CASE("segway.fuzzy equals Anexo B on a grid through every breakpoint", "[segway][oracle]") {
-  test::Reference reference(test::segway_model());
+  test::Reference reference(test::segway_system());
   std::size_t points = 0;
   test::for_each_probe_point([&](const std::vector<double>& x) {
     check_against_thesis(reference, x);
@@ -65,7 +66,7 @@ TEST_CASE("segway.fuzzy equals Anexo B on a grid through every breakpoint", "[se
 }
 
 TEST_CASE("segway.fuzzy equals Anexo B at random points well beyond the limits", "[segway][oracle]") {
-  test::Reference reference(test::segway_model());
+  test::Reference reference(test::segway_system());
   for (const auto& x : test::random_points(20'000)) check_against_thesis(reference, x);
 }
 
@@ -88,22 +89,18 @@ TEST_CASE("a byte-order mark and CRLF line ends give the same model", "[segway]"
   const auto source = fuzzy::dsl::read_source(test::repository_path("rules/segway.fuzzy"));
   std::string crlf = "\xEF\xBB\xBF";
   for (const char c : source.text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-  const auto plain = test::model_from(source.text);
-  const auto windows = test::model_from(crlf);
-  REQUIRE(windows.rules.size() == plain.rules.size());
-  for (std::size_t r = 0; r < plain.rules.size(); ++r) {
-    CHECK(windows.rules[r].conditions == plain.rules[r].conditions);
-    CHECK(windows.rules[r].term == plain.rules[r].term);
-  }
+  const auto plain = test::system_from(source.text);
+  const auto windows = test::system_from(crlf);
+  CHECK(fuzzy::same_meaning(windows, plain));
   test::Reference from_windows(windows), from_plain(plain);
   for (const double phi3 : {-0.02, -0.004, 0.0, 0.007})
     CHECK(from_windows(std::vector{phi3, 0.01, -0.2, 0.3, 0.05}) == from_plain(std::vector{phi3, 0.01, -0.2, 0.3, 0.05}));
 }
 
 TEST_CASE("rules/segway_tuned.fuzzy is the thesis's controller with other numbers: the same terms, shapes and rules", "[segway][tuned]") {
-  const auto thesis = test::segway_model();
+  const auto thesis = test::segway_system();
   const auto source = fuzzy::dsl::read_source(test::repository_path("rules/segway_tuned.fuzzy"));
-  const auto tuned = test::model_from(source.text, source.name);
+  const auto tuned = test::system_from(source.text, source.name);
   REQUIRE(tuned.inputs.size() == thesis.inputs.size());
   bool moved = false;
   for (std::size_t i = 0; i < thesis.inputs.size(); ++i) {
@@ -111,8 +108,8 @@ TEST_CASE("rules/segway_tuned.fuzzy is the thesis's controller with other number
     REQUIRE(tuned.inputs[i].terms.size() == thesis.inputs[i].terms.size());
     for (std::size_t t = 0; t < thesis.inputs[i].terms.size(); ++t) {
       CHECK(tuned.inputs[i].terms[t].name == thesis.inputs[i].terms[t].name);
-      CHECK(tuned.inputs[i].terms[t].shape == thesis.inputs[i].terms[t].shape);
-      moved |= tuned.inputs[i].terms[t].breakpoints != thesis.inputs[i].terms[t].breakpoints;
+      CHECK(fuzzy::fuzzc_shape(tuned.inputs[i].terms[t]).shape == fuzzy::fuzzc_shape(thesis.inputs[i].terms[t]).shape);
+      moved |= tuned.inputs[i].terms[t].parameters != thesis.inputs[i].terms[t].parameters;
     }
   }
   REQUIRE(tuned.outputs.size() == thesis.outputs.size());
@@ -120,16 +117,17 @@ TEST_CASE("rules/segway_tuned.fuzzy is the thesis's controller with other number
     REQUIRE(tuned.outputs[o].terms.size() == thesis.outputs[o].terms.size());
     for (std::size_t t = 0; t < thesis.outputs[o].terms.size(); ++t) {
       CHECK(tuned.outputs[o].terms[t].name == thesis.outputs[o].terms[t].name);
-      CHECK(std::abs(tuned.outputs[o].terms[t].value) <= 24);
+      CHECK(std::abs(tuned.outputs[o].terms[t].parameters[0]) <= 24);
     }
   }
   CHECK(moved);
-  REQUIRE(tuned.rules.size() == thesis.rules.size());
-  for (std::size_t r = 0; r < thesis.rules.size(); ++r) {
-    CHECK(tuned.rules[r].conditions == thesis.rules[r].conditions);
-    CHECK(tuned.rules[r].output == thesis.rules[r].output);
-    CHECK(tuned.rules[r].term == thesis.rules[r].term);
+  REQUIRE(tuned.blocks.size() == 1);
+  REQUIRE(tuned.blocks[0].rules.size() == thesis.blocks[0].rules.size());
+  for (std::size_t r = 0; r < thesis.blocks[0].rules.size(); ++r) {
+    CHECK(tuned.blocks[0].rules[r].nodes == thesis.blocks[0].rules[r].nodes);
+    CHECK(tuned.blocks[0].rules[r].conclusions == thesis.blocks[0].rules[r].conclusions);
   }
-  CHECK(std::tie(tuned.operators.conjunction, tuned.operators.aggregation, tuned.operators.defuzzifier) ==
-        std::tie(thesis.operators.conjunction, thesis.operators.aggregation, thesis.operators.defuzzifier));
+  CHECK(tuned.blocks[0].conjunction == thesis.blocks[0].conjunction);
+  for (std::size_t o = 0; o < thesis.outputs.size(); ++o)
+    CHECK(std::tie(tuned.outputs[o].aggregation, tuned.outputs[o].defuzzifier) == std::tie(thesis.outputs[o].aggregation, thesis.outputs[o].defuzzifier));
 }

@@ -16,7 +16,7 @@ struct Outcome {
 
 Outcome load(const std::string& text) {
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto model = fuzzy::dsl::load({"stress.fuzzy", text}, diagnostics);
+  const auto model = fuzzy::dsl::load_system({"stress.fuzzy", text}, diagnostics);
   std::vector<fuzzy::dsl::Diagnostic> errors;
   for (const auto& d : diagnostics.items())
     if (d.severity == fuzzy::dsl::Severity::error) errors.push_back(d);

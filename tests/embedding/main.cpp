@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   }
   const fuzzy::dsl::Source rules = fuzzy::dsl::read_source(argv[1]);
   fuzzy::dsl::Diagnostics diagnostics;
-  const auto model = fuzzy::dsl::load(rules, diagnostics);
+  const auto model = fuzzy::dsl::load_system(rules, diagnostics);
   const std::string report = fuzzy::dsl::format(rules, diagnostics);
   std::fputs(report.c_str(), stderr);
   if (!model) return 1;
@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   const auto points = fuzzy::dsl::read_source(argv[2]);
   const auto rows = fuzzy::csv::numbers(fuzzy::csv::parse(points.text), names);
 
-  fuzzy::Evaluator evaluator(fuzzy::compile(*model));
-  const fuzzy::System system = fuzzy::to_system(*model);
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(*model));
+  const fuzzy::System system = *model;
   fuzzy::SystemState state = fuzzy::initial_state(system);
   std::string out;
   for (const auto& name : names) out += name + ",";

@@ -22,12 +22,12 @@
 namespace {
 
 /// Each input's probe values: its breakpoints, the midpoints between them, values beyond, NaN and ±inf.
-std::vector<std::vector<double>> probes(const fuzzy::Model& model) {
+std::vector<std::vector<double>> probes(const fuzzy::System& model) {
   std::vector<std::vector<double>> out;
   for (const auto& input : model.inputs) {
     std::vector<double> v{std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY};
     std::vector<double> b;
-    for (const auto& t : input.terms) b.insert(b.end(), t.breakpoints.begin(), t.breakpoints.end());
+    for (const auto& t : input.terms) b.insert(b.end(), t.parameters.begin(), t.parameters.end());
     std::sort(b.begin(), b.end());
     for (std::size_t k = 0; k < b.size(); ++k) {
       v.push_back(b[k]);
@@ -42,10 +42,10 @@ std::vector<std::vector<double>> probes(const fuzzy::Model& model) {
 
 std::uint64_t bits(double x) { return std::isnan(x) ? 0x7ff8000000000000u : std::bit_cast<std::uint64_t>(x); }
 
-void check_same(const fuzzy::Model& model) {
-  const fuzzy::System system = fuzzy::to_system(model);
+void check_same(const fuzzy::System& model) {
+  const fuzzy::System system = model;
   const auto values = probes(model);
-  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
   std::mt19937_64 random(2011);
   fuzzy::SystemState state = fuzzy::initial_state(system);
   std::vector<double> x(model.inputs.size());
@@ -63,7 +63,7 @@ void check_same(const fuzzy::Model& model) {
 }  // namespace
 
 TEST_CASE("the thesis's controller as a System in fuzzc semantics equals the compiled IR", "[fuzzc-semantics][segway]") {
-  check_same(test::segway_model());
+  check_same(test::segway_system());
 }
 
 TEST_CASE("every catalogue file in fuzzc semantics as a System equals the compiled IR", "[fuzzc-semantics]") {
@@ -74,7 +74,7 @@ TEST_CASE("every catalogue file in fuzzc semantics as a System equals the compil
   REQUIRE(files.size() >= 8);
   for (const auto& path : files) {
     const auto source = fuzzy::dsl::read_source(path);
-    check_same(test::model_from(source.text, source.name));
+    check_same(test::system_from(source.text, source.name));
   }
 }
 
@@ -83,9 +83,9 @@ TEST_CASE("fuzzc semantics: the operators map onto the System's lists", "[fuzzc-
       {"", "Minimum", "Maximum", "WeightedAverage"},
       {"conjunction prod\naggregation sum\ndefuzzifier weighted_sum", "AlgebraicProduct", "", "WeightedSum"},
   }));
-  const auto model = test::model_from("system s\ninput a { L = shoulder_left(0, 1)  H = shoulder_right(0, 1) }\noutput y { N = -1  P = 3 }\n" +
+  const auto model = test::system_from("system s\ninput a { L = shoulder_left(0, 1)  H = shoulder_right(0, 1) }\noutput y { N = -1  P = 3 }\n" +
                                       operators + "\nif a is H then y is P\nif a is L then y is N\n");
-  const fuzzy::System system = fuzzy::to_system(model);
+  const fuzzy::System system = model;
   CHECK(system.semantics == fuzzy::Semantics::fuzzc);
   CHECK(system.tolerance.epsilon == 0.0);
   CHECK(fuzzy::tnorm_specs()[system.blocks.at(0).conjunction].keyword == conjunction);

@@ -42,13 +42,13 @@ TEST_CASE("each operator combination, worked by hand", "[interpreter]") {
       {"conjunction prod\naggregation sum", (-0.8 + 3 * 0.32) / (0.8 + 0.32)},
   }));
   INFO(operators);
-  const auto model = test::model_from(two_input_model(operators));
+  const auto model = test::system_from(two_input_model(operators));
   const auto y = test::Reference(model)(std::vector{0.8, 0.4});
   CHECK_THAT(y.at(0), WithinAbs(expected, 1e-15));
 }
 
 TEST_CASE("the trace holds every intermediate value", "[interpreter]") {
-  test::Reference reference(test::model_from(two_input_model("")));
+  test::Reference reference(test::system_from(two_input_model("")));
   reference(std::vector{0.8, 0.4});
   const auto& trace = reference.trace();
   REQUIRE(trace.degrees.at(0).size() == 3);
@@ -64,19 +64,19 @@ TEST_CASE("when no rule fires the output takes its default, NaN if none", "[inte
   // a = b = 1: only rule 1 can fire; make a = -1 instead so a is H = 0 and b is L = 0 at b = 1.
   const std::vector inputs{-1.0, 1.0};
   SECTION("no default: NaN") {
-    const auto model = test::model_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
+    const auto model = test::system_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
                                         "output y { POS = 3 }\nif a is H and b is H then y is POS\n");
     CHECK(std::isnan(test::Reference(model)(inputs).at(0)));
   }
   SECTION("a default") {
-    const auto model = test::model_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
+    const auto model = test::system_from("system s\ninput a { H = shoulder_right(0, 1) }\ninput b { H = shoulder_right(0, 1) }\n"
                                         "output y { POS = 3 default = 7.5 }\nif a is H and b is H then y is POS\n");
     CHECK(test::Reference(model)(inputs).at(0) == 7.5);
   }
 }
 
 TEST_CASE("a NaN input fires none of the rules that test it", "[interpreter]") {
-  const auto model = test::model_from(two_input_model("", "default = 100"));
+  const auto model = test::system_from(two_input_model("", "default = 100"));
   SECTION("the other input's rules still fire") {
     // Only 'b is L' (0.6) can fire: y = NEG.
     CHECK_THAT(test::Reference(model)(std::vector{quiet_nan, 0.4}).at(0), WithinAbs(-1.0, 1e-15));
@@ -85,7 +85,7 @@ TEST_CASE("a NaN input fires none of the rules that test it", "[interpreter]") {
 }
 
 TEST_CASE("infinite inputs saturate the shoulders", "[interpreter]") {
-  const auto model = test::model_from(two_input_model(""));
+  const auto model = test::system_from(two_input_model(""));
   CHECK(test::Reference(model)(std::vector{infinity, infinity}).at(0) == 3.0);
   CHECK(test::Reference(model)(std::vector{-infinity, infinity}).at(0) == -1.0);
   CHECK(test::Reference(model)(std::vector{1e300, 1e300}) == test::Reference(model)(std::vector{infinity, infinity}));
@@ -94,13 +94,13 @@ TEST_CASE("infinite inputs saturate the shoulders", "[interpreter]") {
 TEST_CASE("the thesis's weighted average counts Z in the denominator", "[interpreter][segway]") {
   // phi3 = L/2: phi3 is Z 0.5 and P 0.5; all else 0, so Z. Table 6, row Z: phi3 Z -> Z, phi3 P -> PS.
   // (0.5 * 0 + 0.5 * 12) / (0.5 + 0.5) = 6; without Z in the denominator it would be 12.
-  const auto model = test::segway_model();
+  const auto model = test::segway_system();
   const auto y = test::Reference(model)(std::vector{0.0055, 0.0, 0.0, 0.0, 0.0});
   CHECK_THAT(y.at(0), WithinAbs(6.0, 1e-12));
   CHECK_THAT(y.at(1), WithinAbs(6.0, 1e-12));
 }
 
 TEST_CASE("a wrong number of inputs is refused", "[interpreter]") {
-  const auto model = test::model_from(two_input_model(""));
+  const auto model = test::system_from(two_input_model(""));
   CHECK_THROWS_AS(test::Reference(model)(std::vector{1.0}), std::invalid_argument);
 }

@@ -63,20 +63,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const auto model = file ? fuzzy::dsl::lower(*file, source, diagnostics) : std::nullopt;
   (void)fuzzy::dsl::format(source, diagnostics);  // printing a diagnostic must not crash either
-  if (!model || model->inputs.size() > 64 || model->rules.size() > 4096) return 0;
+  if (!model || model->inputs.size() > 64 || model->blocks.at(0).rules.size() > 4096) return 0;
 
-  const auto program = fuzzy::compile(*model);
+  const auto program = fuzzy::compile_fuzzc(*model);
   fuzzy::Evaluator evaluator(program);
   // Inputs from the file's own breakpoints, a little off them, and the special values.
   const double specials[] = {0.0, -0.0, 1e300, -1e300, INFINITY, -INFINITY, NAN};
   std::vector<double> x(model->inputs.size()), expected, got(model->outputs.size());
-  const fuzzy::System system = fuzzy::to_system(*model);
+  const fuzzy::System system = *model;
   fuzzy::SystemState state = fuzzy::initial_state(system);
   fuzzy::SystemTrace trace;
   for (std::size_t round = 0; round < 12; ++round) {
     for (std::size_t i = 0; i < x.size(); ++i) {
       const auto& terms = model->inputs[i].terms;
-      const auto& bp = terms[(round + i) % terms.size()].breakpoints;
+      const auto& bp = terms[(round + i) % terms.size()].parameters;
       x[i] = round < 5 ? (bp.empty() ? 0.0 : bp[round % bp.size()] * (1 + 1e-9 * static_cast<double>(round)))
                        : specials[(round + i) % 7];
     }

@@ -7,7 +7,7 @@ if(NOT status EQUAL 0)
 endif()
 
 foreach(file bin/fuzzc bin/segway-sim
-             include/fuzzy/engine/model.hpp include/fuzzy/engine/evaluator.hpp include/fuzzy/engine/codegen.hpp
+             include/fuzzy/engine/fuzzc_semantics.hpp include/fuzzy/engine/evaluator.hpp include/fuzzy/engine/codegen.hpp
              include/fuzzy/dsl/parse.hpp include/fuzzy/plant/closed_loop.hpp
              lib/libfuzzc_engine.a lib/libfuzzc_codegen.a lib/libfuzzc_dsl.a lib/libfuzzc_plant.a
              lib/cmake/fuzzc/fuzzcConfig.cmake lib/cmake/fuzzc/fuzzcConfigVersion.cmake lib/cmake/fuzzc/fuzzcTargets.cmake

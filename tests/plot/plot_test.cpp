@@ -26,9 +26,9 @@ TEST_CASE("a heatmap's PNG reads back to the pixels written", "[plot]") {
 }
 
 TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") {
-  const auto model = test::segway_model();
+  const auto model = test::segway_system();
   fuzzy::plot::SurfaceRequest request{0, 1, {}, {0, 0, 0.3, -0.2, 0.1}, 41};
-  const auto maps = fuzzy::plot::surfaces(fuzzy::to_system(model), request);
+  const auto maps = fuzzy::plot::surfaces(model, request);
   REQUIRE(maps.size() == 2);
   test::Reference reference(model);
   for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{0, 0}, {20, 20}, {7, 33}, {40, 3}}) {
@@ -46,8 +46,8 @@ TEST_CASE("a surface holds the interpreter's outputs at its samples", "[plot]") 
 }
 
 TEST_CASE("the membership plot names every term and draws each singleton", "[plot]") {
-  const auto model = test::segway_model();
-  const std::string svg = fuzzy::plot::memberships_svg(fuzzy::to_system(model));
+  const auto model = test::segway_system();
+  const std::string svg = fuzzy::plot::memberships_svg(model);
   for (const auto& input : model.inputs)
     for (const auto& term : input.terms) CHECK(contains(svg, ">" + term.name + "</text>"));
   for (const auto& term : model.outputs[0].terms) CHECK(contains(svg, ">" + term.name + "</text>"));
@@ -56,10 +56,10 @@ TEST_CASE("the membership plot names every term and draws each singleton", "[plo
 }
 
 TEST_CASE("a rule map's cells take the colour of their term's value", "[plot]") {
-  const auto model = test::segway_model();
+  const auto model = test::segway_system();
   const fuzzy::plot::RuleMap map{"Table 9", "vel_right", "phi3", {"N", "Z", "P"}, {"N", "Z", "P"},
                                  {"NS", "PSZ", "PS", "Z", "PS", "PM", "PS", "PM", "PB"}, 0};
-  const std::string svg = fuzzy::plot::maps_svg(fuzzy::to_system(model), {map});
+  const std::string svg = fuzzy::plot::maps_svg(model, {map});
   CHECK(fuzzy::plot::diverging_colour(24, 24) == "#b2182b");
   CHECK(fuzzy::plot::diverging_colour(-24, 24) == "#2166ac");
   CHECK(fuzzy::plot::diverging_colour(0, 24) == "#f7f7f7");
@@ -69,8 +69,8 @@ TEST_CASE("a rule map's cells take the colour of their term's value", "[plot]") 
 }
 
 TEST_CASE("the rule viewer draws the rules that fired and the result", "[plot]") {
-  const auto model = test::segway_model();
-  const std::string svg = fuzzy::plot::explain_svg(fuzzy::to_system(model), {0.0055, 0, 0, 0, 0});
+  const auto model = test::segway_system();
+  const std::string svg = fuzzy::plot::explain_svg(model, {0.0055, 0, 0, 0, 0});
   CHECK(contains(svg, "4 of 162 rules fired"));
   CHECK(contains(svg, ">e_right = 6</text>"));
   CHECK(contains(svg, ">phi3 is P: 0.5</text>"));

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fuzzc_fis.hpp"
 #include "fuzzy/engine/export.hpp"
 #include "fuzzy/engine/fis_names.hpp"
 #include "fuzzy/engine/shortest.hpp"
@@ -100,6 +101,7 @@ std::string rule_line(const System& system, const SystemRule& rule) {
 }  // namespace
 
 std::string export_fis(const System& system) {
+  if (system.semantics == Semantics::fuzzc) return export_fuzzc_fis(system);
   if (system.semantics != Semantics::matlab)
     throw ExportError(fmt::format("{} means what fuzzylite computes, which a FIS cannot say (its sampling, tolerance and defaults are MATLAB's); "
                                   "export it to FLL instead",

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fuzzy/engine/export.hpp"
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 #include "fuzzy/engine/shortest.hpp"
 
 namespace fuzzy {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "fuzzy/engine/shapes.hpp"
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 
 namespace fuzzy {
 

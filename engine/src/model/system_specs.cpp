@@ -615,6 +615,19 @@ std::string rule_text(const System& system, const SystemRule& rule, Grouping gro
   return text;
 }
 
+std::optional<std::vector<std::size_t>> plain_conjunction(const System& system, const SystemRule& rule) {
+  std::vector<std::size_t> terms(system.inputs.size(), no_term);
+  for (const Condition& c : rule.nodes) {
+    if (c.kind == Condition::Kind::conjunction) continue;
+    const Proposition& p = c.proposition;
+    if (c.kind != Condition::Kind::proposition || p.on_output || !p.hedges.empty()) return std::nullopt;
+    if (p.term == no_term) continue;
+    if (terms[p.variable] != no_term) return std::nullopt;
+    terms[p.variable] = p.term;
+  }
+  return terms;
+}
+
 bool same_meaning(const System& a, const System& b) {
   // Defaults are compared apart, NaN equal to NaN (== would say no); the rest with ==.
   if (a.outputs.size() != b.outputs.size()) return false;
@@ -627,7 +640,7 @@ bool same_meaning(const System& a, const System& b) {
     s.source.clear();
     s.description.clear();
     const auto forget = [](std::vector<Term>& terms) {
-      for (auto& t : terms) t.formula.source.clear();
+      for (auto& t : terms) t.formula.source.clear(), t.origin.clear();
     };
     for (auto& in : s.inputs) in.origin.clear(), in.unit.clear(), in.description.clear(), forget(in.terms);
     for (auto& out : s.outputs) out.origin.clear(), out.unit.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);

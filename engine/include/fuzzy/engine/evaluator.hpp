@@ -8,10 +8,13 @@
 // An Evaluator keeps its scratch values, so one object serves one thread at a time.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzy {
 
@@ -56,6 +59,33 @@ class Evaluator {
   std::vector<double> values_;
   std::vector<double> sums_;  ///< working space for the defuzzifier's sums
   Kernel kernel_ = nullptr;
+};
+
+/// Any System compiled to its IR and run in process: one in fuzzc's semantics by
+/// an Evaluator over its Program, any other by its SystemProgram's evaluator,
+/// carrying the state (lock-previous) from one evaluation to the next. Either
+/// way the outputs equal the generated header's bit for bit. One object serves
+/// one thread at a time; copies share the compiled program and start from the
+/// state the original had.
+class SystemEvaluator {
+ public:
+  /// Throws SystemCompileError where the System cannot be compiled.
+  explicit SystemEvaluator(const System& system);
+
+  /// inputs: one per system input; outputs: one per system output (declaration order).
+  void evaluate(std::span<const double> inputs, std::span<double> outputs);
+
+  [[nodiscard]] std::size_t input_count() const noexcept { return inputs_; }
+  [[nodiscard]] std::size_t output_count() const noexcept { return outputs_; }
+  /// Whether an evaluation reads what earlier ones left (SystemProgram::stateful).
+  [[nodiscard]] bool stateful() const noexcept { return program_ && program_->stateful; }
+
+ private:
+  std::size_t inputs_ = 0, outputs_ = 0;
+  std::optional<Evaluator> fuzzc_;
+  std::shared_ptr<const SystemProgram> program_;
+  ProgramState state_;
+  std::vector<double> slots_;
 };
 
 }  // namespace fuzzy

@@ -1,10 +1,10 @@
 #pragma once
-// Exporters to other fuzzy tools' formats, from the lowered model.
+// Exporters to other fuzzy tools' formats, from a System.
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "fuzzy/engine/model.hpp"
 #include "fuzzy/engine/system.hpp"
 
 namespace fuzzy {
@@ -25,8 +25,12 @@ struct ExportError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The model as a MATLAB FIS (Sugeno, constant outputs), one FIS rule per
-/// rule, as Octave's fuzzy-logic-toolkit and MATLAB read it. A Sugeno FIS
+/// A System as a MATLAB FIS. One in MATLAB's semantics (from a FIS or
+/// `semantics matlab`) is written so that it reads back to the same system; a
+/// fuzzylite system means what a FIS cannot say and throws ExportError.
+///
+/// One in fuzzc's semantics becomes a Sugeno FIS with constant outputs, one FIS
+/// rule per rule, as Octave's fuzzy-logic-toolkit and MATLAB read it. A Sugeno FIS
 /// combines, with its AggMethod, the rules whose outputs stand at one value,
 /// then averages over values: fuzzc's meaning when an output's values are
 /// distinct, or with aggregation sum; otherwise throws ExportError. Shoulders
@@ -35,11 +39,12 @@ struct ExportError : std::runtime_error {
 /// refuses); beyond it fuzzc's memberships are constant, so clipping loses
 /// nothing. FIS has no default value: where no rule fires, Octave's toolkit
 /// stops with an error, and other tools pick a value of their own.
-[[nodiscard]] std::string export_fis(const Model& model);
-
-/// A System in MATLAB's semantics (from a FIS or `semantics matlab`) as a FIS
-/// that reads back to the same system; anything else throws ExportError (a
-/// fuzzylite system means what a FIS cannot say).
 [[nodiscard]] std::string export_fis(const System& system);
+
+/// What the FIS export_fis() writes means differently in MATLAB than `system`
+/// does, one sentence each (the file repeats them as comments): a System in
+/// fuzzc's semantics with several outputs, whose average MATLAB divides by
+/// every rule's firing strength. Empty when there is nothing to say.
+[[nodiscard]] std::vector<std::string> fis_export_warnings(const System& system);
 
 }  // namespace fuzzy

@@ -1,5 +1,5 @@
 #pragma once
-// The flat IR: a Model compiled into a straight-line program over one array of
+// The flat IR of a System in fuzzc's semantics (Semantics::fuzzc), compiled into a straight-line program over one array of
 // values. Slots 0 and 1 hold the constants 0 and 1, then one slot per input term's
 // membership, then one per step; each step combines two earlier slots with the
 // conjunction or the aggregation. Each output term's activation is a slot.
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/engine/model.hpp"
+#include "fuzzy/engine/fuzzc_semantics.hpp"
 
 namespace fuzzy {
 
@@ -31,7 +31,7 @@ struct Program {
     std::string name;
     std::string unit;
     std::string origin;  ///< the model's: where it is declared
-    Range extent;  ///< where its memberships change (fuzzy::extent): beyond it each is constant
+    Range extent;  ///< where its memberships change (fuzzc_extent): beyond it each is constant
   };
   struct Membership {
     std::uint32_t input = 0;
@@ -88,9 +88,6 @@ struct OperationCount {
 /// Compiles a System in fuzzc's semantics (Semantics::fuzzc) into the flat IR;
 /// throws std::invalid_argument for any other semantics.
 [[nodiscard]] Program compile_fuzzc(const System& system);
-
-/// A model's System (to_system), compiled.
-[[nodiscard]] inline Program compile(const Model& model) { return compile_fuzzc(to_system(model)); }
 
 /// The program as text, one line per slot: for people and golden files.
 [[nodiscard]] std::string dump(const Program& program);

@@ -91,6 +91,7 @@ struct Term {
   std::vector<double> parameters;  ///< in fuzzylite's order, without the height
   double height = 1.0;
   Formula formula;                 ///< TermArity::formula only
+  std::string origin;              ///< where it was declared, e.g. "Laundry.fll:5" (empty when made in code)
 
   [[nodiscard]] double membership(double x, const TermContext& context) const {
     if (context.semantics == Semantics::fuzzc && !term_specs()[spec].takagi_sugeno) return fuzzc_membership(*this, x);
@@ -356,6 +357,19 @@ struct System {
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
   bool operator==(const System&) const = default;
 };
+
+/// A rule's condition as one term per input (no_term where it tests none) when
+/// it conjoins plain propositions on inputs — no `or`, hedge or output, each
+/// input at most once —, else nothing.
+[[nodiscard]] std::optional<std::vector<std::size_t>> plain_conjunction(const System& system, const SystemRule& rule);
+
+/// The names of `items` (a System's inputs, outputs, or a variable's terms), in order.
+template <class Named>
+[[nodiscard]] std::vector<std::string> names_of(const std::vector<Named>& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(item.name);
+  return names;
+}
 
 /// Lock-range: `value` clamped to [low, high] (NaN stays NaN), as fuzzylite clamps.
 [[nodiscard]] inline double lock_to_range(double value, double low, double high) noexcept {
