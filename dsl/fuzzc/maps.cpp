@@ -39,4 +39,10 @@ std::vector<fuzzy::plot::RuleMap> rule_maps(const std::string& path, const std::
   return maps;
 }
 
+std::vector<fuzzy::plot::RuleMap> maps_of(const std::string& path, const fuzzy::System& system) {
+  auto maps = path.ends_with(".fuzzy") ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); })
+                                       : std::vector<fuzzy::plot::RuleMap>{};
+  return maps.empty() ? fuzzy::plot::rule_grids(system) : maps;
+}
+
 }  // namespace fuzzc

@@ -78,10 +78,9 @@ int run_plot(Args args) {
   if (what == "memberships") svg = fuzzy::plot::memberships_svg(system);
   if (what == "surface") svg = fuzzy::plot::surface_svg(system, surface_request(system, line));
   if (what == "map") {
-    const auto maps =
-        path.ends_with(".fuzzy") ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); }) : std::vector<fuzzy::plot::RuleMap>{};
+    const auto maps = maps_of(path, system);
     if (maps.empty()) {
-      fmt::print(stderr, "{}: error: no rule map to draw (the file writes its rules one by one)\n", path);
+      fmt::print(stderr, "{}: error: no rule map to draw (the file declares none, and no 4 rules on two inputs form a grid)\n", path);
       return exit_bad_input;
     }
     svg = fuzzy::plot::maps_svg(system, maps);

@@ -118,8 +118,7 @@ svg {{ max-width: 100%; height: auto; display: block; margin: 1em 0; }}
   if (warnings.empty()) html += "<p>No errors, no warnings.</p>\n";
   for (const auto& w : warnings) html += fmt::format("<pre>{}</pre>\n", escape(w));
   html += "<h2 id=\"memberships\">Membership functions</h2>\n" + fuzzy::plot::memberships_svg(system);
-  const auto maps = path.ends_with(".fuzzy") ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); })
-                                             : std::vector<fuzzy::plot::RuleMap>{};
+  const auto maps = maps_of(path, system);
   if (!maps.empty()) html += "<h2 id=\"maps\">Rule maps</h2>\n" + fuzzy::plot::maps_svg(system, maps);
   const auto pairs = most_tested_pairs(system, 3);
   if (!pairs.empty()) html += "<h2 id=\"surfaces\">Control surfaces</h2>\n";

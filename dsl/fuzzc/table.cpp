@@ -16,7 +16,9 @@ the outputs and the 'when' clause, then the row terms down and the column terms
 across (with their hedges, '(very hot)', under semantics fuzzylite), each cell
 the output term ('-' for none). --markdown writes Markdown tables instead of
 aligned text. A file without maps (every FLL and FIS file) has its rules
-listed instead, block by block, each with where it was written.
+listed instead, block by block, each with where it was written, then the
+grids they form: per output, 4 or more rules on the same two inputs (and no
+other), filling at least half of the grid of their terms.
 )";
 namespace {
 
@@ -49,21 +51,8 @@ void print_rules(const fuzzy::System& system, bool markdown) {
   }
 }
 
-}  // namespace
-
-int run_table(Args args) {
-  const CommandLine command_line("table", args, {}, {"--markdown"});
-  const std::string path = command_line.file();
-  const bool markdown = command_line.flag("--markdown");
-  // The maps are printed only from a file that is right.
-  const fuzzy::System system = load_system(path);
-  const auto maps = path.ends_with(".fuzzy")
-                        ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); })
-                        : std::vector<fuzzy::plot::RuleMap>{};
-  if (maps.empty()) {
-    print_rules(system, markdown);
-    return exit_ok;
-  }
+/// Each map as a grid (or a Markdown table), its title above it.
+void print_maps(const std::vector<fuzzy::plot::RuleMap>& maps, bool markdown) {
   bool first = true;
   for (const auto& map : maps) {
     const auto grid = grid_of(map);
@@ -94,6 +83,28 @@ int run_table(Args args) {
       while (!text.empty() && text.back() == ' ') text.pop_back();
       fmt::print("{}\n", text);
     }
+  }
+}
+
+}  // namespace
+
+int run_table(Args args) {
+  const CommandLine command_line("table", args, {}, {"--markdown"});
+  const std::string path = command_line.file();
+  const bool markdown = command_line.flag("--markdown");
+  // The maps are printed only from a file that is right.
+  const fuzzy::System system = load_system(path);
+  const auto declared = path.ends_with(".fuzzy")
+                            ? rule_maps(path, [&](std::string_view name) { return system.output_index(name).value_or(0); })
+                            : std::vector<fuzzy::plot::RuleMap>{};
+  if (!declared.empty()) {
+    print_maps(declared, markdown);
+    return exit_ok;
+  }
+  print_rules(system, markdown);
+  if (const auto grids = fuzzy::plot::rule_grids(system); !grids.empty()) {
+    fmt::print("\n");
+    print_maps(grids, markdown);
   }
   return exit_ok;
 }

@@ -105,6 +105,10 @@ if(EXISTS ${octave_examples}/investment_portfolio.fis)
   fuzzc_cli_test(eval_fis EXIT 0
     STDOUT "^Food-Quality,Service,Cheap-Tip,Average-Tip,Generous-Tip\n5,5,10.868108506072003,13.680879449403408,19.138418304699996\n$"
     COMMAND $<TARGET_FILE:fuzzc> eval ${octave_examples}/sugeno_tip_calculator.fis --csv ${data}/tips.csv)
+  # A FIS has no maps: table lists its rules, then the grid its rules on two inputs form.
+  fuzzc_cli_test(table_fis_grid EXIT 0
+    STDOUT "\n\nHeart-Disease-Risk \\(rules of LDL-Level and HDL-Level, from line 76\\)\n  LDL-Level \\\\ HDL-Level  Low-HDL       Moderate-HDL  High-HDL\n  Low                    Medium-Risk   Low-Risk      No-Risk\n"
+    COMMAND $<TARGET_FILE:fuzzc> table ${octave_examples}/heart_disease_risk.fis)
   fuzzc_cli_test(import_fis_rule_without_conclusion EXIT 1
     STDERR "rule_without_conclusion.fis:30:1: error: this rule concludes no output, which a .fuzzy rule cannot say\n +30 [|] 2, 0 [(]1[)] : 1"
     COMMAND $<TARGET_FILE:fuzzc> import ${data}/rule_without_conclusion.fis -o -)

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
 
 #include "../support.hpp"
 #include "fuzzy/plot/plots.hpp"
@@ -118,4 +119,38 @@ TEST_CASE("the rule viewer of a Mamdani system draws the implied and the aggrega
   CHECK(contains(svg, ">Dirt is not high: 0.5</text>"));  // the proposition's degree, after its hedge
   CHECK(contains(svg, ">Detergent = 47.52</text>"));
   CHECK(contains(svg, R"(fill="#1e8449")"));  // the implied and aggregated sets are filled
+}
+
+namespace {
+
+/// An FLL engine with inputs a, b (terms lo, hi) and output y (terms z, o), `rules` its rule lines.
+fuzzy::System two_by_two(const std::string& rules) {
+  const std::string text =
+      "Engine: grid\nInputVariable: a\n  range: 0 1\n  term: lo Triangle 0 0 1\n  term: hi Triangle 0 1 1\n"
+      "InputVariable: b\n  range: 0 1\n  term: lo Triangle 0 0 1\n  term: hi Triangle 0 1 1\n"
+      "OutputVariable: y\n  range: 0 1\n  defuzzifier: WeightedAverage TakagiSugeno\n  term: z Constant 0\n  term: o Constant 1\n"
+      "RuleBlock: r\n  conjunction: Minimum\n  activation: General\n" + rules;
+  fuzzy::dsl::Diagnostics diagnostics;
+  auto system = fuzzy::dsl::load_system({"grid.fll", text}, diagnostics);
+  REQUIRE(system);
+  return std::move(*system);
+}
+
+}  // namespace
+
+TEST_CASE("rules on the same two inputs form a grid where they fill half of it and no cell twice", "[plot][maps]") {
+  const std::string full = "  rule: if a is lo and b is lo then y is z\n  rule: if a is lo and b is hi then y is o\n"
+                           "  rule: if a is hi and b is lo then y is o\n  rule: if b is hi and a is hi then y is z\n";
+  const auto grids = fuzzy::plot::rule_grids(two_by_two(full));
+  REQUIRE(grids.size() == 1);
+  CHECK(grids[0].title == "y, block r (rules of a and b, from line 18)");
+  CHECK(std::tie(grids[0].row_axis, grids[0].column_axis) == std::tie("a", "b"));
+  CHECK(grids[0].cells == std::vector<std::string>{"z", "o", "o", "z"});  // written in any order of the propositions
+
+  CHECK(fuzzy::plot::rule_grids(two_by_two(full + "  rule: if a is lo and b is lo then y is o\n")).empty());  // a cell twice
+  CHECK(fuzzy::plot::rule_grids(two_by_two("  rule: if a is lo and b is lo then y is z\n  rule: if a is lo and b is hi then y is o\n"
+                                           "  rule: if a is hi and b is lo then y is o\n")).empty());  // fewer than 4 rules
+  CHECK(fuzzy::plot::rule_grids(two_by_two("  rule: if a is lo and b is lo then y is z\n  rule: if a is lo and b is hi then y is o\n"
+                                           "  rule: if a is hi and b is lo then y is o\n  rule: if a is hi and b is not hi then y is z\n"))
+            .empty());  // a hedged rule is no cell: 3 plain rules
 }

@@ -296,6 +296,43 @@ Panel result_panel(const System& system, std::size_t o, const SystemTrace& trace
 
 Interval input_span(const System& system, const SystemInput& input) { return span_of(system, input); }
 
+std::vector<RuleMap> rule_grids(const System& system) {
+  std::vector<RuleMap> grids;
+  for (std::size_t b = 0; b < system.blocks.size(); ++b) {
+    const RuleBlock& block = system.blocks[b];
+    for (std::size_t o = 0; o < system.outputs.size(); ++o) {
+      // The rules of each pair of inputs, in the order they were written.
+      std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::vector<std::size_t>, const SystemRule*>>> pairs;
+      for (const SystemRule& rule : block.rules) {
+        if (rule.conclusions.size() != 1 || rule.conclusions[0].output != o || !rule.conclusions[0].hedges.empty()) continue;
+        auto terms = plain_conjunction(system, rule);
+        if (!terms) continue;
+        std::vector<std::size_t> tested;
+        for (std::size_t i = 0; i < terms->size(); ++i)
+          if ((*terms)[i] != no_term) tested.push_back(i);
+        if (tested.size() == 2) pairs[{tested[0], tested[1]}].emplace_back(std::move(*terms), &rule);
+      }
+      for (const auto& [axes, rules] : pairs) {
+        const SystemInput &row = system.inputs[axes.first], &column = system.inputs[axes.second];
+        const std::string& first = rules.front().second->origin;  // "file:line"
+        RuleMap grid{.title = fmt::format("{}{} (rules of {} and {}{})", system.outputs[o].name,
+                                          block.name.empty() ? "" : fmt::format(", block {}", block.name), row.name, column.name,
+                                          first.empty() ? "" : ", from line " + first.substr(first.rfind(':') + 1)),
+                     .row_axis = row.name, .column_axis = column.name, .rows = names_of(row.terms), .columns = names_of(column.terms),
+                     .cells = std::vector<std::string>(row.terms.size() * column.terms.size(), "-"), .output = o};
+        bool twice = false;
+        for (const auto& [terms, rule] : rules) {
+          std::string& cell = grid.cells[terms[axes.first] * column.terms.size() + terms[axes.second]];
+          twice = twice || cell != "-";
+          cell = system.outputs[o].terms[rule->conclusions[0].term].name;
+        }
+        if (!twice && rules.size() >= 4 && 2 * rules.size() >= grid.cells.size()) grids.push_back(std::move(grid));
+      }
+    }
+  }
+  return grids;
+}
+
 std::string memberships_svg(const System& system) {
   std::vector<Panel> panels;
   for (const auto& input : system.inputs) {

@@ -179,7 +179,9 @@ void draw_heatmap(std::string& out, const Heatmap& m, const Frame& f) {
 
 void draw_cells(std::string& out, const Cells& c, double x0, double y0, double w, double h) {
   const double cw = w / static_cast<double>(c.columns.size()), ch = h / static_cast<double>(c.rows.size());
-  const double font = std::clamp(std::min(cw / 3.2, ch / 2.2), 9.0, 18.0);
+  std::size_t longest = 1;  // a long name gets a smaller font rather than running past its cell
+  for (const auto& t : c.text) longest = std::max(longest, t.size());
+  const double font = std::clamp(std::min({cw / 3.2, ch / 2.2, cw / (0.62 * static_cast<double>(longest) + 1)}), 9.0, 18.0);
   for (std::size_t r = 0; r < c.rows.size(); ++r) {
     for (std::size_t k = 0; k < c.columns.size(); ++k) {
       const std::size_t i = r * c.columns.size() + k;
@@ -222,7 +224,12 @@ void draw_series(std::string& out, const Series& s, const Frame& f) {
 void draw_panel(std::string& out, const Panel& p, double ox, double oy, const Layout& layout) {
   if (p.blank) return;
   const double right_margin = p.heatmap ? colour_bar_margin : right;
-  Frame f{ox + left, oy + top, layout.panel_width - left - right_margin, layout.panel_height - top - bottom, {}, {}};
+  // A grid's row labels stand left of it: room for the longest (13 px text, about 7.2 px a character).
+  std::size_t longest_row = 0;
+  if (p.cells)
+    for (const auto& r : p.cells->rows) longest_row = std::max(longest_row, r.size());
+  const double row_labels = std::max(0.0, 7.2 * static_cast<double>(longest_row) + 30 - left);
+  Frame f{ox + left + row_labels, oy + top, layout.panel_width - left - row_labels - right_margin, layout.panel_height - top - bottom, {}, {}};
   // A long title gets a smaller font rather than running into the next panel.
   const double title_font = std::clamp(layout.panel_width / (0.62 * static_cast<double>(std::max<std::size_t>(p.title.size(), 1))), 9.0, 15.0);
   out += fmt::format(R"svg(<text x="{:.1f}" y="{:.1f}" font-size="{:.1f}" font-weight="bold" text-anchor="middle">{}</text>)svg" "\n",
@@ -286,6 +293,11 @@ void draw_panel(std::string& out, const Panel& p, double ox, double oy, const La
   }
 }
 
+/// The figure title's font: 19 px, smaller (to 10) where a long title would run past the figure's width.
+double title_font(const std::string& title, double width) {
+  return std::clamp(std::floor(width / (0.62 * static_cast<double>(std::max<std::size_t>(title.size(), 1)))), 10.0, 19.0);
+}
+
 }  // namespace
 
 Series line(std::string colour, std::vector<double> x, std::vector<double> y, double width, std::string label) {
@@ -347,8 +359,8 @@ std::string render_svg(const std::string& title, const std::vector<Panel>& panel
   std::string out = fmt::format(
       R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} {1:.0f}" font-family="sans-serif">)svg" "\n"
       R"svg(<rect width="100%" height="100%" fill="#f8f8f8"/>)svg" "\n"
-      R"svg(<text x="{2:.1f}" y="27" font-size="19" font-weight="bold" text-anchor="middle">{3}</text>)svg" "\n",
-      width, height, width / 2, escape(title));
+      R"svg(<text x="{2:.1f}" y="27" font-size="{4:g}" font-weight="bold" text-anchor="middle">{3}</text>)svg" "\n",
+      width, height, width / 2, escape(title), title_font(title, width));
   for (std::size_t i = 0; i < panels.size(); ++i)
     draw_panel(out, panels[i], static_cast<double>(static_cast<int>(i) % columns) * layout.panel_width,
                title_height + static_cast<double>(static_cast<int>(i) / columns) * layout.panel_height, layout);

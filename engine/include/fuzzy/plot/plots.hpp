@@ -49,6 +49,14 @@ struct RuleMap {
   std::size_t output = 0;              ///< whose terms the cells name (the map's first output)
 };
 
+/// The grids a system's rules form, for a file that declares no map (an FLL or
+/// FIS file, or rules written one by one): per block and output, the rules that
+/// conclude that output alone and conjoin plain propositions on the same two
+/// inputs (plain_conjunction), rows the first input's terms and columns the
+/// second's, where there are at least 4 such rules, filling at least half of the
+/// grid, no cell concluded twice.
+[[nodiscard]] std::vector<RuleMap> rule_grids(const System& system);
+
 /// Each map as a grid of cells coloured by where the term they name stands on
 /// its output (a constant's value, a set's peak; a diverging scale around 0),
 /// so a wrong cell stands out.
