@@ -583,8 +583,8 @@ std::string hedged(const std::vector<Hedge>& hedges_written, const std::string& 
 
 std::string proposition_text(const System& system, const Proposition& p) {
   const auto& name = p.on_output ? system.outputs[p.variable].name : system.inputs[p.variable].name;
-  const auto& terms = p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms;
-  return fmt::format("{} is{}", name, hedged(p.hedges, p.term == no_term ? std::string() : terms[p.term].name));
+  const auto& its_terms = p.on_output ? system.outputs[p.variable].terms : system.inputs[p.variable].terms;
+  return fmt::format("{} is{}", name, hedged(p.hedges, p.term == no_term ? std::string() : its_terms[p.term].name));
 }
 
 std::string conclusion_text(const System& system, const Conclusion& c) {
@@ -598,13 +598,15 @@ std::string condition_text(const System& system, const SystemRule& rule, std::si
   if (c.kind == Condition::Kind::proposition) return proposition_text(system, c.proposition);
   const bool is_and = c.kind == Condition::Kind::conjunction;
   const auto kind_of = [&](std::size_t n) { return rule.nodes[n].kind; };
-  const auto grouped = [&](std::size_t n, bool needed) {
+  const auto grouped = [&](std::size_t n, bool needed, bool chained) {
     const std::string text = condition_text(system, rule, n, grouping);
-    const bool group = kind_of(n) != Condition::Kind::proposition && (grouping == Grouping::every || needed);
+    const bool group = kind_of(n) != Condition::Kind::proposition && ((grouping == Grouping::every && !chained) || needed);
     return group ? fmt::format("({})", text) : text;
   };
-  return grouped(c.left, is_and && kind_of(c.left) == Condition::Kind::disjunction) + (is_and ? " and " : " or ") +
-         grouped(c.right, kind_of(c.right) == Condition::Kind::disjunction || (is_and && kind_of(c.right) == Condition::Kind::conjunction));
+  // A left operand of the operation's own kind is never grouped: every reader groups `a and b and c` to the left,
+  // and a long chain stays one level deep (the readers refuse more than 100 levels).
+  return grouped(c.left, is_and && kind_of(c.left) == Condition::Kind::disjunction, kind_of(c.left) == c.kind) + (is_and ? " and " : " or ") +
+         grouped(c.right, kind_of(c.right) == Condition::Kind::disjunction || (is_and && kind_of(c.right) == Condition::Kind::conjunction), false);
 }
 }  // namespace
 
@@ -616,16 +618,16 @@ std::string rule_text(const System& system, const SystemRule& rule, Grouping gro
 }
 
 std::optional<std::vector<std::size_t>> plain_conjunction(const System& system, const SystemRule& rule) {
-  std::vector<std::size_t> terms(system.inputs.size(), no_term);
+  std::vector<std::size_t> tested(system.inputs.size(), no_term);
   for (const Condition& c : rule.nodes) {
     if (c.kind == Condition::Kind::conjunction) continue;
     const Proposition& p = c.proposition;
     if (c.kind != Condition::Kind::proposition || p.on_output || !p.hedges.empty()) return std::nullopt;
     if (p.term == no_term) continue;
-    if (terms[p.variable] != no_term) return std::nullopt;
-    terms[p.variable] = p.term;
+    if (tested[p.variable] != no_term) return std::nullopt;
+    tested[p.variable] = p.term;
   }
-  return terms;
+  return tested;
 }
 
 bool same_meaning(const System& a, const System& b) {
@@ -639,8 +641,8 @@ bool same_meaning(const System& a, const System& b) {
     s.name.clear();
     s.source.clear();
     s.description.clear();
-    const auto forget = [](std::vector<Term>& terms) {
-      for (auto& t : terms) t.formula.source.clear(), t.origin.clear();
+    const auto forget = [](std::vector<Term>& list) {
+      for (auto& t : list) t.formula.source.clear(), t.origin.clear();
     };
     for (auto& in : s.inputs) in.origin.clear(), in.unit.clear(), in.description.clear(), forget(in.terms);
     for (auto& out : s.outputs) out.origin.clear(), out.unit.clear(), out.description.clear(), out.default_value = 0, forget(out.terms);

@@ -392,7 +392,8 @@ template <class Named>
 
 /// How rule_text groups a condition: with the parentheses its tree needs (`and`
 /// binds more tightly than `or`, both group to the left, as fuzzylite and
-/// .fuzzy read them), or around every operation.
+/// .fuzzy read them), or around every operation but the left operand of an
+/// operation of its own kind (`a and b and c`, which every reader groups to the left).
 enum class Grouping : unsigned char { needed, every };
 
 /// `if CONDITION then CONCLUSIONS [with WEIGHT]`, as FLL and .fuzzy both write it.
