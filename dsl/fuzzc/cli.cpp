@@ -118,13 +118,7 @@ void report_at_origin(const std::string& origin, const std::string& fallback_fil
     return;
   }
   source.name = file;
-  std::size_t begin = 0;  // of the line
-  for (std::size_t l = 1; l < line && begin < source.text.size(); ++l) {
-    const std::size_t end = source.text.find('\n', begin);
-    begin = end == std::string::npos ? source.text.size() : end + 1;
-  }
-  const std::size_t at = column > 0 ? begin + column - 1 : source.text.find_first_not_of(" \t", begin);  // else its first word
-  const fuzzy::dsl::Diagnostic error{fuzzy::dsl::Severity::error, fuzzy::dsl::position_at(source.text, std::min(at, source.text.size())), message};
+  const fuzzy::dsl::Diagnostic error{fuzzy::dsl::Severity::error, fuzzy::dsl::position_on_line(source.text, line, column), message};
   fmt::print(stderr, "{}", fuzzy::dsl::format(source, error, colour_stderr()));
 }
 

@@ -28,6 +28,18 @@ Position position_at(std::string_view text, std::size_t byte) {
           byte - line_start + 1, byte};
 }
 
+Position position_on_line(std::string_view text, std::size_t line, std::size_t column) {
+  if (line == 0) return {};
+  std::size_t begin = 0;
+  for (std::size_t l = 1; l < line; ++l) {
+    begin = text.find('\n', begin);
+    if (begin == std::string_view::npos) return {};
+    ++begin;
+  }
+  const std::size_t at = column > 0 ? begin + column - 1 : text.find_first_not_of(" \t", begin);
+  return position_at(text, std::min(at, text.size()));
+}
+
 std::string comment_above(const Source& source, Position at) {
   const std::string_view text = source.text;
   const std::size_t line_start = text.rfind('\n', at.byte == 0 ? 0 : at.byte - 1);

@@ -39,15 +39,7 @@ Position position_of(const Source& source, const std::string& origin) {
   char* end = nullptr;
   const std::size_t line = std::strtoul(origin.c_str() + source.name.size() + 1, &end, 10);
   const std::size_t column = *end == ':' ? std::strtoul(end + 1, nullptr, 10) : 0;
-  if (line == 0) return {};
-  std::size_t byte = 0;
-  for (std::size_t l = 1; l < line; ++l) {
-    byte = source.text.find('\n', byte);
-    if (byte == std::string::npos) return {};
-    ++byte;
-  }
-  byte = column > 0 ? byte + column - 1 : source.text.find_first_not_of(" \t", byte);
-  return position_at(source.text, std::min(byte, source.text.size()));
+  return position_on_line(source.text, line, column);
 }
 
 std::optional<System> read(const Source& source, Diagnostics& diagnostics) {

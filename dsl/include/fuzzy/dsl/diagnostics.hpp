@@ -30,6 +30,10 @@ struct Source {
 /// The line and column of byte `byte` of `text`.
 [[nodiscard]] Position position_at(std::string_view text, std::size_t byte);
 
+/// The place at 1-based `line` and `column` of `text`, or with column 0 at the
+/// line's first word (how a "file:line" origin points); line 0 or past the end: no place.
+[[nodiscard]] Position position_on_line(std::string_view text, std::size_t line, std::size_t column);
+
 /// The text of a '#' comment on the line right above `at` ("Table 9" for
 /// "# Table 9"), empty if there is none: what names a map.
 [[nodiscard]] std::string comment_above(const Source& source, Position at);
