@@ -3,8 +3,7 @@
 # Compiles each rule file into a standalone header at build time and lets
 # <target> include it: for rules/segway.fuzzy, `#include "segway.hpp"` (or
 # "<stem>_float.hpp" with SCALAR float); for fuzzylite's Laundry.fll,
-# "Laundry.hpp" (fuzzylite's and MATLAB's systems are written as C++ in
-# double only); with LANG c the C99 header,
+# "Laundry.hpp"; with LANG c the C99 header,
 # "segway.h" (or "<stem>_float.h"); SCALAR q15 or q31 (fixed point, LANG c
 # only) gives "<stem>_q15.h" or "<stem>_q31.h". The header is rebuilt when the rule
 # file or fuzzc changes. The headers go to ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/<target>.

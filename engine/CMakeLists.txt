@@ -26,12 +26,14 @@ target_compile_features(fuzzc_engine PUBLIC cxx_std_20)
 target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
 # fuzzc::codegen — the header writers (codegen/: C++17 and C99 from fuzzc's IR,
-# C++17 from the System's) and the exporters to fuzzylite's FLL and MATLAB's FIS (export/).
+# C++17 and C99 from the System's) and the exporters to fuzzylite's FLL and MATLAB's FIS (export/).
 add_library(fuzzc_codegen
   src/codegen/codegen_common.cpp
   src/codegen/codegen.cpp
   src/codegen/codegen_c.cpp
   src/codegen/system_codegen.cpp
+  src/codegen/system_c.cpp
+  src/codegen/system_c_code.cpp
   src/codegen/system_samples.cpp
   src/codegen/system_rule_lanes.cpp
   src/codegen/system_writing.cpp

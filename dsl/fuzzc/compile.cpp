@@ -19,7 +19,7 @@ output term's activation slot.
 )";
 
 const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float|q15|q31]
-       fuzzc compile FILE.fll|FILE.fis -o OUT.hpp [--namespace NS]
+       fuzzc compile FILE.fll|FILE.fis -o OUT.hpp|OUT.h [--lang c++|c] [--namespace NS] [--scalar double|float]
 
 Writes a standalone header with the rules of FILE.fuzzy compiled into a
 branch-free evaluator. C++17 (the default):
@@ -58,6 +58,12 @@ A fuzzylite or MATLAB system (an .fll or .fis file, or a .fuzzy file under
     void evaluate(const InputArrays&, const OutputArrays&, std::size_t n, State* states) noexcept;
   }
 
+and with --lang c as C99 for any C compiler (scalar, no extension), double or float:
+
+  NS_outputs NS_evaluate(const NS_inputs* in);                  (NS_HAS_STATE 0)
+  NS_outputs NS_evaluate(const NS_inputs* in, NS_state* state);  (NS_HAS_STATE 1; NS_initial_state())
+  void NS_evaluate_aos(...); void NS_evaluate_soa(...);           (and NS_state* states)
+
 bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs; in float within
 the bounds docs/codegen.md states of them. Refused, at
 their line: an integral output over a term that reads the variables, a
@@ -91,8 +97,8 @@ int run_compile(Args args) {
       const fuzzy::Program program = fuzzy::compile_fuzzc(system);
       header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
     } else {
-      if (language != "c++") throw UsageError("compile: a fuzzylite or MATLAB system is written as C++ only (drop --lang c)");
-      header = fuzzy::generate_header(fuzzy::compile(system), options);
+      const fuzzy::SystemProgram program = fuzzy::compile(system);
+      header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
     }
   } catch (const fuzzy::SystemCompileError& e) {
     report_at_origin(e.origin, rules, e.what());

@@ -272,8 +272,18 @@ fuzzc_cli_test(golden_header_sugeno EXIT 0
   STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/linear_tip_calculator.hpp
   REFRESH "build/dsl/fuzzc/fuzzc compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o tests/golden/linear_tip_calculator.hpp"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll -o -)
-fuzzc_cli_test(compile_system_not_c EXIT 2 STDERR "a fuzzylite or MATLAB system is written as C\\+\\+ only"
+fuzzc_cli_test(compile_system_c EXIT 0
+  STDOUT "typedef double SimpleDimmer_scalar;.*static inline SimpleDimmer_outputs SimpleDimmer_evaluate[(]const SimpleDimmer_inputs[*] in[)]"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c)
+fuzzc_cli_test(compile_system_c_state EXIT 0
+  STDOUT "#define APPROXIMATION_HAS_STATE 1.*approximation_evaluate[(]const approximation_inputs[*] in, approximation_state[*] state[)]"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/approximation.fll -o - --lang c)
+fuzzc_cli_test(compile_system_c_fixed_point EXIT 1
+  STDERR "SimpleDimmer.fll: error: fixed point [(]--scalar q15[)] is written for fuzzc's own rule maps only so far"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_integrated_function EXIT 1
+  STDERR "integrated_function.fll:8:1: error: output 'power' integrates term 'high', which reads the variables"
+  COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/integrated_function.fll --lang c -o -)
 fuzzc_cli_test(compile_system_float EXIT 0 STDOUT "using scalar = float;.*constexpr scalar x0\\[\\] = [{]  // then 16 zeros\n +0\\.0025f, 0\\.0075f, 0\\.0125f,"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --scalar float)
 fuzzc_cli_test(compile_system_highest EXIT 0 STDOUT "rank<O, true, 1>[(][{]s[0-9]+, s[0-9]+[}], place0[)];"

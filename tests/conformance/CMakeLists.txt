@@ -7,7 +7,8 @@ set(FUZZYLITE_EXAMPLES_DIR /usr/share/doc/fuzzylite/examples CACHE PATH "fuzzyli
 
 # One header case: RULES compiled to a header at build time (in SCALAR, double
 # unless given), named EXAMPLE in the runner registry (header_case.cpp.in), and
-# listed for the test binary and the branch-free tests.
+# listed for the test binary and the branch-free tests; and the same as a C99 header
+# (LANG c, registered as c/EXAMPLE, compiled as strict C99 by GCC and clang).
 # WIDE: the case is for the binary compiled for four lanes or more (below) instead.
 function(add_header_case EXAMPLE NAMESPACE RULES)
   cmake_parse_arguments(ARG "WIDE" "SCALAR" "" ${ARGN})
@@ -28,6 +29,22 @@ function(add_header_case EXAMPLE NAMESPACE RULES)
     set(wide_targets ${wide_targets} header_${NAMESPACE} PARENT_SCOPE)
     return()
   endif()
+  # And the C99 header, compiled as C99 (c_header_case.c.in), behind the same interface.
+  set(PREFIX c_${NAMESPACE})
+  string(TOUPPER ${PREFIX} PREFIX_UPPER)
+  fuzzc_generate(TARGET header_${NAMESPACE} RULES ${RULES} NAMESPACE ${PREFIX} SCALAR ${ARG_SCALAR} LANG c)
+  set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}.h)
+  if(NOT ARG_SCALAR STREQUAL "double")
+    set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${NAMESPACE}/${stem}_${ARG_SCALAR}.h)
+  endif()
+  set(C_NAMESPACE ${NAMESPACE})
+  set(NAMESPACE ${PREFIX})
+  configure_file(c_header_case.c.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c @ONLY)
+  configure_file(c_header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp @ONLY)
+  set(NAMESPACE ${C_NAMESPACE})
+  set(c_header_sources ${c_header_sources} ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c PARENT_SCOPE)
+  list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp)
+  set(c_header_prefixes ${c_header_prefixes} ${PREFIX} PARENT_SCOPE)
   set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
   set(header_targets ${header_targets} header_${NAMESPACE} PARENT_SCOPE)
   set(header_namespaces ${header_namespaces} ${NAMESPACE} PARENT_SCOPE)
@@ -37,6 +54,8 @@ endfunction()
 # interface (header_case.cpp.in) for header_test.cpp.
 set(header_cases "")
 set(header_targets "")
+set(c_header_sources "")
+set(c_header_prefixes "")
 file(GLOB_RECURSE example_flls ${FUZZYLITE_EXAMPLES_DIR}/*.fll)
 list(SORT example_flls)
 set(float_count 0)
@@ -104,7 +123,13 @@ foreach(fll IN LISTS written_flls)
   add_header_case(${EXAMPLE} ${NAMESPACE} ${fll})
 endforeach()
 
-add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp header_check.cpp float_header_test.cpp
+# The C99 headers' wrappers, compiled as strict C99: what a C compiler accepts of them.
+add_library(conformance_c_headers STATIC ${c_header_sources})
+set_target_properties(conformance_c_headers PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(conformance_c_headers PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
+target_link_libraries(conformance_c_headers PRIVATE ${header_targets} m)
+
+add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp c_header_test.cpp header_check.cpp float_header_test.cpp
                                  examples.cpp scan_threshold_test.cpp ${header_cases})
 target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_HEADER="${header_of_mamdani_Laundry}" FUZZC_THRESHOLD_NAMESPACE=mamdani_Laundry)
 if(header_of_float_mamdani_Laundry)
@@ -112,7 +137,7 @@ if(header_of_float_mamdani_Laundry)
                                                      FUZZC_THRESHOLD_FLOAT_NAMESPACE=float_mamdani_Laundry)
 endif()
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(conformance_tests PRIVATE ${header_targets})
+target_link_libraries(conformance_tests PRIVATE ${header_targets} conformance_c_headers)
 target_include_directories(conformance_tests PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_link_libraries(conformance_tests PRIVATE catch_main fuzzc::dsl fuzzc::engine fuzzc::codegen ${FUZZYLITE_LIBRARY} fmt::fmt)
 target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
@@ -165,3 +190,13 @@ foreach(NAMESPACE IN LISTS header_namespaces)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/header_branch_free.cmake)
   endforeach()
 endforeach()
+
+# Each C99 header (through its wrapper, which calls all of it) compiled by clang as strict
+# C99 too: the library above is GCC's. Once, in the plain build.
+find_program(CLANG NAMES clang clang-14)
+if(CLANG AND NOT FUZZC_SANITIZE)
+  foreach(PREFIX IN LISTS c_header_prefixes)
+    add_test(NAME conformance.c_header_strict.clang.${PREFIX}
+             COMMAND ${CLANG} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fsyntax-only ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c)
+  endforeach()
+endif()

@@ -1,4 +1,4 @@
-// The float headers (`fuzzc compile --scalar float`) of fuzzylite's 18 shipped
+// The float headers (`fuzzc compile --scalar float`, C++ and C99) of fuzzylite's 18 shipped
 // examples against fuzzc's interpreter in double: on each example's .fld grid
 // and on points drawn inside its inputs' ranges, every output within the bound
 // stated for it (README, "In float") of the double output, and NaN exactly
@@ -46,9 +46,10 @@ TEST_CASE("the float header of each of fuzzylite's examples stays within its sta
   std::mt19937 rng(11);
   for (const auto& fll : conformance::shipped_examples()) {
     const std::string name = std::filesystem::relative(fll, FUZZYLITE_EXAMPLES_DIR).string();
-    SECTION(name) {
+    for (const std::string language : {"", "c/"})  // the C++ header, and the C99 header (--lang c)
+    SECTION(language + name) {
       const fuzzy::System system = conformance::read_system(fll);
-      const auto found = conformance::header_runners().find("float/" + name);
+      const auto found = conformance::header_runners().find(language + "float/" + name);
       REQUIRE(found != conformance::header_runners().end());
       const std::unique_ptr<conformance::HeaderRunner> header = found->second();
       auto points = conformance::fld_grid(system);

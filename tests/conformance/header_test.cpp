@@ -163,6 +163,7 @@ TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fi
 }
 
 TEST_CASE("every generated header is registered", "[conformance][header]") {
-  CHECK(conformance::header_runners().size() ==
-        conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES + FUZZC_FLOAT_HEADERS);
+  // Each system's C++ header and its C99 header (c_header_test.cpp), in double and, for the examples, in float.
+  const std::size_t systems = conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES;
+  CHECK(conformance::header_runners().size() == 2 * (systems + FUZZC_FLOAT_HEADERS));
 }

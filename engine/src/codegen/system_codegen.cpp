@@ -32,6 +32,9 @@ using system_code::counted;
 using system_code::describe;
 using system_code::expand;
 using system_code::find_rule_lanes;
+using system_code::identifier;
+using system_code::inputs_read;
+using system_code::name_variables;
 using system_code::integral_partners;
 using system_code::literal;
 using system_code::no_partner;
@@ -45,11 +48,7 @@ using system_code::SupportNeeds;
 using system_code::write_integral;
 using system_code::write_paired_integral;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+using system_code::lower;
 
 std::string list(const std::vector<double>& values, bool single) {
   std::string out;
@@ -57,27 +56,10 @@ std::string list(const std::vector<double>& values, bool single) {
   return out;
 }
 
-/// `name` as a C++ identifier: what is neither a letter, a digit nor _ becomes _ (a FIS's
-/// 'Food-Quality' is Food_Quality), a leading digit gets a v before it, a keyword or a name
-/// the header declares for itself (scalar, Inputs, ...) a _ after it.
-std::string identifier(const std::string& name) {
-  std::string out;
-  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
-  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), 'v');
-  try {
-    codegen_detail::check_variable_name(out, "name");
-  } catch (const CodegenError&) {
-    out += '_';
-  }
-  codegen_detail::check_variable_name(out, "name");  // still reserved (a __ inside): say so
-  return out;
-}
-
 class SystemWriter {
  public:
   SystemWriter(const SystemProgram& p, const CodegenOptions& o) : p_(p), o_(o) {
-    rename(p_.inputs, "input");
-    rename(p_.outputs, "output");
+    renamed_ = name_variables(p_, "C++");
     if (o.scalar != "double" && o.scalar != "float")
       throw CodegenError(fmt::format("a {} system is compiled in double or float only (its terms and comparisons are fuzzylite's, in "
                                      "floating point); --scalar {} is for fuzzc's own rule maps",
@@ -85,12 +67,8 @@ class SystemWriter {
     spelling_ = {o.scalar == "float", p.tolerance.epsilon};
     ns_ = o.name_space.empty() ? identifier(p.system) : o.name_space;
     codegen_detail::check_name(ns_, "namespace", "C++");
-    masks_.assign(p.code.size(), false);
-    for (std::size_t s = 0; s < p.code.size(); ++s) {
-      const auto& k = p.code[s];
-      masks_[s] = k.op == Op::fires || k.op == Op::compare || k.op == Op::both || k.op == Op::either || (k.op == Op::pick && masks_[k.b]);
-      if (k.op == Op::input) input_slots_.resize(std::max<std::size_t>(input_slots_.size(), k.index + 1)), input_slots_[k.index] = static_cast<Slot>(s);
-    }
+    input_slots_ = system_code::input_slots(p_);
+    masks_ = system_code::mask_slots(p_);
   }
 
   std::string header() {
@@ -202,19 +180,6 @@ class SystemWriter {
     return s;
   }
 
-  /// C++ names for the variables; each one changed is noted in the header's first comment.
-  template <class Variables>
-  void rename(Variables& variables, std::string_view what) {
-    std::set<std::string> taken;
-    for (auto& v : variables) {
-      const std::string name = identifier(v.name);
-      if (!taken.insert(name).second)
-        throw CodegenError(fmt::format("{} '{}' would be '{}' in C++, which another {} already is", what, v.name, name, what));
-      if (name != v.name) renamed_.push_back(fmt::format("{} '{}' is {}", what, v.name, name));
-      v.name = name;
-    }
-  }
-
   void calls(std::string_view names) {
     for (const std::string_view f : words(names)) libm_.insert(std::string(f));
   }
@@ -231,53 +196,12 @@ class SystemWriter {
 
   static std::string name(Slot s) { return slot_name(s); }
 
-  /// The inputs a term's code names (membership() below): a Linear's first coefficients',
-  /// a Function's formula's; none for the others, which read their argument alone.
-  std::vector<std::size_t> inputs_read(const Term& t) const {
-    std::vector<std::size_t> inputs;
-    switch (term_specs()[t.spec].arity) {
-      case TermArity::coefficients:
-        for (std::size_t i = 0; i < p_.inputs.size() && i < t.parameters.size(); ++i) inputs.push_back(i);
-        break;
-      case TermArity::formula:
-        for (const FormulaStep& step : t.formula.steps)
-          if (step.kind == FormulaStep::Kind::input) inputs.push_back(step.index);
-        break;
-      case TermArity::fixed:
-      case TermArity::pairs: break;
-    }
-    return inputs;
-  }
-
   // ---- the body: one line per slot
 
   std::string evaluate_body() {
     std::string body;
     body_line(body, "  using M = typename O::mask;");
-    // Slots nothing reads (the never-firing mask, MATLAB's any-rule mask under fuzzylite) are left
-    // out: marked from the outputs back through each slot's operands.
-    std::vector<bool> used(p_.code.size(), false);
-    std::vector<std::size_t> readers(p_.code.size(), 0);  // how many used slots (and outputs) read each
-    const auto read = [&](Slot s) { used[s] = true, ++readers[s]; };
-    for (const auto& out : p_.outputs) read(out.value);
-    if (p_.semantics == Semantics::matlab) read(p_.any_rule_fired);
-    for (std::size_t s = p_.code.size(); s-- > 0;) {
-      const auto& k = p_.code[s];
-      if (k.op == Op::finish || k.op == Op::defuzzify) used[s] = true;
-      if (!used[s]) continue;
-      const bool reads_b = k.op == Op::tnorm || k.op == Op::snorm || k.op == Op::add || k.op == Op::multiply || k.op == Op::divide ||
-                           k.op == Op::both || k.op == Op::either || k.op == Op::pick;
-      if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) read(k.a);
-      if (reads_b) read(k.b);
-      if (k.op == Op::pick) read(k.c);
-      if (k.op == Op::membership || k.op == Op::inverse)
-        for (const std::size_t i : inputs_read(p_.terms[k.index])) read(input_slots_[i]);
-      if (k.op == Op::finish) read(p_.outputs[k.index].any_fired);
-      if (k.op == Op::defuzzify)
-        for (const auto& a : p_.outputs[k.index].activations) read(a.degree), read(a.fired);
-      if (k.op == Op::rank)
-        for (const Slot d : p_.rankings[k.index].degrees) read(d);
-    }
+    const auto [used, readers] = system_code::liveness(p_, input_slots_);
     const std::vector<Slot> kept = kept_terms(used, readers);
     // Two terms of one input whose code takes vectors share one evaluation's lanes. Only of an
     // input, whose value fills both lanes: a degree's second lane may hold another term's.
@@ -486,7 +410,7 @@ class SystemWriter {
       return table;
     }
     table.value = "W::splat(0.0)";
-    table.inputs = inputs_read(first_value).size();  // 0 to inputs - 1
+    table.inputs = inputs_read(p_, first_value).size();  // 0 to inputs - 1
     for (std::size_t i = 0; i < table.inputs; ++i)
       table.value = fmt::format("{} + {} * W::splat(in{}[0])", table.value,
                                 row(fmt::format("{}'s coefficient", p_.inputs[i].name), [&](std::size_t r, bool) { return value_term(r).parameters[i]; }), i);
@@ -571,18 +495,13 @@ class SystemWriter {
     if (!code) throw CodegenError(fmt::format("term class {} has no code", spec.keyword));
     calls(code->calls);
     switch (spec.arity) {
-      case TermArity::coefficients: {  // Σ c_i · input_i (+ constant), from 0 in order, as the interpreter adds
-        // 0.0 + p is p but for p = -0.0, and then a constant c other than -0.0 makes both sums c:
-        // with such a constant the first + is left out, exactly.
-        const bool constant = t.parameters.size() > p_.inputs.size();
-        const bool from_zero = !constant || (std::signbit(t.parameters.back()) && t.parameters.back() == 0.0) || p_.inputs.empty();
-        std::string sum = from_zero ? "O::splat(0.0)" : "";
-        for (std::size_t i = 0; i < p_.inputs.size() && i < t.parameters.size(); ++i)
-          sum += fmt::format("{}{} * {}", sum.empty() ? "" : " + ", lit(t.parameters[i]), name(input_slots_[i]));
-        if (constant) sum += fmt::format(" + {}", lit(t.parameters.back()));
-        return sum;
+      case TermArity::coefficients: return system_code::linear_code(p_, t, spelling_, input_slots_);
+      case TermArity::formula: {
+        const auto output = [&](std::size_t o) {
+          return o < finished_.size() && finished_[o] ? name(p_.outputs[o].value) : fmt::format("memory.value.{}", p_.outputs[o].name);
+        };
+        return system_code::formula_code(t.formula, x, input_slots_, spelling_, output, libm_);
       }
-      case TermArity::formula: return formula(t.formula, x);
       case TermArity::pairs: {
         std::vector<double> xs, ys;
         for (std::size_t i = 0; i + 1 < t.parameters.size(); i += 2) xs.push_back(t.parameters[i]), ys.push_back(t.parameters[i + 1]);
@@ -652,38 +571,6 @@ class SystemWriter {
                                lit(b[2]), lit(a[3]), lit(b[3]));
       }
     return fmt::format("{}<O{}>({}{})", lower(term_specs()[first.spec].keyword), divisor({&first, &second}), x, numbers);
-  }
-
-  /// The postfix formula as one expression; an output reads its value as it stands at this point.
-  std::string formula(const Formula& f, const std::string& x) {
-    std::vector<std::string> stack;
-    const auto functions = formula_function_specs();
-    for (const FormulaStep& step : f.steps) {
-      switch (step.kind) {
-        case FormulaStep::Kind::number: stack.push_back(fmt::format("O::splat({})", lit(step.number))); break;
-        case FormulaStep::Kind::argument: stack.push_back(x); break;
-        case FormulaStep::Kind::input: stack.push_back(name(input_slots_[step.index])); break;
-        case FormulaStep::Kind::output:
-          stack.push_back(step.index < finished_.size() && finished_[step.index] ? name(p_.outputs[step.index].value)
-                                                                                   : fmt::format("memory.value.{}", p_.outputs[step.index].name));
-          break;
-        case FormulaStep::Kind::function: {
-          const auto& spec = functions[step.index];
-          const auto code = system_code::formula_code(spec.keyword);
-          if (!code) throw CodegenError(fmt::format("formula function {} has no code", spec.keyword));
-          calls(code->calls);
-          if (spec.arity == 1) {
-            stack.back() = expand(code->expression, stack.back(), "");
-          } else {
-            const std::string right = stack.back();
-            stack.pop_back();
-            stack.back() = expand(code->expression, stack.back(), right);
-          }
-          break;
-        }
-      }
-    }
-    return stack.size() == 1 ? stack[0] : "O::splat(nan)";
   }
 
   static constexpr Slot absorbed = no_partner - 1;

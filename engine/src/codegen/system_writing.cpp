@@ -10,9 +10,13 @@
 #include <cstring>
 #include <limits>
 #include <regex>
+#include <set>
 #include <type_traits>
 #include <utility>
 
+#include "codegen_common.hpp"
+#include "fuzzy/engine/codegen.hpp"
+#include "system_code.hpp"
 #include "system_support.hpp"
 
 namespace fuzzy::system_code {
@@ -97,6 +101,146 @@ std::array<double, 4> Spelling::near(double v) const {
 
 std::string expand(std::string_view code, const std::string& a, const std::string& b, const std::string& e) {
   return fmt::format(fmt::runtime(code), fmt::arg("a", a), fmt::arg("b", b), fmt::arg("e", e));
+}
+
+std::string identifier(const std::string& name) {
+  std::string out;
+  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), 'v');
+  try {
+    codegen_detail::check_variable_name(out, "name");
+  } catch (const CodegenError&) {
+    out += '_';
+  }
+  codegen_detail::check_variable_name(out, "name");  // still reserved (a __ inside): say so
+  return out;
+}
+
+std::vector<std::string> name_variables(SystemProgram& program, std::string_view language) {
+  std::vector<std::string> renamed;
+  const auto rename = [&](auto& variables, std::string_view what) {
+    std::set<std::string> taken;
+    for (auto& v : variables) {
+      const std::string name = identifier(v.name);
+      if (!taken.insert(name).second)
+        throw CodegenError(fmt::format("{} '{}' would be '{}' in {}, which another {} already is", what, v.name, name, language, what));
+      if (name != v.name) renamed.push_back(fmt::format("{} '{}' is {}", what, v.name, name));
+      v.name = name;
+    }
+  };
+  rename(program.inputs, "input");
+  rename(program.outputs, "output");
+  return renamed;
+}
+
+std::vector<bool> mask_slots(const SystemProgram& p) {
+  using Op = SystemProgram::Op;
+  std::vector<bool> masks(p.code.size(), false);
+  for (std::size_t s = 0; s < p.code.size(); ++s) {
+    const auto& k = p.code[s];
+    masks[s] = k.op == Op::fires || k.op == Op::compare || k.op == Op::both || k.op == Op::either || (k.op == Op::pick && masks[k.b]);
+  }
+  return masks;
+}
+
+std::string lower(std::string_view keyword) {
+  std::string out(keyword);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::vector<SystemProgram::Slot> input_slots(const SystemProgram& p) {
+  std::vector<SystemProgram::Slot> slots(p.inputs.size(), 0);
+  for (std::size_t s = 0; s < p.code.size(); ++s)
+    if (p.code[s].op == SystemProgram::Op::input) slots[p.code[s].index] = static_cast<SystemProgram::Slot>(s);
+  return slots;
+}
+
+std::vector<std::size_t> inputs_read(const SystemProgram& p, const Term& t) {
+  std::vector<std::size_t> inputs;
+  switch (term_specs()[t.spec].arity) {
+    case TermArity::coefficients:
+      for (std::size_t i = 0; i < p.inputs.size() && i < t.parameters.size(); ++i) inputs.push_back(i);
+      break;
+    case TermArity::formula:
+      for (const FormulaStep& step : t.formula.steps)
+        if (step.kind == FormulaStep::Kind::input) inputs.push_back(step.index);
+      break;
+    case TermArity::fixed:
+    case TermArity::pairs: break;
+  }
+  return inputs;
+}
+
+Liveness liveness(const SystemProgram& p, const std::vector<SystemProgram::Slot>& input_slots) {
+  using Op = SystemProgram::Op;
+  Liveness live{std::vector<bool>(p.code.size(), false), std::vector<std::size_t>(p.code.size(), 0)};
+  const auto read = [&](SystemProgram::Slot s) { live.used[s] = true, ++live.readers[s]; };
+  for (const auto& out : p.outputs) read(out.value);
+  if (p.semantics == Semantics::matlab) read(p.any_rule_fired);
+  for (std::size_t s = p.code.size(); s-- > 0;) {
+    const auto& k = p.code[s];
+    if (k.op == Op::finish || k.op == Op::defuzzify) live.used[s] = true;
+    if (!live.used[s]) continue;
+    const bool reads_b = k.op == Op::tnorm || k.op == Op::snorm || k.op == Op::add || k.op == Op::multiply || k.op == Op::divide ||
+                         k.op == Op::both || k.op == Op::either || k.op == Op::pick;
+    if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) read(k.a);
+    if (reads_b) read(k.b);
+    if (k.op == Op::pick) read(k.c);
+    if (k.op == Op::membership || k.op == Op::inverse)
+      for (const std::size_t i : inputs_read(p, p.terms[k.index])) read(input_slots[i]);
+    if (k.op == Op::finish && p.semantics != Semantics::matlab) read(p.outputs[k.index].any_fired);  // MATLAB's: any_rule_fired
+    if (k.op == Op::defuzzify)
+      for (const auto& a : p.outputs[k.index].activations) read(a.degree), read(a.fired);
+    if (k.op == Op::rank)
+      for (const SystemProgram::Slot d : p.rankings[k.index].degrees) read(d);
+  }
+  return live;
+}
+
+std::string linear_code(const SystemProgram& p, const Term& t, const Spelling& spelling, const std::vector<SystemProgram::Slot>& input_slots) {
+  // 0.0 + p is p but for p = -0.0, and then a constant c other than -0.0 makes both sums c:
+  // with such a constant the first + is left out, exactly.
+  const bool constant = t.parameters.size() > p.inputs.size();
+  const bool from_zero = !constant || (std::signbit(t.parameters.back()) && t.parameters.back() == 0.0) || p.inputs.empty();
+  std::string sum = from_zero ? "O::splat(0.0)" : "";
+  for (std::size_t i = 0; i < p.inputs.size() && i < t.parameters.size(); ++i)
+    sum += fmt::format("{}{} * {}", sum.empty() ? "" : " + ", spelling.lit(t.parameters[i]), slot_name(input_slots[i]));
+  if (constant) sum += fmt::format(" + {}", spelling.lit(t.parameters.back()));
+  return sum;
+}
+
+std::string formula_code(const Formula& f, const std::string& x, const std::vector<SystemProgram::Slot>& input_slots, const Spelling& spelling,
+                         const std::function<std::string(std::size_t)>& output, std::set<std::string>& calls) {
+  std::vector<std::string> stack;
+  const auto functions = formula_function_specs();
+  for (const FormulaStep& step : f.steps) {
+    switch (step.kind) {
+      case FormulaStep::Kind::number: stack.push_back(fmt::format("O::splat({})", spelling.lit(step.number))); break;
+      case FormulaStep::Kind::argument: stack.push_back(x); break;
+      case FormulaStep::Kind::input: stack.push_back(slot_name(input_slots[step.index])); break;
+      case FormulaStep::Kind::output: stack.push_back(output(step.index)); break;
+      case FormulaStep::Kind::function: {
+        const auto& spec = functions[step.index];
+        const auto code = formula_code(spec.keyword);
+        if (!code) throw CodegenError(fmt::format("formula function {} has no code", spec.keyword));
+        for (std::size_t at = 0; at < code->calls.size();) {
+          const std::size_t end = std::min(code->calls.find(' ', at), code->calls.size());
+          calls.insert(std::string(code->calls.substr(at, end - at)));
+          at = end + 1;
+        }
+        if (spec.arity == 1) {
+          stack.back() = expand(code->expression, stack.back(), "");
+        } else {
+          const std::string right = stack.back();
+          stack.pop_back();
+          stack.back() = expand(code->expression, stack.back(), right);
+        }
+        break;
+      }
+    }
+  }
+  return stack.size() == 1 ? stack[0] : "O::splat(nan)";
 }
 
 std::string counted(std::size_t n, std::string_view noun) { return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"); }

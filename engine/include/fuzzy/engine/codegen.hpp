@@ -43,4 +43,11 @@ struct CodegenError : std::runtime_error {
 /// header adds PREFIX_inputs_from_real and PREFIX_outputs_to_real. Throws CodegenError.
 [[nodiscard]] std::string generate_c_header(const Program& program, const CodegenOptions& options);
 
+/// The C99 header of a System's program: PREFIX_inputs, PREFIX_outputs,
+/// PREFIX_evaluate(const PREFIX_inputs*) (with a PREFIX_state* when the program
+/// has state, PREFIX_HAS_STATE 1, and PREFIX_initial_state()) and the batch
+/// forms, the interpreter's outputs bit for bit in double. Plain C99: scalar,
+/// no compiler extension. Double or float. Throws CodegenError.
+[[nodiscard]] std::string generate_c_header(const SystemProgram& program, const CodegenOptions& options);
+
 }  // namespace fuzzy
