@@ -25,25 +25,27 @@ target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_compile_features(fuzzc_engine PUBLIC cxx_std_20)
 target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
-# fuzzc::codegen — the header writers (codegen/: C++17 and C99 from fuzzc's IR,
-# C++17 and C99 from the System's) and the exporters to fuzzylite's FLL and MATLAB's FIS (export/).
+# fuzzc::codegen — the header writers (codegen/cpp: C++17, codegen/c: C99, each
+# from fuzzc's IR and from the System's; codegen/common: what they share) and the
+# exporters to fuzzylite's FLL and MATLAB's FIS (export/).
 add_library(fuzzc_codegen
-  src/codegen/codegen_common.cpp
-  src/codegen/codegen.cpp
-  src/codegen/codegen_c.cpp
-  src/codegen/system_codegen.cpp
-  src/codegen/system_c.cpp
-  src/codegen/system_c_code.cpp
-  src/codegen/system_samples.cpp
-  src/codegen/system_rule_lanes.cpp
-  src/codegen/system_writing.cpp
-  src/codegen/system_code.cpp
-  src/codegen/system_support.cpp
+  src/codegen/common/codegen_common.cpp
+  src/codegen/cpp/codegen.cpp
+  src/codegen/c/codegen_c.cpp
+  src/codegen/cpp/system_codegen.cpp
+  src/codegen/c/system_c.cpp
+  src/codegen/c/system_c_code.cpp
+  src/codegen/cpp/system_samples.cpp
+  src/codegen/cpp/system_rule_lanes.cpp
+  src/codegen/common/system_writing.cpp
+  src/codegen/common/system_code.cpp
+  src/codegen/cpp/system_support.cpp
   src/export/export_system_fll.cpp
   src/export/export_fuzzc_fis.cpp
   src/export/export_system_fis.cpp
 )
 add_library(fuzzc::codegen ALIAS fuzzc_codegen)
+target_include_directories(fuzzc_codegen PRIVATE src/codegen)
 target_link_libraries(fuzzc_codegen PUBLIC fuzzc::engine PRIVATE fmt::fmt)
 
 # fuzzc_plot — SVG figures: the simulator's plots and a rule file's pictures.

@@ -4,7 +4,7 @@
 // chain; the batch, whose lanes are states, folds sample by sample over runs of samples.
 // Reads the IR only.
 
-#include "system_samples.hpp"
+#include "cpp/system_samples.hpp"
 
 #include <fmt/format.h>
 
@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "fuzzy/engine/codegen.hpp"
-#include "system_code.hpp"
+#include "common/system_code.hpp"
 
 namespace fuzzy::system_code {
 namespace {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <set>
 
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 #include "fuzzy/engine/mirror.hpp"
 
 namespace fuzzy {

@@ -1,7 +1,7 @@
 // What the writers of a System header share: how its code is spelled in the header's
 // scalar, and what its comments say of an output.
 
-#include "system_writing.hpp"
+#include "common/system_writing.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -14,10 +14,10 @@
 #include <type_traits>
 #include <utility>
 
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
-#include "system_code.hpp"
-#include "system_support.hpp"
+#include "common/system_code.hpp"
+#include "cpp/system_support.hpp"
 
 namespace fuzzy::system_code {
 namespace {

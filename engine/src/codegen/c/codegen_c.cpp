@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/pairwise.hpp"
 #include "fuzzy/engine/shortest.hpp"

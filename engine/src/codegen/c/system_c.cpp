@@ -13,11 +13,11 @@
 #include <regex>
 #include <set>
 
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
-#include "system_c_code.hpp"
-#include "system_code.hpp"
-#include "system_writing.hpp"
+#include "c/system_c_code.hpp"
+#include "common/system_code.hpp"
+#include "common/system_writing.hpp"
 
 namespace fuzzy {
 namespace {

@@ -15,13 +15,13 @@
 #include <set>
 #include <utility>
 
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
-#include "system_code.hpp"
-#include "system_rule_lanes.hpp"
-#include "system_samples.hpp"
-#include "system_support.hpp"
-#include "system_writing.hpp"
+#include "common/system_code.hpp"
+#include "cpp/system_rule_lanes.hpp"
+#include "cpp/system_samples.hpp"
+#include "cpp/system_support.hpp"
+#include "common/system_writing.hpp"
 
 namespace fuzzy {
 namespace {

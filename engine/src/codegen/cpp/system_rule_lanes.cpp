@@ -1,4 +1,4 @@
-#include "system_rule_lanes.hpp"
+#include "cpp/system_rule_lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <utility>
 
-#include "system_code.hpp"
+#include "common/system_code.hpp"
 
 namespace fuzzy::system_code {
 namespace {

@@ -1,4 +1,4 @@
-#include "codegen_common.hpp"
+#include "common/codegen_common.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "system_code.hpp"
+#include "common/system_code.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "system_c_code.hpp"
+#include "c/system_c_code.hpp"
 
-#include "system_code.hpp"
+#include "common/system_code.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "fuzzy/engine/system_program.hpp"
-#include "system_writing.hpp"
+#include "common/system_writing.hpp"
 
 namespace fuzzy::system_code {
 

@@ -5,7 +5,7 @@
 // double; the header writer rewrites it for float. What to write comes from
 // the body, which the writer produces first.
 
-#include "system_support.hpp"
+#include "cpp/system_support.hpp"
 
 #include <fmt/format.h>
 
@@ -16,7 +16,7 @@
 
 #include "fuzzy/engine/codegen.hpp"
 #include "fuzzy/engine/shortest.hpp"
-#include "system_code.hpp"
+#include "common/system_code.hpp"
 
 namespace fuzzy::system_code {
 namespace {
