@@ -65,10 +65,12 @@ class CSystemWriter {
          system_code::counted(p_.code.size(), "value"));
     for (const auto& out : p_.outputs) line(" *   {}: {}", out.name, system_code::describe(out));
     if (!renamed_.empty()) line(" * Named for C: {}.", fmt::join(renamed_, ", "));
-    line(" * Standalone C99: <math.h> and <stddef.h> only, no heap, no static state, no compiler extension.");
-    line(" * Every choice in {}_evaluate() is a select (?:){}; the loops over an output's samples run", x,
-         p_.rankings.empty() ? "" : " but in Highest's and Lowest's ranking (a heap)");
-    line(" * a fixed number of times.");
+    line(" * Standalone C99: <math.h> and <stddef.h> only, no heap, no static state. Every choice in");
+    line(" * {}_evaluate() is a select{}, its tests combined with & and |: under GCC and clang a", x,
+         p_.rankings.empty() ? "" : ", but in Highest's and Lowest's ranking (a heap, which jumps)");
+    line(" * blend of one-lane vectors (their extension), ?: elsewhere. (Not yet held to the branch-free");
+    line(" * test of the C++ header: the compilers still make jumps of some.) The loops over an output's");
+    line(" * samples run a fixed number of times.");
     if (spelling_.single) {
       line(" * In float: the interpreter's arithmetic in single precision, within the bounds docs/codegen.md");
       line(" * states of the float headers.");
@@ -117,7 +119,7 @@ class CSystemWriter {
     line("#endif");
     line("#define {}_TOLERANCE_ {}  /* fuzzylite's macheps: values closer than this are equal */", x, lit(p_.tolerance.epsilon));
     line("#define {}_PI_ {}  /* 4 atan(1), as fuzzylite computes it */", x, lit(4.0 * std::atan(1.0)));
-    emit(system_code::c_support(p_.tolerance.epsilon));
+    emit(system_code::c_support(p_.tolerance.epsilon, spelling_.single));
     std::string helpers;
     for (const std::string& h : helper_order()) {
       helpers += c(std::string(helper_text(h)));
@@ -301,9 +303,9 @@ class CSystemWriter {
       case Op::fires: return fmt::format("O::gt({}, 0.0)", a);
       case Op::compare:
         return system_code::expand(code_of(system_code::comparison_code, threshold_comparisons()[k.index].keyword, "comparison"), a, lit(k.value));
-      case Op::both: return fmt::format("{} && {}", a, b);
-      case Op::either: return fmt::format("{} || {}", a, b);
-      case Op::pick: return masks_[k.b] ? fmt::format("{} ? {} : {}", a, b, slot_name(k.c)) : fmt::format("O::pick({}, {}, {})", a, b, slot_name(k.c));
+      case Op::both: return fmt::format("{} & {}", a, b);
+      case Op::either: return fmt::format("{} | {}", a, b);
+      case Op::pick: return fmt::format("O::{}({}, {}, {})", masks_[k.b] ? "choose" : "pick", a, b, slot_name(k.c));
       case Op::rank: return fmt::format("place{}[{}]", k.index, k.b);
       case Op::defuzzify:
       case Op::finish: break;

@@ -19,7 +19,7 @@ constexpr std::array terms{
   return P_pick_(x != x, NAN, r);
 })"},
     CFunction{"Binary", R"(P_INLINE_ P_scalar P_binary_(P_scalar x, P_scalar start, P_scalar direction, P_scalar h) {
-  const int one = (direction > start && P_ge_(x, start)) || (direction < start && P_le_(x, start));
+  const int one = ((direction > start) & P_ge_(x, start)) | ((direction < start) & P_le_(x, start));
   return P_pick_(x != x, NAN, P_pick_(one, h * 1.0, h * 0.0));
 })"},
     CFunction{"Concave", R"(P_INLINE_ P_scalar P_concave_(P_scalar x, P_scalar i, P_scalar e, P_scalar h) {
@@ -30,7 +30,7 @@ constexpr std::array terms{
 })"},
     CFunction{"Cosine", R"(P_INLINE_ P_scalar P_cosine_(P_scalar x, P_scalar center, P_scalar width, P_scalar h) {
   const P_scalar r = h * (0.5 * (1.0 + cos(2.0 / width * P_PI_ * (x - center))));
-  const int outside = P_lt_(x, center - 0.5 * width) || P_gt_(x, center + 0.5 * width);
+  const int outside = P_lt_(x, center - 0.5 * width) | P_gt_(x, center + 0.5 * width);
   return P_pick_(x != x, NAN, P_pick_(outside, h * 0.0, r));
 })"},
     // lower and upper count the xs below x and those not above it: std::lower_bound and
@@ -42,7 +42,7 @@ constexpr std::array terms{
     upper += !(x < xs[i]);
   }
   {
-    const int at = lower < n ? lower : n - 1, below = lower > 0 ? lower - 1 : 0, above = upper < n ? upper : n - 1;
+    const int at = P_choose_(lower < n, lower, n - 1), below = P_choose_(lower > 0, lower - 1, 0), above = P_choose_(upper < n, upper, n - 1);
     P_scalar r = h * ((ys[above] - ys[below]) / (xs[above] - xs[below]) * (x - xs[below]) + ys[below]);
     r = P_pick_(P_eq_(x, xs[at]), h * ys[at], r);
     r = P_pick_(P_ge_(x, xs[n - 1]), h * ys[n - 1], r);
@@ -72,7 +72,7 @@ constexpr std::array terms{
   return P_pick_(x != x, NAN, r);
 })"},
     CFunction{"Rectangle", R"(P_INLINE_ P_scalar P_rectangle_(P_scalar x, P_scalar start, P_scalar end, P_scalar h) {
-  return P_pick_(x != x, NAN, P_pick_(P_ge_(x, start) && P_le_(x, end), h * 1.0, h * 0.0));
+  return P_pick_(x != x, NAN, P_pick_(P_ge_(x, start) & P_le_(x, end), h * 1.0, h * 0.0));
 })"},
     CFunction{"SShape", R"(P_INLINE_ P_scalar P_sshape_(P_scalar x, P_scalar start, P_scalar end, P_scalar h) {
   return P_pick_(x != x, NAN, h * P_s_curve_(x, start, end));
@@ -100,14 +100,14 @@ constexpr std::array terms{
   r = P_pick_(P_lt_(x, d), d == INFINITY ? h * 1.0 : h * (d - x) / (d - c), r);
   r = P_pick_(P_le_(x, c), h * 1.0, r);
   r = P_pick_(P_lt_(x, b), rise, r);
-  r = P_pick_(P_lt_(x, a) || P_gt_(x, d), h * 0.0, r);
+  r = P_pick_(P_lt_(x, a) | P_gt_(x, d), h * 0.0, r);
   return P_pick_(x != x, NAN, r);
 })"},
     CFunction{"Triangle", R"(P_INLINE_ P_scalar P_triangle_(P_scalar x, P_scalar a, P_scalar b, P_scalar c, P_scalar h) {
   const P_scalar rise = a == -INFINITY ? h * 1.0 : h * (x - a) / (b - a);
   P_scalar r = P_pick_(P_lt_(x, b), rise, c == INFINITY ? h * 1.0 : h * (c - x) / (c - b));
   r = P_pick_(P_eq_(x, b), h * 1.0, r);
-  r = P_pick_(P_lt_(x, a) || P_gt_(x, c), h * 0.0, r);
+  r = P_pick_(P_lt_(x, a) | P_gt_(x, c), h * 0.0, r);
   return P_pick_(x != x, NAN, r);
 })"},
     CFunction{"ZShape", R"(P_INLINE_ P_scalar P_zshape_(P_scalar x, P_scalar start, P_scalar end, P_scalar h) {
@@ -148,7 +148,7 @@ constexpr std::array inverses{
     CFunction{"Sigmoid", R"(P_INLINE_ P_scalar P_sigmoid_inverse_(P_scalar w, P_scalar inflection, P_scalar slope, P_scalar h, P_scalar low, P_scalar high) {
   const int rising = P_ge_(slope, 0.0);
   (void)h;
-  return P_pick_(P_eq_(w, 1.0), rising ? high : low, P_pick_(P_eq_(w, 0.0), rising ? low : high, inflection + (log(1.0 / w - 1.0) / -slope)));
+  return P_pick_(P_eq_(w, 1.0), P_pick_(rising, high, low), P_pick_(P_eq_(w, 0.0), P_pick_(rising, low, high), inflection + (log(1.0 / w - 1.0) / -slope)));
 })"},
     CFunction{"ZShape", R"(P_INLINE_ P_scalar P_zshape_inverse_(P_scalar w, P_scalar start, P_scalar end, P_scalar h, P_scalar low, P_scalar high) {
   const P_scalar difference = end - start;
@@ -204,12 +204,12 @@ P_INLINE_ P_scalar P_meanofmaximum_(const P_scalar* mu, const P_scalar* x, int n
   P_scalar y_max = -1.0, x_smallest = low, x_largest = high;
   int same_plateau = 0, i;
   for (i = 0; i < n; ++i) {
-    const int higher = P_gt_(mu[i], y_max), level = !higher && same_plateau && P_eq_(mu[i], y_max);
-    const int lower = !higher && !level && P_lt_(mu[i], y_max);
+    const int higher = P_gt_(mu[i], y_max), level = (!higher) & same_plateau & P_eq_(mu[i], y_max);
+    const int lower = (!higher) & (!level) & P_lt_(mu[i], y_max);
     y_max = P_pick_(higher, mu[i], y_max);
     x_smallest = P_pick_(higher, x[i], x_smallest);
-    x_largest = P_pick_(higher || level, x[i], x_largest);
-    same_plateau = higher ? 1 : lower ? 0 : same_plateau;
+    x_largest = P_pick_(higher | level, x[i], x_largest);
+    same_plateau = higher | ((!lower) & same_plateau);
   }
   return 0.5 * (x_largest + x_smallest);
 })"},
@@ -245,7 +245,7 @@ P_INLINE_ P_scalar P_fis_bisector_(const P_scalar* mu, const P_scalar* x, int n,
   for (i = 0; i < n; ++i) area += mu[i];
   for (i = 0; i < n; ++i) {
     running += mu[i];
-    found = found == n && running >= area / 2 ? i : found;
+    found = P_choose_((found == n) & (running >= area / 2), i, found);
   }
   return P_pick_(area == 0.0, (low + high) / 2, low + (high - low) / (n - 1) * found);
 })"},
@@ -256,7 +256,7 @@ P_INLINE_ P_scalar P_fis_mom_(const P_scalar* mu, const P_scalar* x, int n, P_sc
   (void)x;
   for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    sum = P_pick_(mu[i] == y_max, sum + i, sum);
+    sum = P_pick_(mu[i] == y_max, sum + (P_scalar)i, sum);
     count += mu[i] == y_max;
   }
   return low + (high - low) / (n - 1) * sum / count;
@@ -267,9 +267,9 @@ P_INLINE_ P_scalar P_fis_som_(const P_scalar* mu, const P_scalar* x, int n, P_sc
   int i, index = 0;
   for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    const int better = mu[i] == y_max && best > fabs(x[i]);
+    const int better = (mu[i] == y_max) & (best > fabs(x[i]));
     best = P_pick_(better, fabs(x[i]), best);
-    index = better ? i : index;
+    index = P_choose_(better, i, index);
   }
   return low + (high - low) / (n - 1) * index;
 })"},
@@ -279,9 +279,9 @@ P_INLINE_ P_scalar P_fis_lom_(const P_scalar* mu, const P_scalar* x, int n, P_sc
   int i, index = 0;
   for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    const int better = mu[i] == y_max && best < fabs(x[i]);
+    const int better = (mu[i] == y_max) & (best < fabs(x[i]));
     best = P_pick_(better, fabs(x[i]), best);
-    index = better ? i : index;
+    index = P_choose_(better, i, index);
   }
   return low + (high - low) / (n - 1) * index;
 })"},
@@ -359,28 +359,42 @@ std::optional<CFunction> c_defuzzifier_code(Defuzzifier::Family family, std::str
   return family == Defuzzifier::Family::fis ? find(fis_defuzzifiers, keyword) : find(integral_defuzzifiers, keyword);
 }
 
-std::string c_support(double tolerance) {
-  const std::string near = tolerance > 0 ? " || fabs(a - b) < P_TOLERANCE_" : "";
+std::string c_support(double tolerance, bool single) {
+  const std::string near = tolerance > 0 ? " | (fabs(a - b) < P_TOLERANCE_)" : "";
+  // Masks are ints (0 or 1) combined with & and |, never && and ||: no test jumps over another.
   return fmt::format(R"(/* fuzzylite's comparisons through its tolerance (MATLAB's: exact), NaN equal to NaN only. */
-P_INLINE_ int P_eq_(P_scalar a, P_scalar b) {{ return a == b{} || (a != a && b != b); }}
-P_INLINE_ int P_lt_(P_scalar a, P_scalar b) {{ return !P_eq_(a, b) && a < b; }}
-P_INLINE_ int P_le_(P_scalar a, P_scalar b) {{ return P_eq_(a, b) || a < b; }}
-P_INLINE_ int P_gt_(P_scalar a, P_scalar b) {{ return !P_eq_(a, b) && a > b; }}
-P_INLINE_ int P_ge_(P_scalar a, P_scalar b) {{ return P_eq_(a, b) || a > b; }}
+P_INLINE_ int P_eq_(P_scalar a, P_scalar b) {{ return (a == b){} | ((a != a) & (b != b)); }}
+P_INLINE_ int P_lt_(P_scalar a, P_scalar b) {{ return (!P_eq_(a, b)) & (a < b); }}
+P_INLINE_ int P_le_(P_scalar a, P_scalar b) {{ return P_eq_(a, b) | (a < b); }}
+P_INLINE_ int P_gt_(P_scalar a, P_scalar b) {{ return (!P_eq_(a, b)) & (a > b); }}
+P_INLINE_ int P_ge_(P_scalar a, P_scalar b) {{ return P_eq_(a, b) | (a > b); }}
 P_INLINE_ int P_isnan_(P_scalar a) {{ return a != a; }}
 P_INLINE_ int P_isfinite_(P_scalar a) {{ return a - a == 0.0; }}
-P_INLINE_ int P_both_(int a, int b) {{ return a && b; }}
-P_INLINE_ int P_either_(int a, int b) {{ return a || b; }}
+P_INLINE_ int P_both_(int a, int b) {{ return a & b; }}
+P_INLINE_ int P_either_(int a, int b) {{ return a | b; }}
 P_INLINE_ int P_negate_(int a) {{ return !a; }}
-/* a where the mask m holds, else b: both are computed. */
+/* a where the mask m holds, else b, both computed: under GCC and clang a blend of one-lane
+ * vectors (their extension), which they turn into jumps less often than ?:; elsewhere ?:. */
+#if defined(__GNUC__)
+typedef P_scalar P_lane_ __attribute__((vector_size(sizeof(P_scalar))));
+typedef {} P_bits_ __attribute__((vector_size(sizeof(P_scalar))));
+P_INLINE_ P_scalar P_pick_(int m, P_scalar a, P_scalar b) {{
+  const P_bits_ k = {{-({})(m != 0)}};
+  const P_lane_ va = {{a}}, vb = {{b}};
+  return ((P_lane_)(((P_bits_)va & k) | ((P_bits_)vb & ~k)))[0];
+}}
+#else
 P_INLINE_ P_scalar P_pick_(int m, P_scalar a, P_scalar b) {{ return m ? a : b; }}
+#endif
+/* The same on ints (m 0 or 1). */
+P_INLINE_ int P_choose_(int m, int a, int b) {{ return (a & -m) | (b & (m - 1)); }}
 /* min and max that skip a NaN argument (fuzzylite's Op::min, Op::max). */
-P_INLINE_ P_scalar P_min_skip_nan_(P_scalar a, P_scalar b) {{ return a != a ? b : b != b ? a : a < b ? a : b; }}
-P_INLINE_ P_scalar P_max_skip_nan_(P_scalar a, P_scalar b) {{ return a != a ? b : b != b ? a : a > b ? a : b; }}
+P_INLINE_ P_scalar P_min_skip_nan_(P_scalar a, P_scalar b) {{ return P_pick_(a != a, b, P_pick_(b != b, a, P_pick_(a < b, a, b))); }}
+P_INLINE_ P_scalar P_max_skip_nan_(P_scalar a, P_scalar b) {{ return P_pick_(a != a, b, P_pick_(b != b, a, P_pick_(a > b, a, b))); }}
 /* lock-range: the value within [low, high]. */
-P_INLINE_ P_scalar P_lock_(P_scalar v, P_scalar low, P_scalar high) {{ return v > high ? high : v < low ? low : v; }}
+P_INLINE_ P_scalar P_lock_(P_scalar v, P_scalar low, P_scalar high) {{ return P_pick_(v > high, high, P_pick_(v < low, low, v)); }}
 )",
-                     near);
+                     near, single ? "int" : "long long", single ? "int" : "long long");
 }
 
 std::string c_spelling(std::string_view code, const std::string& prefix, bool single) {

@@ -32,7 +32,7 @@ struct CFunction {
 
 /// The comparisons through the tolerance, NaN tests, min and max that skip NaN, lock-range
 /// and the selects every body and helper above are written with.
-[[nodiscard]] std::string c_support(double tolerance);
+[[nodiscard]] std::string c_support(double tolerance, bool single);
 
 /// A line of C written with system_code.hpp's vocabulary (O::pick, O::splat, O::exp, ...) and
 /// the prefix P_, in the header's prefix and scalar: O::splat(v) is v, a C library call is
