@@ -37,6 +37,7 @@ add_library(fuzzc_codegen
   src/codegen/c/system_c_code.cpp
   src/codegen/cpp/system_samples.cpp
   src/codegen/cpp/system_rule_lanes.cpp
+  src/codegen/cpp/system_plan.cpp
   src/codegen/common/system_writing.cpp
   src/codegen/common/system_code.cpp
   src/codegen/cpp/system_support.cpp

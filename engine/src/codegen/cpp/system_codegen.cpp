@@ -2,7 +2,9 @@
 // in the IR's order, every select a vector select (GCC and clang never turn
 // those into jumps). Reads the IR only. The outputs defuzzified over samples
 // (loops of a fixed trip count over constant tables) are system_samples.cpp's;
-// the vector arithmetic and helpers the body runs on, system_support.cpp's.
+// the vector arithmetic and helpers the body runs on, system_support.cpp's; what it
+// does with the slots besides writing them (rules in lanes, terms side by side, kept
+// sums), system_plan.cpp's.
 
 #include <fmt/format.h>
 
@@ -18,6 +20,7 @@
 #include "common/codegen_common.hpp"
 #include "fuzzy/engine/codegen.hpp"
 #include "common/system_code.hpp"
+#include "cpp/system_plan.hpp"
 #include "cpp/system_rule_lanes.hpp"
 #include "cpp/system_samples.hpp"
 #include "cpp/system_support.hpp"
@@ -31,11 +34,10 @@ using Slot = SystemProgram::Slot;
 using system_code::counted;
 using system_code::describe;
 using system_code::expand;
-using system_code::find_rule_lanes;
+using system_code::absorbed;
 using system_code::identifier;
 using system_code::inputs_read;
 using system_code::name_variables;
-using system_code::integral_partners;
 using system_code::literal;
 using system_code::no_partner;
 using system_code::reads_samples;
@@ -201,42 +203,22 @@ class SystemWriter {
   std::string evaluate_body() {
     std::string body;
     body_line(body, "  using M = typename O::mask;");
-    const auto [used, readers] = system_code::liveness(p_, input_slots_);
-    const std::vector<Slot> kept = kept_terms(used, readers);
-    // Two terms of one input whose code takes vectors share one evaluation's lanes. Only of an
-    // input, whose value fills both lanes: a degree's second lane may hold another term's.
-    std::vector<Slot> term_partner(p_.code.size(), no_partner), term_first(p_.code.size(), no_partner);
-    const auto lanes = [&](std::size_t s) {
-      if (p_.code[s].op != Op::membership || !used[s] || p_.code[p_.code[s].a].op != Op::input) return false;
-      const auto code = system_code::term_code(term_specs()[p_.terms[p_.code[s].index].spec].keyword);
-      return code && code->lane_parameters;
-    };
-    for (std::size_t s = 0; s < p_.code.size(); ++s) {
-      if (!lanes(s) || term_first[s] != no_partner) continue;
-      for (std::size_t t = s + 1; t < p_.code.size(); ++t)
-        if (lanes(t) && term_first[t] == no_partner && term_partner[t] == no_partner && p_.code[t].a == p_.code[s].a &&
-            p_.terms[p_.code[t].index].spec == p_.terms[p_.code[s].index].spec) {
-          term_partner[s] = static_cast<Slot>(t);
-          term_first[t] = static_cast<Slot>(s);
-          break;
-        }
-    }
-    // Rules run side by side in one evaluation: what their group gives in place of a slot of the
-    // IR (the sums of w·z and of w, whether some rule fired), and the group it comes from.
-    const std::vector<RuleLanes> groups = find_rule_lanes(p_, spelling_);
+    const system_code::HeaderPlan plan = system_code::plan_header(p_, spelling_, input_slots_, masks_);
+    const auto& groups = plan.groups;
+    const auto& used = plan.live.used;
+    const auto& kept = plan.kept;
+    const auto& term_partner = plan.term_partner;
+    const auto& term_first = plan.term_first;
+    const auto& partner = plan.integral_partner;
+    // What a group of rules gives in place of a slot of the IR: the sums of w·z and of w, and
+    // whether some rule fired.
     std::vector<std::string> from_group(p_.code.size());
-    std::vector<std::size_t> group_of(p_.code.size(), groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
       from_group[groups[g].moment] = fmt::format("rules{}.moment", g);
       from_group[groups[g].weight] = fmt::format("rules{}.weight", g);
       from_group[groups[g].any_fired] = fmt::format("rules{}.weight > O::splat(0.0)", g);
-      group_of[groups[g].moment] = group_of[groups[g].weight] = group_of[groups[g].any_fired] = g;
     }
     std::vector<bool> group_written(groups.size(), false);
-    const std::vector<Slot> partner = integral_partners(p_);
-    std::vector<bool> paired_later(p_.code.size(), false);
-    for (std::size_t s = 0; s < p_.code.size(); ++s)
-      if (partner[s] != no_partner) paired_later[partner[s]] = true;
     for (std::size_t s = 0; s < p_.code.size(); ++s) {
       const auto& k = p_.code[s];
       const Slot slot = static_cast<Slot>(s);
@@ -245,7 +227,7 @@ class SystemWriter {
       if (k.op == Op::defuzzify) {
         if (partner[s] != no_partner)
           write_paired_integral(body, p_, spelling_, sampled_, slot, partner[s]);
-        else if (!paired_later[s])
+        else if (!plan.paired_later[s])
           write_integral(body, p_, spelling_, sampled_, slot);
         continue;
       }
@@ -266,7 +248,7 @@ class SystemWriter {
         body_line(body, "  const T {} = O::width == 1 ? O::second({}_{}) : {};{}", name(slot), name(term_first[s]), name(slot), expression(k), comment);
       } else {
         std::string value = kept[s] != no_partner ? fmt::format("{} + O::keep({}, {})", name(k.c), name(k.a), name(kept[s])) : expression(k);
-        if (const std::size_t g = group_of[s]; g < groups.size()) {
+        if (const std::size_t g = plan.group_of[s]; g < groups.size()) {
           if (!group_written[g]) rule_lanes(body, groups[g], g);
           group_written[g] = true;
           value = fmt::format("O::width == 1 ? {} : {}", from_group[s], value);
@@ -278,30 +260,6 @@ class SystemWriter {
     for (const auto& out : p_.outputs) values += fmt::format("{}{}", values.empty() ? "" : ", ", name(out.value));
     body_line(body, "  return Out<T>{{{}}};", values);
     return body;
-  }
-
-  /// The sums a rule adds to only where it fires, `pick(fired, y + z, y)` (the weighted
-  /// averages' and sums' running totals), are written `y + keep(fired, z)`: keep() is an and
-  /// with the mask, z or +0.0, and y + +0.0 is y for every y but -0.0 (NaN and the infinities
-  /// included). So where y is never -0.0 the two are equal bit for bit, with the select off
-  /// the running total's chain. For each slot: the z it keeps, `absorbed` for the y + z this
-  /// replaces (read by that pick alone), no_partner otherwise.
-  std::vector<Slot> kept_terms(const std::vector<bool>& used, const std::vector<std::size_t>& readers) const {
-    // -0.0 only as a number, or as the sum of two -0.0 (round to nearest), or picked.
-    std::vector<bool> never_negative_zero(p_.code.size(), false);
-    std::vector<Slot> kept(p_.code.size(), no_partner);
-    for (std::size_t s = 0; s < p_.code.size(); ++s) {
-      const auto& k = p_.code[s];
-      if (k.op == Op::number) never_negative_zero[s] = !(k.value == 0.0 && std::signbit(k.value));
-      if (k.op == Op::add) never_negative_zero[s] = never_negative_zero[k.a] || never_negative_zero[k.b];
-      if (k.op != Op::pick || masks_[s]) continue;
-      never_negative_zero[s] = never_negative_zero[k.b] && never_negative_zero[k.c];
-      const auto& sum = p_.code[k.b];
-      if (!used[s] || sum.op != Op::add || readers[k.b] != 1 || !never_negative_zero[k.c] || (sum.a != k.c && sum.b != k.c)) continue;
-      kept[s] = sum.a == k.c ? sum.b : sum.a;  // y + z = z + y, exactly
-      kept[k.b] = absorbed;
-    }
-    return kept;
   }
 
   std::string expression(const SystemProgram::Instruction& k) {
@@ -572,8 +530,6 @@ class SystemWriter {
       }
     return fmt::format("{}<O{}>({}{})", lower(term_specs()[first.spec].keyword), divisor({&first, &second}), x, numbers);
   }
-
-  static constexpr Slot absorbed = no_partner - 1;
 
   void finish(std::string& body, Slot slot, const SystemProgram::Instruction& k) {
     const auto& out = p_.outputs[k.index];
