@@ -12,10 +12,16 @@
 namespace fuzzc {
 
 const std::string_view ir_help = R"(usage: fuzzc ir FILE.fuzzy
+       fuzzc ir FILE.fll|FILE.fis [--header [--scalar double|float]]
 
 Prints the flat IR that evaluators and the header generator read: one line per
 slot (memberships, then shared conjunction and aggregation steps), then each
 output term's activation slot.
+
+--header (a fuzzylite or MATLAB system): then what its C++ header does with the
+slots besides writing them, each exact: slots left out, running sums kept off
+the select chain, two terms in one evaluation's lanes, rules in lanes, integral
+outputs scanned side by side (in the header's scalar).
 )";
 
 const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float|q15|q31]
@@ -111,11 +117,23 @@ int run_compile(Args args) {
 }
 
 int run_ir(Args args) {
-  const std::string file = CommandLine("ir", args, {}).file();
+  const CommandLine line("ir", args, {"--scalar"}, {"--header"});
+  const std::string file = line.file();
+  fuzzy::CodegenOptions options;
+  if (!line.value("--scalar").empty()) options.scalar = line.value("--scalar");
+  if (options.scalar != "double" && options.scalar != "float") throw UsageError("ir: --scalar is double or float");
   const fuzzy::System system = load_system(file);
+  if (line.flag("--header") && system.semantics == fuzzy::Semantics::fuzzc)
+    throw UsageError("ir: --header describes a fuzzylite or MATLAB system's C++ header; fuzzc's own IR is already the header's");
   std::string text;
   try {
-    text = system.semantics == fuzzy::Semantics::fuzzc ? fuzzy::dump(fuzzy::compile_fuzzc(system)) : fuzzy::dump(fuzzy::compile(system));
+    if (system.semantics == fuzzy::Semantics::fuzzc) {
+      text = fuzzy::dump(fuzzy::compile_fuzzc(system));
+    } else {
+      const fuzzy::SystemProgram program = fuzzy::compile(system);
+      text = fuzzy::dump(program);
+      if (line.flag("--header")) text += fuzzy::describe_header_plan(program, options);
+    }
   } catch (const fuzzy::SystemCompileError& e) {
     report_at_origin(e.origin, file, e.what());
     return exit_bad_input;

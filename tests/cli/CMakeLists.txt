@@ -291,6 +291,11 @@ fuzzc_cli_test(compile_system_highest EXIT 0 STDOUT "rank<O, true, 1>[(][{]s[0-9
 fuzzc_cli_test(compile_system_integrated_function EXIT 1
   STDERR "integrated_function.fll:8:1: error: output 'power' integrates term 'high', which reads the variables.*\n +8 [|] OutputVariable: power\n +[|] \\^"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/integrated_function.fll -o -)
+fuzzc_cli_test(ir_header_plan EXIT 0
+  STDOUT "C[+][+] header [(]double[)]: what it does with the slots.*two terms in one evaluation's lanes: s3 [(]DARK[)] and s5 [(]MEDIUM[)].*rules in lanes: Power's 3 rules on Ambient"
+  COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/takagi-sugeno/SimpleDimmer.fll --header)
+fuzzc_cli_test(ir_header_plan_fuzzc EXIT 2 STDERR "ir: --header describes a fuzzylite or MATLAB system's C[+][+] header"
+  COMMAND $<TARGET_FILE:fuzzc> ir ${segway} --header)
 fuzzc_cli_test(ir_system EXIT 0 STDOUT "system SimpleDimmer .*SimpleDimmer.fll.: [0-9]+ slots.*s[0-9]+ = membership DARK s[0-9]+.*output Power = s[0-9]+: HIGH"
   COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/mamdani/SimpleDimmer.fll)
 add_test(NAME cli.compile_system_keeps_output_on_error

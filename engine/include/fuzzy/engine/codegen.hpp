@@ -43,6 +43,11 @@ struct CodegenError : std::runtime_error {
 /// header adds PREFIX_inputs_from_real and PREFIX_outputs_to_real. Throws CodegenError.
 [[nodiscard]] std::string generate_c_header(const Program& program, const CodegenOptions& options);
 
+/// What generate_header(program, options) does with the slots besides writing them (its
+/// optimisations, each exact: slots left out, kept sums, terms and rules in lanes, integral
+/// outputs scanned together), one line each, for `fuzzc ir --header`.
+[[nodiscard]] std::string describe_header_plan(const SystemProgram& program, const CodegenOptions& options);
+
 /// The C99 header of a System's program: PREFIX_inputs, PREFIX_outputs,
 /// PREFIX_evaluate(const PREFIX_inputs*) (with a PREFIX_state* when the program
 /// has state, PREFIX_HAS_STATE 1, and PREFIX_initial_state()) and the batch

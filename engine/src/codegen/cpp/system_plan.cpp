@@ -1,6 +1,11 @@
 #include "cpp/system_plan.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string>
+
+#include "fuzzy/engine/codegen.hpp"
 
 #include "common/system_code.hpp"
 #include "cpp/system_samples.hpp"
@@ -68,3 +73,37 @@ HeaderPlan plan_header(const SystemProgram& p, const Spelling& spelling, const s
 }
 
 }  // namespace fuzzy::system_code
+
+namespace fuzzy {
+
+std::string describe_header_plan(const SystemProgram& p, const CodegenOptions& options) {
+  using Op = SystemProgram::Op;
+  using Slot = SystemProgram::Slot;
+  using system_code::no_partner;
+  const system_code::Spelling spelling{options.scalar == "float", p.tolerance.epsilon};
+  const auto plan = system_code::plan_header(p, spelling, system_code::input_slots(p), system_code::mask_slots(p));
+  const auto name = [](Slot s) { return system_code::slot_name(s); };
+  std::string out = fmt::format("C++ header ({}): what it does with the slots besides writing them\n", spelling.single ? "float" : "double");
+  std::size_t left_out = 0;
+  for (std::size_t s = 0; s < p.code.size(); ++s)
+    if (!plan.live.used[s] && p.code[s].op != Op::defuzzify && p.code[s].op != Op::finish) ++left_out;
+  out += fmt::format("  left out, read by nothing: {}\n", left_out);
+  for (std::size_t s = 0; s < p.code.size(); ++s) {
+    const auto& k = p.code[s];
+    if (plan.kept[s] != no_partner && plan.kept[s] != system_code::absorbed)
+      out += fmt::format("  kept sum: {} = {} + keep({}, {}) in place of pick {} {} {}\n", name(static_cast<Slot>(s)), name(k.c), name(k.a),
+                         name(plan.kept[s]), name(k.a), name(k.b), name(k.c));
+    if (plan.term_partner[s] != no_partner)
+      out += fmt::format("  two terms in one evaluation's lanes: {} ({}) and {} ({})\n", name(static_cast<Slot>(s)), p.terms[k.index].name,
+                         name(plan.term_partner[s]), p.terms[p.code[plan.term_partner[s]].index].name);
+    if (plan.integral_partner[s] != no_partner)
+      out += fmt::format("  two integral outputs scanned side by side: {} and {}\n", p.outputs[k.index].name,
+                         p.outputs[p.code[plan.integral_partner[s]].index].name);
+  }
+  for (const auto& g : plan.groups)
+    out += fmt::format("  rules in lanes: {}'s {} rules on {} ({}), giving {} (moment), {} (weight), {} (fired)\n", p.outputs[g.output].name,
+                       g.rules.size(), p.inputs[p.code[g.input].index].name, name(g.input), name(g.moment), name(g.weight), name(g.any_fired));
+  return out;
+}
+
+}  // namespace fuzzy
