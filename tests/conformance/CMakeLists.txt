@@ -45,6 +45,7 @@ function(add_header_case EXAMPLE NAMESPACE RULES)
   set(c_header_sources ${c_header_sources} ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c PARENT_SCOPE)
   list(APPEND header_cases ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp)
   set(c_header_prefixes ${c_header_prefixes} ${PREFIX} PARENT_SCOPE)
+  set(c_header_of_${PREFIX} ${HEADER} PARENT_SCOPE)
   set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
   set(header_targets ${header_targets} header_${NAMESPACE} PARENT_SCOPE)
   set(header_namespaces ${header_namespaces} ${NAMESPACE} PARENT_SCOPE)
@@ -193,10 +194,18 @@ endforeach()
 
 # Each C99 header (through its wrapper, which calls all of it) compiled by clang as strict
 # C99 too: the library above is GCC's. Once, in the plain build.
+# And each one's evaluate held to the branch-free test by GCC and clang (c_header_branch_free.cmake).
 find_program(CLANG NAMES clang clang-14)
 if(CLANG AND NOT FUZZC_SANITIZE)
   foreach(PREFIX IN LISTS c_header_prefixes)
     add_test(NAME conformance.c_header_strict.clang.${PREFIX}
              COMMAND ${CLANG} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -fsyntax-only ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c)
+    foreach(compiler IN ITEMS ${CMAKE_C_COMPILER} ${CLANG})
+      get_filename_component(compiler_name ${compiler} NAME)
+      add_test(NAME conformance.c_header_branch_free.${compiler_name}.${PREFIX}
+               COMMAND ${CMAKE_COMMAND} -DCC=${compiler} -DHEADER=${c_header_of_${PREFIX}} -DNS=${PREFIX}
+                       -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/c_branch_free/${compiler_name}_${PREFIX}.o
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/c_header_branch_free.cmake)
+    endforeach()
   endforeach()
 endif()

@@ -68,9 +68,9 @@ class CSystemWriter {
     line(" * Standalone C99: <math.h> and <stddef.h> only, no heap, no static state. Every choice in");
     line(" * {}_evaluate() is a select{}, its tests combined with & and |: under GCC and clang a", x,
          p_.rankings.empty() ? "" : ", but in Highest's and Lowest's ranking (a heap, which jumps)");
-    line(" * blend of one-lane vectors (their extension), ?: elsewhere. (Not yet held to the branch-free");
-    line(" * test of the C++ header: the compilers still make jumps of some.) The loops over an output's");
-    line(" * samples run a fixed number of times.");
+    line(" * blend of vectors (their extension), so that {}_evaluate() has no data-dependent jump", x);
+    line(" * there (checked on x86-64); ?: elsewhere. The loops over an output's samples run a fixed");
+    line(" * number of times.");
     if (spelling_.single) {
       line(" * In float: the interpreter's arithmetic in single precision, within the bounds docs/codegen.md");
       line(" * states of the float headers.");

@@ -373,11 +373,19 @@ P_INLINE_ int P_isfinite_(P_scalar a) {{ return a - a == 0.0; }}
 P_INLINE_ int P_both_(int a, int b) {{ return a & b; }}
 P_INLINE_ int P_either_(int a, int b) {{ return a | b; }}
 P_INLINE_ int P_negate_(int a) {{ return !a; }}
-/* a where the mask m holds, else b, both computed: under GCC and clang a blend of one-lane
- * vectors (their extension), which they turn into jumps less often than ?:; elsewhere ?:. */
+/* a where the mask m holds, else b, both computed: under GCC and clang a blend of vectors
+ * (their extension; the value in the first lane), which they do not turn into jumps. Of 16
+ * bytes where the target has such registers (a vector of one lane they make a scalar on x86,
+ * and then may jump), of one lane elsewhere (on Cortex-M a 16-byte vector is emulated, in
+ * half again as much code); ?: without GCC's extensions. */
 #if defined(__GNUC__)
-typedef P_scalar P_lane_ __attribute__((vector_size(sizeof(P_scalar))));
-typedef {} P_bits_ __attribute__((vector_size(sizeof(P_scalar))));
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define P_LANE_BYTES_ 16
+#else
+#define P_LANE_BYTES_ sizeof(P_scalar)
+#endif
+typedef P_scalar P_lane_ __attribute__((vector_size(P_LANE_BYTES_)));
+typedef {} P_bits_ __attribute__((vector_size(P_LANE_BYTES_)));
 P_INLINE_ P_scalar P_pick_(int m, P_scalar a, P_scalar b) {{
   const P_bits_ k = {{-({})(m != 0)}};
   const P_lane_ va = {{a}}, vb = {{b}};
