@@ -100,7 +100,12 @@ add_dependencies(arm_images arm_points arm_headers)
 # source, bit for bit where the header calls none of the C library's inexact
 # functions, within 1e-9 (double) or 1e-6 (float) of the output's range where it
 # does (newlib's libm against glibc's); with the evaluation's size and stack
-# (system_on_board.cmake).
+# (system_on_board.cmake). Once, in the plain build: the board images do not
+# change with the sanitizers, and the conformance suite runs these headers on
+# the host under them.
+if(FUZZC_SANITIZE)
+  return()
+endif()
 add_executable(arm_example_points example_points.cpp)
 target_link_libraries(arm_example_points PRIVATE fuzzc::dsl fuzzc::engine fmt::fmt)
 file(GLOB_RECURSE arm_example_flls ${FUZZYLITE_EXAMPLES_DIR}/*.fll)
