@@ -35,6 +35,7 @@ add_library(fuzzc_codegen
   src/codegen/cpp/system_codegen.cpp
   src/codegen/c/system_c.cpp
   src/codegen/c/system_c_code.cpp
+  src/codegen/c/system_c_fixed.cpp
   src/codegen/cpp/system_samples.cpp
   src/codegen/cpp/system_rule_lanes.cpp
   src/codegen/cpp/system_plan.cpp

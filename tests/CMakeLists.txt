@@ -34,6 +34,19 @@ target_compile_definitions(fuzzc_tests PRIVATE
 catch_discover_tests(fuzzc_tests)
 
 
+# The examples fixed point computes (engine/src/codegen/c/system_c_fixed.hpp: input terms
+# piecewise linear, Constant or Linear consequents or an integral output's set), for the
+# conformance suite's error measurement and the M0+ runs. The other six are refused, at a
+# term's line where a term is the reason (tests/cli: compile_system_c_fixed_refused_*):
+# AllTerms, both investment_portfolio and tsukamoto (curved input terms), approximation (a
+# Function consequent), and Octave's sugeno_tip_calculator.fis (its rule codes raise degrees
+# to fractional powers).
+set(FUZZC_FIXED_POINT_EXAMPLES hybrid/ObstacleAvoidance.fll hybrid/tipper.fll mamdani/Laundry.fll mamdani/ObstacleAvoidance.fll
+    mamdani/SimpleDimmer.fll mamdani/SimpleDimmerChained.fll mamdani/SimpleDimmerInverse.fll mamdani/octave/mamdani_tip_calculator.fll
+    takagi-sugeno/ObstacleAvoidance.fll takagi-sugeno/SimpleDimmer.fll takagi-sugeno/octave/cubic_approximator.fll
+    takagi-sugeno/octave/heart_disease_risk.fll takagi-sugeno/octave/linear_tip_calculator.fll takagi-sugeno/octave/sugeno_tip_calculator.fll
+    fis/cubic_approximator.fis fis/heart_disease_risk.fis fis/linear_tip_calculator.fis fis/mamdani_tip_calculator.fis)
+
 add_subdirectory(cli)
 add_subdirectory(codegen)
 add_subdirectory(install)

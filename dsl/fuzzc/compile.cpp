@@ -71,9 +71,13 @@ and with --lang c as C99 for any C compiler (scalar, no extension), double or fl
   void NS_evaluate_aos(...); void NS_evaluate_soa(...);           (and NS_state* states)
 
 bit for bit the interpreter's (fuzzylite's, MATLAB's) outputs; in float within
-the bounds docs/codegen.md states of them. Refused, at
-their line: an integral output over a term that reads the variables, a
-Discrete term with its x out of order.
+the bounds docs/codegen.md states of them; and with --scalar q15|q31 in fixed
+point where every input term is piecewise linear (Triangle, Trapezoid,
+Rectangle, Ramp, Binary, Discrete, Constant) and every consequent a Constant,
+a Linear or an integral output's set, within the error docs/codegen.md
+measures. Refused, at their line: an integral output over a term that reads the
+variables, a Discrete term with its x out of order, and in fixed point anything
+else (a curved input term, a Function or Tsukamoto consequent, a square root).
 
 The output is the same bytes on every run. OUT is replaced only once the whole
 header is written: on any error fuzzc exits 1 and leaves an existing OUT as it was.

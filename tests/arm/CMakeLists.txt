@@ -95,7 +95,7 @@ add_custom_target(arm_images ALL DEPENDS ${elves})
 add_dependencies(arm_images arm_points arm_headers)
 
 # fuzzylite's 18 examples and Octave's 6, their C99 headers (double on the M7,
-# float on the M4F) on the boards: each one's outputs on its points
+# float on the M4F, and Q15 and Q31 on the M0+ for the examples fixed point computes) on the boards: each one's outputs on its points
 # (example_points.cpp: inside its input ranges) against the host build of the same
 # source, bit for bit where the header calls none of the C library's inexact
 # functions, within 1e-9 (double) or 1e-6 (float) of the output's range where it
@@ -127,10 +127,18 @@ foreach(example IN LISTS arm_examples)
   get_filename_component(stem ${example} NAME_WE)
   if(example MATCHES "\\.fis$")
     set(id fis_${stem})
+    set(listed fis/${stem}.fis)
   else()
     file(RELATIVE_PATH id ${FUZZYLITE_EXAMPLES_DIR} ${example})
+    set(listed ${id})
     string(REGEX REPLACE "\\.fll$" "" id "${id}")
     string(REGEX REPLACE "[^A-Za-z0-9]" "_" id "${id}")
+  endif()
+  set(targets "m7|-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard|double|mps2-an500"
+              "m4f|-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard|float|mps2-an386")
+  if(listed IN_LIST FUZZC_FIXED_POINT_EXAMPLES)
+    list(APPEND targets "m0plus_q15|-mcpu=cortex-m0plus -mfloat-abi=soft|q15|mps2-an386"
+                        "m0plus_q31|-mcpu=cortex-m0plus -mfloat-abi=soft|q31|mps2-an386")
   endif()
   set(points_h ${CMAKE_CURRENT_BINARY_DIR}/points_${id}.h)
   # A target per example: examples in different folders share a file name.
@@ -139,8 +147,7 @@ foreach(example IN LISTS arm_examples)
   set(system_headers ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/arm_headers_${id})
   add_custom_command(OUTPUT ${points_h} COMMAND arm_example_points ${example} ${points_h} 200 DEPENDS arm_example_points ${example}
                      COMMENT "example_points: ${id}" VERBATIM)
-  foreach(target "m7|-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard|double|mps2-an500"
-                 "m4f|-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard|float|mps2-an386")
+  foreach(target IN LISTS targets)
     string(REPLACE "|" ";" target "${target}")
     list(GET target 0 name)
     list(GET target 1 cpu)
@@ -151,12 +158,16 @@ foreach(example IN LISTS arm_examples)
     string(TOUPPER ${ns} upper)
     fuzzc_generate(TARGET arm_headers_${id} RULES ${example} NAMESPACE ${ns} SCALAR ${scalar} LANG c)
     set(header ${system_headers}/${stem}.h)
-    if(scalar STREQUAL "float")
-      set(header ${system_headers}/${stem}_float.h)
+    if(NOT scalar STREQUAL "double")
+      set(header ${system_headers}/${stem}_${scalar}.h)
     endif()
-    set(defines -DHEADER="${header}" -DPOINTS="${points_h}" -DNS=${ns} -DSTATE=${upper}_HAS_STATE)
+    set(fixed 0)
+    if(scalar MATCHES "^q")
+      set(fixed 1)
+    endif()
+    set(defines -DHEADER="${header}" -DPOINTS="${points_h}" -DNS=${ns} -DSTATE=${upper}_HAS_STATE -DFIXED=${fixed})
     add_executable(arm_reference_${ns} evaluate_system.c host_put.c ${points_h})
-    target_compile_definitions(arm_reference_${ns} PRIVATE HEADER="${header}" POINTS="${points_h}" NS=${ns} STATE=${upper}_HAS_STATE)
+    target_compile_definitions(arm_reference_${ns} PRIVATE HEADER="${header}" POINTS="${points_h}" NS=${ns} STATE=${upper}_HAS_STATE FIXED=${fixed})
     target_link_libraries(arm_reference_${ns} PRIVATE arm_headers_${id} m)
     set(elf ${CMAKE_CURRENT_BINARY_DIR}/${name}_${id}.elf)
     add_custom_command(OUTPUT ${elf}

@@ -2,7 +2,8 @@
  * with the C99 header of one of fuzzylite's or Octave's examples (HEADER,
  * prefix NS, STATE its NS_HAS_STATE macro) in one stream, and prints each
  * output's bits in hex, one point per line, as evaluate_points.c does for the
- * thesis's. The same source runs on the board and on the host. */
+ * thesis's; a fixed-point header's (FIXED 1) inputs through its own conversion
+ * from real values. The same source runs on the board and on the host. */
 #include <string.h>
 
 #include HEADER
@@ -46,8 +47,15 @@ int main(void) {
     NAME(_scalar) values[inputs], results[outputs];
     NAME(_inputs) in;
     NAME(_outputs) out;
+#if FIXED
+    NAME(_real_inputs) real;
+    memcpy(&real, points[k], sizeof real);
+    in = NAME(_inputs_from_real)(&real);
+    (void)values;
+#else
     for (i = 0; i < inputs; ++i) values[i] = (NAME(_scalar))points[k][i];
     memcpy(&in, values, sizeof in);
+#endif
 #if STATE
     evaluate_one(&in, &out, &state);
 #else

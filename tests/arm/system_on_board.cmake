@@ -26,7 +26,8 @@ file(READ ${SU} frames)
 set(bytes 0)
 set(count 0)
 set(stack 0)
-foreach(function evaluate_one ${EVALUATE})  # EVALUATE where the compiler did not inline it into evaluate_one
+# EVALUATE where the compiler did not inline it into evaluate_one, and the header's helpers it kept apart.
+foreach(function evaluate_one ${EVALUATE} ${PREFIX}_quotient_)
   set(clone "(\\.[a-z]+\\.[0-9]+)*")  # GCC's name for a specialised copy (.isra.0, .constprop.0)
   string(REGEX MATCH "[0-9a-f]+ ([0-9a-f]+) [tT] ${function}${clone}\n" found "${symbols}")
   if(NOT found)

@@ -278,9 +278,31 @@ fuzzc_cli_test(compile_system_c EXIT 0
 fuzzc_cli_test(compile_system_c_state EXIT 0
   STDOUT "#define APPROXIMATION_HAS_STATE 1.*approximation_evaluate[(]const approximation_inputs[*] in, approximation_state[*] state[)]"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/approximation.fll -o - --lang c)
-fuzzc_cli_test(compile_system_c_fixed_point EXIT 1
-  STDERR "SimpleDimmer.fll: error: fixed point [(]--scalar q15[)] is written for fuzzc's own rule maps only so far"
+fuzzc_cli_test(compile_system_c_fixed_point EXIT 0
+  STDOUT "Fixed point, Q15: SimpleDimmer_scalar is int16_t.*typedef int16_t SimpleDimmer_scalar;.*SimpleDimmer_segment_[(]s[0-9]+, -32767, -16384, 0, 32769, 14[)].*SimpleDimmer_real_outputs SimpleDimmer_outputs_to_real"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/SimpleDimmer.fll -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_q31_fis EXIT 0
+  STDOUT "Fixed point, Q31: Mamdani_Tip_Calculator_scalar is int32_t.*Mamdani_Tip_Calculator_fis_centroid_[(]mu, Mamdani_Tip_Calculator_x0, 101, -2147483647, 2147483647[)]"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${octave_examples}/mamdani_tip_calculator.fis -o - --lang c --scalar q31)
+# The six examples fixed point does not compute, each refused where the reason is.
+fuzzc_cli_test(compile_system_c_fixed_refused_curved_input EXIT 1
+  STDERR "tsukamoto.fll:6:9: error: fixed point: term 'small' of input 'X' is a Bell, not piecewise linear.*\n +6 [|]   term: small Bell"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/tsukamoto/tsukamoto.fll -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_fixed_refused_all_terms EXIT 1
+  STDERR "AllTerms.fll:6:9: error: fixed point: term 'A' of input 'AllInputTerms' is a Sigmoid"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/AllTerms.fll -o - --lang c --scalar q31)
+fuzzc_cli_test(compile_system_c_fixed_refused_zmf EXIT 1
+  STDERR "investment_portfolio.fis:42:6: error: fixed point: term 'Young' of input 'Age' is a ZShape"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${octave_examples}/investment_portfolio.fis -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_fixed_refused_zshape EXIT 1
+  STDERR "investment_portfolio.fll:6:9: error: fixed point: term 'Young' of input 'Age' is a ZShape"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/mamdani/octave/investment_portfolio.fll -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_fixed_refused_function EXIT 1
+  STDERR "approximation.fll:40:9: error: fixed point: output 'trueFx' concludes term 'fx', a Function"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/approximation.fll -o - --lang c --scalar q15)
+fuzzc_cli_test(compile_system_c_fixed_refused_power EXIT 1
+  STDERR "sugeno_tip_calculator.fis: error: fixed point: a rule raises a degree to the power 0.333"
+  COMMAND $<TARGET_FILE:fuzzc> compile ${octave_examples}/sugeno_tip_calculator.fis -o - --lang c --scalar q15)
 fuzzc_cli_test(compile_system_c_integrated_function EXIT 1
   STDERR "integrated_function.fll:8:1: error: output 'power' integrates term 'high', which reads the variables"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/cli/data/integrated_function.fll --lang c -o -)

@@ -39,6 +39,7 @@ function(add_header_case EXAMPLE NAMESPACE RULES)
   endif()
   set(C_NAMESPACE ${NAMESPACE})
   set(NAMESPACE ${PREFIX})
+  set(FIXED 0)
   configure_file(c_header_case.c.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c @ONLY)
   configure_file(c_header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp @ONLY)
   set(NAMESPACE ${C_NAMESPACE})
@@ -49,6 +50,28 @@ function(add_header_case EXAMPLE NAMESPACE RULES)
   set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/header_cases/${NAMESPACE}.cpp PARENT_SCOPE)
   set(header_targets ${header_targets} header_${NAMESPACE} PARENT_SCOPE)
   set(header_namespaces ${header_namespaces} ${NAMESPACE} PARENT_SCOPE)
+endfunction()
+
+# A fixed-point case: RULES compiled to a C99 header in SCALAR (q15, q31) alone, behind the
+# same interface in real values (its conversions), registered as "c/SCALAR/EXAMPLE" for
+# fixed_header_test.cpp.
+function(add_fixed_case EXAMPLE NAMESPACE RULES SCALAR)
+  get_filename_component(stem ${RULES} NAME_WE)
+  set(PREFIX c_${SCALAR}_${NAMESPACE})
+  string(TOUPPER ${PREFIX} PREFIX_UPPER)
+  add_library(header_${PREFIX} INTERFACE)
+  fuzzc_generate(TARGET header_${PREFIX} RULES ${RULES} NAMESPACE ${PREFIX} SCALAR ${SCALAR} LANG c)
+  set(HEADER ${CMAKE_CURRENT_BINARY_DIR}/fuzzc_generated/header_${PREFIX}/${stem}_${SCALAR}.h)
+  set(NAMESPACE ${PREFIX})
+  set(FIXED 1)
+  set(EXAMPLE ${SCALAR}/${EXAMPLE})
+  configure_file(c_header_case.c.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c @ONLY)
+  configure_file(c_header_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp @ONLY)
+  set(c_header_sources ${c_header_sources} ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.c PARENT_SCOPE)
+  set(header_cases ${header_cases} ${CMAKE_CURRENT_BINARY_DIR}/c_header_cases/${PREFIX}.cpp PARENT_SCOPE)
+  set(header_targets ${header_targets} header_${PREFIX} PARENT_SCOPE)
+  set(c_header_prefixes ${c_header_prefixes} ${PREFIX} PARENT_SCOPE)
+  set(c_header_of_${PREFIX} ${HEADER} PARENT_SCOPE)
 endfunction()
 
 # Each shipped example compiled to a header at build time, put behind one
@@ -113,6 +136,26 @@ if(FUZZC_OCTAVE_TOOLKIT_DIR)
   endforeach()
 endif()
 
+set(fixed_count 0)
+if(NOT FUZZC_SANITIZE)
+  foreach(scalar q15 q31)
+    foreach(example IN LISTS FUZZC_FIXED_POINT_EXAMPLES)
+      string(REGEX REPLACE "\\.f[il][sl]$" "" ns "${example}")
+      string(REGEX REPLACE "[^A-Za-z0-9]" "_" ns "${ns}")
+      if(example MATCHES "^fis/")
+        if(NOT FUZZC_OCTAVE_TOOLKIT_DIR)
+          continue()
+        endif()
+        string(REGEX REPLACE "^fis/" "${FUZZC_OCTAVE_TOOLKIT_DIR}/" rules "${example}")
+      else()
+        set(rules ${FUZZYLITE_EXAMPLES_DIR}/${example})
+      endif()
+      add_fixed_case(${example} ${ns} ${rules} ${scalar})
+      math(EXPR fixed_count "${fixed_count} + 1")
+    endforeach()
+  endforeach()
+endif()
+
 # Engines written for one construct each, which the examples and the made-up engines may miss.
 file(GLOB written_flls ${CMAKE_CURRENT_SOURCE_DIR}/engines/*.fll)
 list(SORT written_flls)
@@ -131,7 +174,7 @@ target_compile_options(conformance_c_headers PRIVATE -Wall -Wextra -Wpedantic -W
 target_link_libraries(conformance_c_headers PRIVATE ${header_targets} m)
 
 add_executable(conformance_tests fld_test.cpp fuzzylite_live_test.cpp compiled_test.cpp header_test.cpp c_header_test.cpp header_check.cpp float_header_test.cpp
-                                 examples.cpp scan_threshold_test.cpp ${header_cases})
+                                 fixed_header_test.cpp examples.cpp scan_threshold_test.cpp ${header_cases})
 target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_HEADER="${header_of_mamdani_Laundry}" FUZZC_THRESHOLD_NAMESPACE=mamdani_Laundry)
 if(header_of_float_mamdani_Laundry)
   target_compile_definitions(conformance_tests PRIVATE FUZZC_THRESHOLD_FLOAT_HEADER="${header_of_float_mamdani_Laundry}"
@@ -146,7 +189,7 @@ target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${F
                                                    FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count}
                                                    FUZZC_WRITTEN_ENGINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/engines" FUZZC_WRITTEN_ENGINES=${written_count}
                                                    FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count}
-                                                   FUZZC_FLOAT_HEADERS=${float_count})
+                                                   FUZZC_FLOAT_HEADERS=${float_count} FUZZC_FIXED_HEADERS=${fixed_count})
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # One evaluation scans for a maximum on thresholds only where the vectors have four lanes

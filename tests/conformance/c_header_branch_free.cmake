@@ -6,7 +6,9 @@
 # and a Discrete term's points run a fixed number of times) or the compiler's
 # guard around a C library call (a jump to the call, to moves that lead to it,
 # or to right after it: GCC and clang inline sqrt and call it only to set
-# errno); every call must be to the C library. A header that ranks
+# errno); every call must be to the C library or to the header's own helpers
+# the compiler kept apart (a fixed-point header's quotient), which are held to
+# the same test. A header that ranks
 # rules (Highest, Lowest) runs a heap, which jumps: it is not checked, and its
 # first comment says so.
 #
@@ -46,7 +48,7 @@ foreach(entry IN LISTS loops discretes)
   endforeach()
 endforeach()
 execute_process(COMMAND objdump -dr --no-show-raw-insn ${OBJECT} OUTPUT_VARIABLE asm)
-string(REGEX MATCHALL "<${NS}_evaluate(\\.[a-z]+\\.[0-9]+)*>:\n([^\n]+\n)+" bodies "${asm}")
+string(REGEX MATCHALL "<${NS}_(evaluate|quotient_)(\\.[a-z]+\\.[0-9]+)*>:\n([^\n]+\n)+" bodies "${asm}")
 if(NOT bodies)
   message(FATAL_ERROR "no ${NS}_evaluate in the object file")
 endif()
@@ -88,6 +90,8 @@ foreach(body IN LISTS bodies)
         math(EXPR after "0x${CMAKE_MATCH_1}")
         list(APPEND guard_targets ${after})
       endif()
+    elseif(instruction MATCHES ":[ \t]+call[ \t]+[0-9a-f]+ <${NS}_quotient_[.a-z0-9]*>")
+      # the header's own helper, checked as a body of its own
     elseif(instruction MATCHES ":[ \t]+call")
       message(FATAL_ERROR "${NS}_evaluate calls out:${instruction}")
     endif()

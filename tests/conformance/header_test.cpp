@@ -163,7 +163,8 @@ TEST_CASE("the header fuzzc compiles from each of Octave's toolkit examples (.fi
 }
 
 TEST_CASE("every generated header is registered", "[conformance][header]") {
-  // Each system's C++ header and its C99 header (c_header_test.cpp), in double and, for the examples, in float.
+  // Each system's C++ header and its C99 header (c_header_test.cpp), in double and, for the examples, in float;
+  // and the fixed-point C99 headers (fixed_header_test.cpp).
   const std::size_t systems = conformance::shipped_examples().size() + FUZZC_MADE_ENGINES + FUZZC_WRITTEN_ENGINES + FUZZC_TOOLKIT_EXAMPLES;
-  CHECK(conformance::header_runners().size() == 2 * (systems + FUZZC_FLOAT_HEADERS));
+  CHECK(conformance::header_runners().size() == 2 * (systems + FUZZC_FLOAT_HEADERS) + FUZZC_FIXED_HEADERS);
 }

@@ -256,27 +256,72 @@ double linear(const Term& t, double, Context c) {
 
 double function(const Term& t, double x, Context c) { return evaluate(t.formula, x, c.inputs, c.outputs, c.tolerance); }
 
+// The piecewise-linear classes as polylines. Infinite feet are left out (the next point's
+// y then holds beyond it), as are the parts of Discrete's list fuzzylite never reaches.
+Polyline finite_points(std::initializer_list<std::pair<double, double>> points) {
+  Polyline out;
+  for (const auto& p : points) {
+    if (std::isnan(p.first) || std::isnan(p.second)) return {};
+    if (std::isfinite(p.first)) out.push_back(p);
+  }
+  if (!std::is_sorted(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) return {};
+  return out;
+}
+Polyline triangle_polyline(const Term& t) {
+  const auto& p = t.parameters;
+  return finite_points({{p[0], 0.0}, {p[1], t.height}, {p[2], 0.0}});
+}
+Polyline trapezoid_polyline(const Term& t) {
+  const auto& p = t.parameters;
+  return finite_points({{p[0], 0.0}, {p[1], t.height}, {p[2], t.height}, {p[3], 0.0}});
+}
+Polyline rectangle_polyline(const Term& t) {
+  const auto& p = t.parameters;
+  return finite_points({{p[0], 0.0}, {p[0], t.height}, {p[1], t.height}, {p[1], 0.0}});
+}
+Polyline ramp_polyline(const Term& t) {
+  const double s = t.parameters[0], e = t.parameters[1];
+  if (s == e) return finite_points({{s, 0.0}});
+  return s < e ? finite_points({{s, 0.0}, {e, t.height}}) : finite_points({{e, t.height}, {s, 0.0}});
+}
+Polyline binary_polyline(const Term& t) {
+  const double s = t.parameters[0], d = t.parameters[1];
+  if (d > s) return finite_points({{s, 0.0}, {s, t.height}});
+  if (d < s) return finite_points({{s, t.height}, {s, 0.0}});
+  return finite_points({{s, 0.0}});
+}
+Polyline discrete_polyline(const Term& t) {
+  Polyline out;
+  for (std::size_t i = 0; i + 1 < t.parameters.size(); i += 2) {
+    if (!std::isfinite(t.parameters[i]) || std::isnan(t.parameters[i + 1])) return {};
+    out.emplace_back(t.parameters[i], t.height * t.parameters[i + 1]);
+  }
+  if (!std::is_sorted(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) return {};
+  return out;
+}
+Polyline constant_polyline(const Term& t) { return finite_points({{0.0, t.parameters[0]}}); }
+
 constexpr std::array terms{
     TermSpec{"Bell", "center width slope", TermArity::fixed, 3, true, false, bell, nullptr, false, false, "1 / (1 + |(x - center) / width|^(2 slope))"},
-    TermSpec{"Binary", "start direction", TermArity::fixed, 2, true, true, binary, nullptr, false, false, "1 from start on towards direction (±inf), else 0"},
+    TermSpec{"Binary", "start direction", TermArity::fixed, 2, true, true, binary, nullptr, false, false, "1 from start on towards direction (±inf), else 0", binary_polyline},
     TermSpec{"Concave", "inflection end", TermArity::fixed, 2, true, false, concave, concave_tsukamoto, true, false, "(end - inflection) / (2 end - inflection - x) before end, 1 from end on"},
-    TermSpec{"Constant", "value", TermArity::fixed, 1, false, false, constant, nullptr, false, true, "value, whatever the argument (Takagi–Sugeno)"},
+    TermSpec{"Constant", "value", TermArity::fixed, 1, false, false, constant, nullptr, false, true, "value, whatever the argument (Takagi–Sugeno)", constant_polyline},
     TermSpec{"Cosine", "center width", TermArity::fixed, 2, true, false, cosine, nullptr, false, false, "0.5 (1 + cos(2π (x - center) / width)) within width / 2 of center"},
-    TermSpec{"Discrete", "x1 y1 ... xn yn", TermArity::pairs, 0, true, false, discrete, nullptr, false, false, "linear between the points, their end values beyond"},
+    TermSpec{"Discrete", "x1 y1 ... xn yn", TermArity::pairs, 0, true, false, discrete, nullptr, false, false, "linear between the points, their end values beyond", discrete_polyline},
     TermSpec{"Function", "formula", TermArity::formula, 0, false, false, function, nullptr, false, true, "an arithmetic formula over x and the variables"},
     TermSpec{"Gaussian", "mean deviation", TermArity::fixed, 2, true, false, gaussian, nullptr, false, false, "exp(-(x - mean)² / (2 deviation²))"},
     TermSpec{"GaussianProduct", "meanA deviationA meanB deviationB", TermArity::fixed, 4, true, false, gaussian_product, nullptr, false, false, "left half of Gaussian A, 1, right half of Gaussian B"},
     TermSpec{"Linear", "c1 ... cn [constant]", TermArity::coefficients, 0, false, false, linear, nullptr, false, true, "Σ c_i · input_i (+ constant) (first-order Takagi–Sugeno)"},
     TermSpec{"PiShape", "bottomLeft topLeft topRight bottomRight", TermArity::fixed, 4, true, false, pi_shape, nullptr, false, false, "SShape(bottomLeft, topLeft) · ZShape(topRight, bottomRight)"},
-    TermSpec{"Ramp", "start end", TermArity::fixed, 2, true, false, ramp, ramp_tsukamoto, true, false, "0 at start, 1 at end, linear between, constant beyond"},
-    TermSpec{"Rectangle", "start end", TermArity::fixed, 2, true, false, rectangle, nullptr, false, false, "1 on [start, end], else 0"},
+    TermSpec{"Ramp", "start end", TermArity::fixed, 2, true, false, ramp, ramp_tsukamoto, true, false, "0 at start, 1 at end, linear between, constant beyond", ramp_polyline},
+    TermSpec{"Rectangle", "start end", TermArity::fixed, 2, true, false, rectangle, nullptr, false, false, "1 on [start, end], else 0", rectangle_polyline},
     TermSpec{"SShape", "start end", TermArity::fixed, 2, true, false, s_shape, s_shape_tsukamoto, true, false, "0 to 1 along two parabolas from start to end"},
     TermSpec{"Sigmoid", "inflection slope", TermArity::fixed, 2, true, false, sigmoid, sigmoid_tsukamoto, true, false, "1 / (1 + exp(-slope (x - inflection)))"},
     TermSpec{"SigmoidDifference", "left rising falling right", TermArity::fixed, 4, true, false, sigmoid_difference, nullptr, false, false, "|sigmoid(left, rising) - sigmoid(right, falling)|"},
     TermSpec{"SigmoidProduct", "left rising falling right", TermArity::fixed, 4, true, false, sigmoid_product, nullptr, false, false, "sigmoid(left, rising) · sigmoid(right, falling)"},
     TermSpec{"Spike", "center width", TermArity::fixed, 2, true, false, spike, nullptr, false, false, "exp(-|10 (x - center) / width|)"},
-    TermSpec{"Trapezoid", "a b c d", TermArity::fixed, 4, true, true, trapezoid, nullptr, false, false, "0 outside (a, d), 1 on [b, c], linear on the edges"},
-    TermSpec{"Triangle", "a b c", TermArity::fixed, 3, true, true, triangle, nullptr, false, false, "0 outside (a, c), 1 at b, linear in between"},
+    TermSpec{"Trapezoid", "a b c d", TermArity::fixed, 4, true, true, trapezoid, nullptr, false, false, "0 outside (a, d), 1 on [b, c], linear on the edges", trapezoid_polyline},
+    TermSpec{"Triangle", "a b c", TermArity::fixed, 3, true, true, triangle, nullptr, false, false, "0 outside (a, c), 1 at b, linear in between", triangle_polyline},
     TermSpec{"ZShape", "start end", TermArity::fixed, 2, true, false, z_shape, z_shape_tsukamoto, true, false, "1 to 0 along two parabolas from start to end"},
 };
 

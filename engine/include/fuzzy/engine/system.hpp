@@ -17,6 +17,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/engine/formula.hpp"
@@ -67,6 +68,12 @@ enum class TermArity : unsigned char {
   formula,       ///< the rest of the line is a Formula
 };
 
+/// A membership function that is piecewise linear, as points (x, y) in ascending x: linear
+/// between neighbours, the first point's y before it and the last's after it; two points at
+/// one x are a step, whose x itself takes the larger y (fuzzylite's `x >= start` of a
+/// Rectangle and `x == b` of a Triangle with a == b). Heights are in the y.
+using Polyline = std::vector<std::pair<double, double>>;
+
 struct TermSpec {
   std::string_view keyword;     ///< fuzzylite's class name, as FLL writes it
   std::string_view parameters;  ///< their names in order, for messages and docs
@@ -81,6 +88,10 @@ struct TermSpec {
   bool monotonic;               ///< what fuzzylite's Term::isMonotonic says
   bool takagi_sugeno;           ///< a consequent value rather than a fuzzy set (Constant, Linear, Function)
   std::string_view meaning;     ///< one line for the docs
+  /// The term as a Polyline where it is one (what fixed point computes); nullptr where the
+  /// class is not piecewise linear; an empty Polyline where this term is not (NaN numbers,
+  /// Discrete x values out of order).
+  Polyline (*polyline)(const Term& term) = nullptr;
 };
 
 [[nodiscard]] std::span<const TermSpec> term_specs() noexcept;

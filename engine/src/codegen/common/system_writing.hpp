@@ -92,6 +92,13 @@ struct Liveness {
 /// "1 rule", "3 rules": n and the noun, plural but for one.
 [[nodiscard]] std::string counted(std::size_t n, std::string_view noun);
 
+/// The set of an output no rule concludes, as its defuzzifier reads it: 0 at every sample.
+class EmptySet final : public SetSamples {
+ public:
+  double at(int) const override { return 0.0; }
+  double from_high(int) const override { return 0.0; }
+};
+
 /// Whether the header scans the output's samples: its defuzzifier integrates or searches the
 /// set, and some rule concludes it or MATLAB's evalfis defuzzifies it all the same (fuzzylite
 /// gives an output whose set has no term its default, or its previous value, without a scan).
