@@ -118,3 +118,50 @@ TEST_CASE("and binds more tightly than or", "[inference][rules]") {
       "RuleBlock:\n  conjunction: Minimum\n  disjunction: Maximum\n  rule: if x is A or x is B and x is C then y is one\n");
   CHECK_THAT(run(system, {1.0}), Catch::Matchers::WithinAbs(1.0, 1e-15));
 }
+
+TEST_CASE("a piecewise-linear term's polyline is its membership: at every point, between them and beyond", "[inference][polyline]") {
+  // term, then x values where fuzzylite's membership and the polyline must agree
+  // (the breakpoints, between them, a step's own x, beyond both ends).
+  const std::vector<std::pair<std::string, std::vector<double>>> cases{
+      {"Triangle 0.2 0.8 1.4", {0, 0.2, 0.5, 0.8, 1.1, 1.4, 2}},
+      {"Triangle 0.5 0.5 1.5", {0.4, 0.5, 0.6, 1.5, 1.6}},  // a vertical left edge: 1 at 0.5 itself
+      {"Triangle -inf 0.5 1.5", {0, 0.5, 1, 2}},
+      {"Trapezoid 0.2 0.6 1.0 1.8 0.5", {0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.4, 1.8, 2}},
+      {"Trapezoid 0.2 0.6 1.0 inf", {0, 0.4, 1.2, 2}},
+      {"Rectangle 0.5 1.5", {0.4, 0.5, 1, 1.5, 1.6}},
+      {"Ramp 0.5 1.5", {0, 0.5, 1, 1.5, 2}},
+      {"Ramp 1.5 0.5", {0, 0.5, 1, 1.5, 2}},
+      {"Binary 1 inf", {0.5, 1, 1.5}},
+      {"Binary 1 -inf", {0.5, 1, 1.5}},
+      {"Discrete 0.2 0.1 0.6 0.9 1.0 0.9 1.6 0.3", {0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.3, 1.6, 2}},
+      {"Constant 0.25", {0, 1, 2}},
+  };
+  for (const auto& [term, xs] : cases) {
+    SECTION(term) {
+      const fuzzy::System system = system_from(one_rule(term));
+      const fuzzy::Term& t = system.inputs[0].terms[0];
+      const fuzzy::Polyline line = fuzzy::term_specs()[t.spec].polyline(t);
+      REQUIRE_FALSE(line.empty());
+      const fuzzy::TermContext context{system.tolerance, {}, {}};
+      for (const double x : xs) {
+        double expected = -1;  // the polyline at x: linear between points, a step's x the larger y
+        if (x < line.front().first) expected = line.front().second;
+        if (x > line.back().first) expected = line.back().second;
+        for (std::size_t k = 0; k < line.size(); ++k) {
+          if (line[k].first == x) expected = std::max(expected, line[k].second);
+          if (k + 1 < line.size() && line[k].first < x && x < line[k + 1].first)
+            expected = line[k].second + (line[k + 1].second - line[k].second) * (x - line[k].first) / (line[k + 1].first - line[k].first);
+        }
+        INFO("x = " << x);
+        CHECK(t.membership(x, context) == Approx(expected).margin(1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("a curved term has no polyline, and a Discrete term out of order an empty one", "[inference][polyline]") {
+  CHECK(fuzzy::term_specs()[system_from(one_rule("Gaussian 1 0.2")).inputs[0].terms[0].spec].polyline == nullptr);
+  fuzzy::Term unsorted = system_from(one_rule("Discrete 0.5 1.0 1.0 0.5")).inputs[0].terms[0];
+  unsorted.parameters = {1.0, 0.5, 0.5, 1.0};  // the reader refuses such a term; one made in code may hold it
+  CHECK(fuzzy::term_specs()[unsorted.spec].polyline(unsorted).empty());
+}

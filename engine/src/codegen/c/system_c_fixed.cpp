@@ -392,7 +392,9 @@ std::string FixedPoint::integer(std::int64_t v) const {
 }
 
 std::int64_t FixedPoint::quantise(double v, const Scale& s) const {
-  return std::llround((v - s.centre) / s.half * static_cast<double>(one()));
+  // Far beyond the scale (a lock-range bound, say), the integer the arithmetic's width allows.
+  const double limit = std::ldexp(1.0, acc_bits() - 2);
+  return std::llround(std::clamp((v - s.centre) / s.half * static_cast<double>(one()), -limit, limit));
 }
 
 FixedPoint::Scale FixedPoint::scale_of(const Value& v) const {
