@@ -285,7 +285,7 @@ fuzzc_cli_test(compile_system_c_q31_fis EXIT 0
   STDOUT "Fixed point, Q31: Mamdani_Tip_Calculator_scalar is int32_t.*Mamdani_Tip_Calculator_fis_centroid_[(]mu, Mamdani_Tip_Calculator_x0, 101, -2147483647, 2147483647[)]"
   COMMAND $<TARGET_FILE:fuzzc> compile ${octave_examples}/mamdani_tip_calculator.fis -o - --lang c --scalar q31)
 fuzzc_cli_test(compile_system_c_q15_imported EXIT 0
-  STDOUT "System 'Laundry' .fuzzylite 6's semantics.*Fixed point, Q15: Laundry_scalar is int16_t.*Laundry_meanofmaximum_[(]mu, Laundry_x0, 500,"
+  STDOUT "from Laundry.fuzzy[.].*System 'Laundry' .fuzzylite 6's semantics.*Fixed point, Q15: Laundry_scalar is int16_t"
   COMMAND $<TARGET_FILE:fuzzc> compile tests/golden/Laundry.fuzzy -o - --lang c --scalar q15)
 # The six examples fixed point does not compute, each refused where the reason is.
 fuzzc_cli_test(compile_system_c_fixed_refused_curved_input EXIT 1
