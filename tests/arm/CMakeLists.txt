@@ -183,7 +183,7 @@ foreach(example IN LISTS arm_examples)
     add_test(NAME arm.${name}.example.${id}
              COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_ARM} -DBOARD=${board} -DELF=${elf} -DREFERENCE=$<TARGET_FILE:arm_reference_${ns}>
                      -DCOMPARE=$<TARGET_FILE:arm_example_points> -DSYSTEM=${example} -DEVALUATE=${ns}_evaluate -DPREFIX=${ns} -DHEADER=${header} -DNM=${ARM_NM} -DOBJDUMP=${ARM_OBJDUMP}
-                     -DSU=${elf}-evaluate_system.su -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}_${id}
+                     -DSU=${elf}-evaluate_system.su -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}_${id} -DFIXED=${fixed}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/system_on_board.cmake)
   endforeach()
 endforeach()

@@ -31,34 +31,34 @@ struct FixedCode {
 
 constexpr std::array fixed_hedges{
     FixedCode{"any", "P_ONE_"},
-    FixedCode{"extremely", "P_pick_(2 * {a} <= P_ONE_, 2 * P_mul_({a}, {a}), P_ONE_ - 2 * P_mul_(P_ONE_ - {a}, P_ONE_ - {a}))"},
+    FixedCode{"extremely", "P_pick_(P_lt_(P_ONE_, 2 * {a}) ^ 1, 2 * P_mul_({a}, {a}), P_ONE_ - 2 * P_mul_(P_ONE_ - {a}, P_ONE_ - {a}))"},
     FixedCode{"not", "P_ONE_ - {a}"},
     FixedCode{"very", "P_mul_({a}, {a})"},
 };
 constexpr std::array fixed_tnorms{
     FixedCode{"AlgebraicProduct", "P_mul_({a}, {b})"},
     FixedCode{"BoundedDifference", "P_hi_(0, {a} + {b} - P_ONE_)"},
-    FixedCode{"DrasticProduct", "P_pick_(P_hi_({a}, {b}) == P_ONE_, P_lo_({a}, {b}), 0)"},
+    FixedCode{"DrasticProduct", "P_pick_(P_eq_(P_hi_({a}, {b}), P_ONE_), P_lo_({a}, {b}), 0)"},
     FixedCode{"EinsteinProduct", "P_quotient_(P_mul_({a}, {b}), 2 * P_ONE_ - ({a} + {b} - P_mul_({a}, {b})))"},
     FixedCode{"HamacherProduct", "P_quotient_(P_mul_({a}, {b}), {a} + {b} - P_mul_({a}, {b}))"},
     FixedCode{"Minimum", "P_lo_({a}, {b})"},
-    FixedCode{"NilpotentMinimum", "P_pick_({a} + {b} > P_ONE_, P_lo_({a}, {b}), 0)"},
+    FixedCode{"NilpotentMinimum", "P_pick_(P_lt_(P_ONE_, {a} + {b}), P_lo_({a}, {b}), 0)"},
 };
 constexpr std::array fixed_snorms{
     FixedCode{"AlgebraicSum", "{a} + {b} - P_mul_({a}, {b})"},
     FixedCode{"BoundedSum", "P_lo_(P_ONE_, {a} + {b})"},
-    FixedCode{"DrasticSum", "P_pick_(P_lo_({a}, {b}) == 0, P_hi_({a}, {b}), P_ONE_)"},
+    FixedCode{"DrasticSum", "P_pick_(P_eq_(P_lo_({a}, {b}), 0), P_hi_({a}, {b}), P_ONE_)"},
     FixedCode{"EinsteinSum", "P_quotient_({a} + {b}, P_ONE_ + P_mul_({a}, {b}))"},
     FixedCode{"HamacherSum",
-              "P_pick_(P_mul_({a}, {b}) == P_ONE_, P_ONE_, P_quotient_({a} + {b} - 2 * P_mul_({a}, {b}), P_ONE_ - P_mul_({a}, {b})))"},
+              "P_pick_(P_eq_(P_mul_({a}, {b}), P_ONE_), P_ONE_, P_quotient_({a} + {b} - 2 * P_mul_({a}, {b}), P_ONE_ - P_mul_({a}, {b})))"},
     FixedCode{"Maximum", "P_hi_({a}, {b})"},
-    FixedCode{"NilpotentMaximum", "P_pick_({a} + {b} < P_ONE_, P_hi_({a}, {b}), P_ONE_)"},
+    FixedCode{"NilpotentMaximum", "P_pick_(P_lt_({a} + {b}, P_ONE_), P_hi_({a}, {b}), P_ONE_)"},
     FixedCode{"NormalizedSum", "P_lo_({a} + {b}, P_ONE_)"},
     FixedCode{"UnboundedSum", "{a} + {b}"},
 };
 constexpr std::array fixed_comparisons{
-    FixedCode{"<", "{a} < {b}"}, FixedCode{"<=", "{a} <= {b}"}, FixedCode{"==", "{a} == {b}"},
-    FixedCode{"!=", "{a} != {b}"}, FixedCode{">=", "{a} >= {b}"}, FixedCode{">", "{a} > {b}"},
+    FixedCode{"<", "P_lt_({a}, {b})"}, FixedCode{"<=", "P_lt_({b}, {a}) ^ 1"}, FixedCode{"==", "P_eq_({a}, {b})"},
+    FixedCode{"!=", "P_eq_({a}, {b}) ^ 1"}, FixedCode{">=", "P_lt_({a}, {b}) ^ 1"}, FixedCode{">", "P_lt_({b}, {a})"},
 };
 
 template <std::size_t N>
@@ -77,13 +77,13 @@ P_INLINE_ P_acc_ P_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ lo
   P_wide_ left_area = 0, right_area = 0;
   P_acc_ x_left = low, x_right = high;
   for (k = 0; k < n; ++k) {
-    const int on_left = left_area <= right_area;
+    const int on_left = P_wide_lt_(right_area, left_area) ^ 1;
     x_left = P_pick_(on_left, x[left], x_left);
     left_area += mu[left] & -(P_acc_)on_left;
     x_right = P_pick_(on_left, x_right, x[n + right]);
-    right_area += mu[n + right] & -(P_acc_)!on_left;
+    right_area += mu[n + right] & -(P_acc_)(on_left ^ 1);
     left += on_left;
-    right += !on_left;
+    right += on_left ^ 1;
   }
   return x_left + P_mul_(x_right - x_left, P_quotient_(left_area, left_area + right_area));
 })"},
@@ -102,7 +102,7 @@ P_INLINE_ P_acc_ P_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ lo
   int i;
   (void)low;
   for (i = 0; i < n; ++i) {
-    const int higher = mu[i] >= y_max;
+    const int higher = P_lt_(mu[i], y_max) ^ 1;
     y_max = P_pick_(higher, mu[i], y_max);
     x_largest = P_pick_(higher, x[i], x_largest);
   }
@@ -113,12 +113,12 @@ P_INLINE_ P_acc_ P_meanofmaximum_(const P_acc_* mu, const P_acc_* x, int n, P_ac
   P_acc_ y_max = -1, x_smallest = low, x_largest = high;
   int same_plateau = 0, i;
   for (i = 0; i < n; ++i) {
-    const int higher = mu[i] > y_max, level = (!higher) & same_plateau & (mu[i] == y_max);
-    const int lower = (!higher) & (!level) & (mu[i] < y_max);
+    const int higher = P_lt_(y_max, mu[i]), level = (higher ^ 1) & same_plateau & P_eq_(mu[i], y_max);
+    const int lower = (higher ^ 1) & (level ^ 1) & P_lt_(mu[i], y_max);
     y_max = P_pick_(higher, mu[i], y_max);
     x_smallest = P_pick_(higher, x[i], x_smallest);
     x_largest = P_pick_(higher | level, x[i], x_largest);
-    same_plateau = higher | ((!lower) & same_plateau);
+    same_plateau = higher | ((lower ^ 1) & same_plateau);
   }
   return (x_largest + x_smallest) / 2;
 })"},
@@ -127,7 +127,7 @@ P_INLINE_ P_acc_ P_meanofmaximum_(const P_acc_* mu, const P_acc_* x, int n, P_ac
   int i;
   (void)high;
   for (i = 0; i < n; ++i) {
-    const int higher = mu[i] > y_max;
+    const int higher = P_lt_(y_max, mu[i]);
     x_smallest = P_pick_(higher, x[i], x_smallest);
     y_max = P_pick_(higher, mu[i], y_max);
   }
@@ -140,7 +140,7 @@ P_INLINE_ P_acc_ P_meanofmaximum_(const P_acc_* mu, const P_acc_* x, int n, P_ac
     area += mu[i];
     moment += P_mul_(mu[i], x[i]);
   }
-  return P_pick_(area == 0, (low + high) / 2, P_quotient_(moment, area));
+  return P_pick_(P_wide_lt_(0, area) ^ 1, (low + high) / 2, P_quotient_(moment, area));
 })"},
     {"fis:bisector", R"(/* The first point at which the running sum reaches half the total. */
 P_INLINE_ P_acc_ P_fis_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low, P_acc_ high) {
@@ -149,9 +149,9 @@ P_INLINE_ P_acc_ P_fis_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc
   for (i = 0; i < n; ++i) area += mu[i];
   for (i = 0; i < n; ++i) {
     running += mu[i];
-    found = P_choose_((found == n) & (2 * running >= area), i, found);
+    found = P_choose_(P_eq_(found, n) & (P_wide_lt_(2 * running, area) ^ 1), i, found);
   }
-  return P_pick_(area == 0, (low + high) / 2, x[P_choose_(found == n, 0, found)]);
+  return P_pick_(P_wide_lt_(0, area) ^ 1, (low + high) / 2, x[P_choose_(P_eq_(found, n), 0, found)]);
 })"},
     {"fis:mom", R"(/* The mean of every point at the maximum, wherever they are. */
 P_INLINE_ P_acc_ P_fis_mom_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low, P_acc_ high) {
@@ -159,10 +159,10 @@ P_INLINE_ P_acc_ P_fis_mom_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low
   P_wide_ sum = 0, count = 0;
   int i;
   (void)low, (void)high;
-  for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
+  for (i = 0; i < n; ++i) y_max = P_pick_(P_lt_(y_max, mu[i]), mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    sum += x[i] & -(P_acc_)(mu[i] == y_max);
-    count += mu[i] == y_max;
+    sum += x[i] & -(P_acc_)P_eq_(mu[i], y_max);
+    count += P_eq_(mu[i], y_max);
   }
   return P_quotient_(sum, count * P_ONE_);
 })"},
@@ -171,9 +171,9 @@ P_INLINE_ P_acc_ P_fis_som_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low
   P_acc_ y_max = -1, best = n;
   int i, index = 0;
   (void)low, (void)high;
-  for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
+  for (i = 0; i < n; ++i) y_max = P_pick_(P_lt_(y_max, mu[i]), mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    const int better = (mu[i] == y_max) & (best > x[n + i]);
+    const int better = P_eq_(mu[i], y_max) & P_lt_(x[n + i], best);
     best = P_pick_(better, x[n + i], best);
     index = P_choose_(better, i, index);
   }
@@ -184,9 +184,9 @@ P_INLINE_ P_acc_ P_fis_lom_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low
   P_acc_ y_max = -1, best = -1;
   int i, index = 0;
   (void)low, (void)high;
-  for (i = 0; i < n; ++i) y_max = P_pick_(y_max < mu[i], mu[i], y_max);
+  for (i = 0; i < n; ++i) y_max = P_pick_(P_lt_(y_max, mu[i]), mu[i], y_max);
   for (i = 0; i < n; ++i) {
-    const int better = (mu[i] == y_max) & (best < x[n + i]);
+    const int better = P_eq_(mu[i], y_max) & P_lt_(best, x[n + i]);
     best = P_pick_(better, x[n + i], best);
     index = P_choose_(better, i, index);
   }
@@ -431,7 +431,7 @@ std::string FixedPoint::polyline(const Term& t, std::size_t input, const std::st
   for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
     if (xs[k] == xs[k + 1]) {  // a step: at its x, the larger y
       if (std::max(ys[k], ys[k + 1]) != 0)
-        parts.push_back(fmt::format("P_pick_({} == {}, {}, 0)", x, integer(xs[k]), integer(std::max(ys[k], ys[k + 1]))));
+        parts.push_back(fmt::format("P_pick_(P_eq_({}, {}), {}, 0)", x, integer(xs[k]), integer(std::max(ys[k], ys[k + 1]))));
       continue;
     }
     // K = rise / width · 2^shift, |rise| · 2^shift below 2^(acc - 3): the product fits.
@@ -442,7 +442,7 @@ std::string FixedPoint::polyline(const Term& t, std::size_t input, const std::st
     if (rise != 0 || ys[k] != 0)
       parts.push_back(fmt::format("P_segment_({}, {}, {}, {}, {}, {})", x, integer(xs[k]), integer(xs[k + 1]), integer(ys[k]), integer(factor), shift));
   }
-  if (ys.back() != 0) parts.push_back(fmt::format("P_pick_({} >= {}, {}, 0)", x, integer(xs.back()), integer(ys.back())));
+  if (ys.back() != 0) parts.push_back(fmt::format("P_pick_(P_lt_({}, {}) ^ 1, {}, 0)", x, integer(xs.back()), integer(ys.back())));
   if (parts.empty()) return "0";
   std::string out = parts[0];
   for (std::size_t k = 1; k < parts.size(); ++k) out = fmt::format("P_hi_({}, {})", out, parts[k]);
@@ -497,7 +497,7 @@ std::string FixedPoint::expression(Slot s) const {
       return fmt::format("P_mul_({}, {})", a(a_scaled ? other : degree), b(a_scaled ? degree : other));
     }
     case Op::divide: return fmt::format("P_quotient_({}, {})", a(values_[k.a].kind == Kind::weighted ? values_[k.a] : degree), b(degree));
-    case Op::fires: return fmt::format("{} > 0", a(degree));
+    case Op::fires: return fmt::format("P_lt_(0, {})", a(degree));
     case Op::compare: {
       const Value as = values_[k.a].kind == Kind::number ? degree : values_[k.a];
       return expand(*find(fixed_comparisons, threshold_comparisons()[k.index].keyword), a(as), integer(quantise(k.value, scale_of(as))));
@@ -645,10 +645,23 @@ P_INLINE_ P_acc_ P_hi_(P_acc_ a, P_acc_ b) {{
   P_OPAQUE_(k);
   return a - (d & k);
 }}
+/* a < b (and so the others) as 0 or 1 from the sign of the difference: a comparison would be
+ * a branch on the Cortex-M0+, which has no conditional select. */
+P_INLINE_ int P_lt_(P_acc_ a, P_acc_ b) {{
+  P_acc_ d = a - b;
+  P_OPAQUE_(d);
+  return (int)((d >> {0}) & 1);
+}}
+P_INLINE_ int P_eq_(P_acc_ a, P_acc_ b) {{ return (P_lt_(a, b) | P_lt_(b, a)) ^ 1; }}
+P_INLINE_ int P_wide_lt_(P_wide_ a, P_wide_ b) {{
+  P_wide_ d = a - b;
+  P_OPAQUE_(d);
+  return (int)((d >> 63) & 1);
+}}
 /* On [x0, x1): y0 + (x - x0) · k / 2^shift, rounded; elsewhere 0 (a piece of a polyline). */
 P_INLINE_ P_acc_ P_segment_(P_acc_ x, P_acc_ x0, P_acc_ x1, P_acc_ y0, P_acc_ k, int shift) {{
   const P_acc_ t = P_hi_(P_lo_(x, x1), x0) - x0;
-  return P_pick_((x >= x0) & (x < x1), y0 + ((t * k + (((P_acc_)1 << shift) >> 1)) >> shift), 0);
+  return P_pick_((P_lt_(x, x0) ^ 1) & P_lt_(x, x1), y0 + ((t * k + (((P_acc_)1 << shift) >> 1)) >> shift), 0);
 }}
 /* a · b / ONE, rounded */
 P_INLINE_ P_acc_ P_mul_(P_acc_ a, P_acc_ b) {{ return (a * b + ((P_acc_)1 << {1})) >> {2}; }}
@@ -667,7 +680,7 @@ static inline P_acc_ P_quotient_(P_wide_ num, P_wide_ den) {{
   q = 2 * P_digit_(&r, 2 * d);
   q += P_digit_(&r, d);
 @@DIGITS@@  q = (q ^ sign) - sign;
-  return (P_acc_)(q & -(P_wide_)(den > 0));
+  return (P_acc_)(q & -(P_wide_)P_wide_lt_(0, den));
 }}
 )",
                      sign, bits_ - 1, bits_);
