@@ -153,6 +153,20 @@ if(NOT FUZZC_SANITIZE)
       add_fixed_case(${example} ${ns} ${rules} ${scalar})
       math(EXPR fixed_count "${fixed_count} + 1")
     endforeach()
+    # And an engine written with every construct fixed point computes; and Octave's Mamdani
+    # tipper under each of MATLAB's other integral defuzzifiers (written here from it).
+    add_fixed_case(written/fixed_point_all.fll written_fixed_point_all ${CMAKE_CURRENT_SOURCE_DIR}/engines/fixed_point_all.fll ${scalar})
+    math(EXPR fixed_count "${fixed_count} + 1")
+    if(FUZZC_OCTAVE_TOOLKIT_DIR)
+      file(READ ${FUZZC_OCTAVE_TOOLKIT_DIR}/mamdani_tip_calculator.fis tipper)
+      foreach(method bisector mom som lom)
+        string(REPLACE "DefuzzMethod='centroid'" "DefuzzMethod='${method}'" variant "${tipper}")
+        file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/defuzzified/mamdani_tip_${method}.fis "${variant}")
+        add_fixed_case(defuzzified/mamdani_tip_${method}.fis defuzzified_mamdani_tip_${method}
+                       ${CMAKE_CURRENT_BINARY_DIR}/defuzzified/mamdani_tip_${method}.fis ${scalar})
+        math(EXPR fixed_count "${fixed_count} + 1")
+      endforeach()
+    endif()
   endforeach()
 endif()
 
@@ -189,7 +203,8 @@ target_compile_definitions(conformance_tests PRIVATE FUZZYLITE_EXAMPLES_DIR="${F
                                                    FUZZC_MADE_ENGINES_DIR="${made_dir}" FUZZC_MADE_ENGINES=${made_count}
                                                    FUZZC_WRITTEN_ENGINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/engines" FUZZC_WRITTEN_ENGINES=${written_count}
                                                    FUZZC_OCTAVE_TOOLKIT_DIR="${FUZZC_OCTAVE_TOOLKIT_DIR}" FUZZC_TOOLKIT_EXAMPLES=${fis_count}
-                                                   FUZZC_FLOAT_HEADERS=${float_count} FUZZC_FIXED_HEADERS=${fixed_count})
+                                                   FUZZC_FLOAT_HEADERS=${float_count} FUZZC_FIXED_HEADERS=${fixed_count}
+                                                   FUZZC_DEFUZZIFIED_DIR="${CMAKE_CURRENT_BINARY_DIR}/defuzzified")
 catch_discover_tests(conformance_tests TEST_PREFIX "conformance.")
 
 # One evaluation scans for a maximum on thresholds only where the vectors have four lanes

@@ -1,5 +1,7 @@
-// The fixed-point headers (`fuzzc compile --lang c --scalar q15|q31`) of the 19 examples
-// whose input terms are piecewise linear, against fuzzc's interpreter in double on points
+// The fixed-point headers (`fuzzc compile --lang c --scalar q15|q31`) of the 18 examples
+// whose input terms are piecewise linear and of an engine written with every construct
+// fixed point computes (engines/fixed_point_all.fll) and of Octave's Mamdani tipper under
+// MATLAB's bisector, mom, som and lom (written by CMake from it, in defuzzified/), against fuzzc's interpreter in double on points
 // drawn inside their input ranges: at the 99th percentile every output within 5e-3 of its
 // range in Q15 and 1e-5 in Q31 (the targets docs/embedded.md states), and the structure of
 // arrays form the same integers as one evaluation at a time. Prints each figure, the table
@@ -21,8 +23,11 @@
 namespace {
 
 fuzzy::System example(const std::string& name) {
-  if (name.rfind("fis/", 0) != 0) return conformance::read_system(std::filesystem::path(FUZZYLITE_EXAMPLES_DIR) / name);
-  const std::filesystem::path path = std::filesystem::path(FUZZC_OCTAVE_TOOLKIT_DIR) / name.substr(4);
+  if (name.rfind("written/", 0) == 0) return conformance::read_system(std::filesystem::path(FUZZC_WRITTEN_ENGINES_DIR) / name.substr(8));
+  const bool fis = name.rfind("fis/", 0) == 0, defuzzified = name.rfind("defuzzified/", 0) == 0;
+  if (!fis && !defuzzified) return conformance::read_system(std::filesystem::path(FUZZYLITE_EXAMPLES_DIR) / name);
+  const std::filesystem::path path = fis ? std::filesystem::path(FUZZC_OCTAVE_TOOLKIT_DIR) / name.substr(4)
+                                         : std::filesystem::path(FUZZC_DEFUZZIFIED_DIR) / name.substr(12);
   const fuzzy::dsl::Source source{path.string(), conformance::text_of(path)};
   fuzzy::dsl::Diagnostics diagnostics;
   auto system = fuzzy::dsl::read_fis(source, diagnostics);

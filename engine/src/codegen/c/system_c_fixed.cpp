@@ -71,13 +71,15 @@ std::optional<std::string_view> find(const std::array<FixedCode, N>& list, std::
 // The integral defuzzifiers on integers, over the aggregated set mu at the n samples x, each
 // in the Q of its output; the choices are selects and the loops run n times.
 constexpr std::array<std::pair<std::string_view, std::string_view>, 10> fixed_defuzzifiers{{
-    {"integral:Bisector", R"(/* From both ends towards the middle, one sample at a time on the side with less area. */
+    {"integral:Bisector", R"(/* From both ends towards the middle, one sample at a time on the side with less area; areas
+ * within P_TIE_ and a step a sample summed (their rounding) are equal, as fuzzylite's within
+ * its tolerance: a tie there is common, and going the other way moves the result a sample. */
 P_INLINE_ P_acc_ P_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low, P_acc_ high) {
   int left = 0, right = 0, k;
   P_wide_ left_area = 0, right_area = 0;
   P_acc_ x_left = low, x_right = high;
   for (k = 0; k < n; ++k) {
-    const int on_left = P_wide_lt_(right_area, left_area) ^ 1;
+    const int on_left = P_wide_lt_(right_area + P_TIE_ + k, left_area) ^ 1;
     x_left = P_pick_(on_left, x[left], x_left);
     left_area += mu[left] & -(P_acc_)on_left;
     x_right = P_pick_(on_left, x_right, x[n + right]);
@@ -102,19 +104,19 @@ P_INLINE_ P_acc_ P_bisector_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ lo
   int i;
   (void)low;
   for (i = 0; i < n; ++i) {
-    const int higher = P_lt_(mu[i], y_max) ^ 1;
+    const int higher = P_lt_(mu[i] + P_TIE_, y_max) ^ 1;
     y_max = P_pick_(higher, mu[i], y_max);
     x_largest = P_pick_(higher, x[i], x_largest);
   }
   return x_largest;
 })"},
-    {"integral:MeanOfMaximum", R"(/* The middle of the first plateau at the maximum. */
+    {"integral:MeanOfMaximum", R"(/* The middle of the first plateau at the maximum (values within P_TIE_ equal). */
 P_INLINE_ P_acc_ P_meanofmaximum_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low, P_acc_ high) {
   P_acc_ y_max = -1, x_smallest = low, x_largest = high;
   int same_plateau = 0, i;
   for (i = 0; i < n; ++i) {
-    const int higher = P_lt_(y_max, mu[i]), level = (higher ^ 1) & same_plateau & P_eq_(mu[i], y_max);
-    const int lower = (higher ^ 1) & (level ^ 1) & P_lt_(mu[i], y_max);
+    const int higher = P_lt_(y_max + P_TIE_, mu[i]), level = (higher ^ 1) & same_plateau & (P_lt_(mu[i] + P_TIE_, y_max) ^ 1);
+    const int lower = (higher ^ 1) & (level ^ 1) & P_lt_(mu[i] + P_TIE_, y_max);
     y_max = P_pick_(higher, mu[i], y_max);
     x_smallest = P_pick_(higher, x[i], x_smallest);
     x_largest = P_pick_(higher | level, x[i], x_largest);
@@ -127,7 +129,7 @@ P_INLINE_ P_acc_ P_meanofmaximum_(const P_acc_* mu, const P_acc_* x, int n, P_ac
   int i;
   (void)high;
   for (i = 0; i < n; ++i) {
-    const int higher = P_lt_(y_max, mu[i]);
+    const int higher = P_lt_(y_max + P_TIE_, mu[i]);
     x_smallest = P_pick_(higher, x[i], x_smallest);
     y_max = P_pick_(higher, mu[i], y_max);
   }
@@ -614,6 +616,8 @@ std::string FixedPoint::support() const {
   out += fmt::format("typedef int{}_t P_acc_;  /* the arithmetic */\n", acc_bits());
   out += "typedef int64_t P_wide_;  /* sums over samples and rules */\n";
   out += fmt::format("#define P_ONE_ ((P_acc_){})\n", one());
+  out += fmt::format("#define P_TIE_ {}  /* fuzzylite's tolerance in Q{}: degrees closer than this are equal */\n",
+                     std::llround(p_.tolerance.epsilon * static_cast<double>(one())), bits_);
   out += fmt::format(R"(/* a where the mask m (0 or 1) holds, else b; lo and hi through the sign of the difference:
  * no comparison, so no branch on any core. Under GCC and clang the mask passes through an
  * empty asm, so that the compiler cannot see a select in it (clang would make one, and then a
