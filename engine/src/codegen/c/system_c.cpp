@@ -69,14 +69,13 @@ class CSystemWriter {
       line(" * blend of vectors (their extension), so that {}_evaluate() has no data-dependent jump", x);
       line(" * there (checked on x86-64); ?: elsewhere. The loops over an output's samples run a fixed");
       line(" * number of times.");
-    }
-    if (fixed_) {
-    } else if (spelling_.single) {
-      line(" * In float: the interpreter's arithmetic in single precision, within the bounds docs/codegen.md");
-      line(" * states of the float headers.");
-    } else {
-      line(" * Its outputs are fuzzc's interpreter's bit for bit (compile with -ffp-contract=off where the");
-      line(" * target has a fused multiply-add: contracting a * b + c changes the last bit).");
+      if (spelling_.single) {
+        line(" * In float: the interpreter's arithmetic in single precision, within the bounds docs/codegen.md");
+        line(" * states of the float headers.");
+      } else {
+        line(" * Its outputs are fuzzc's interpreter's bit for bit (compile with -ffp-contract=off where the");
+        line(" * target has a fused multiply-add: contracting a * b + c changes the last bit).");
+      }
     }
     line(" */");
     const std::string guard = fmt::format("FUZZC_GENERATED_{}_H", upper(x));
@@ -401,19 +400,12 @@ class CSystemWriter {
     const std::string scalar = prefix_ + "_scalar";
     if (!system_code::reads_samples(out) || (!fis && !std::isfinite(out.low + out.high))) {
       // No set to scan (or fuzzylite's range is not finite): what the interpreter gives, a constant.
-      const system_code::EmptySet zero;
-      const double value = fis ? fis_defuzzifier_specs()[d.spec].defuzzify(zero, out.low, out.high, d.resolution)
-                           : !std::isfinite(out.low + out.high)
-                               ? std::nan("")
-                               : integral_defuzzifier_specs()[d.spec].defuzzify(zero, out.low, out.high, d.resolution, p_.tolerance);
-      body_line(body, "  const {} {} = {};  /* {}: {} of an empty set */", scalar, r, lit(value), out.name, keyword);
+      body_line(body, "  const {} {} = {};  /* {}: {} of an empty set */", scalar, r, lit(system_code::unscanned_value(out, p_.tolerance)), out.name, keyword);
       return;
     }
     const int n = SystemProgram::samples(out);
     const bool bisector = !fis && keyword == "Bisector";
-    std::vector<double> xs;
-    for (int i = 0; i < d.resolution; ++i) xs.push_back(fis ? matlab_sample(out.low, out.high, d.resolution, i) : fuzzylite_sample(out.low, out.high, d.resolution, i));
-    for (int j = 0; bisector && j < d.resolution; ++j) xs.push_back(fuzzylite_sample_from_high(out.low, out.high, d.resolution, j));
+    const std::vector<double> xs = system_code::sample_points(out);
     const std::size_t o = k.index;
     tables_ += table_line(fmt::format("x{}", o), xs, fmt::format("{}: where {} samples it{}", out.name, keyword, bisector ? ", from the low end, then from the high end" : ""));
     std::vector<std::string> names(out.tables.size());

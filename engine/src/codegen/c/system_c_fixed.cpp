@@ -473,7 +473,6 @@ std::string FixedPoint::expression(Slot s) const {
   const auto a = [&](const Value& as) { return operand(k.a, as); };
   const auto b = [&](const Value& as) { return operand(k.b, as); };
   switch (k.op) {
-    case Op::number: return integer(quantise(k.value, {0.0, 1.0}));
     case Op::input: return fmt::format("P_hi_(P_lo_((P_acc_)in->{}, P_ONE_), -P_ONE_)", p_.inputs[k.index].name);
     case Op::membership: {
       const Term& t = p_.terms[k.index];
@@ -530,16 +529,11 @@ void FixedPoint::defuzzify(Slot s, std::string& body, std::string& tables, std::
   const std::string r = slot_name(s);
   const auto q = [&](double v) { return std::isnan(v) ? std::int64_t{0} : quantise(v, z); };
   if (!reads_samples(out)) {
-    const double value = fis ? fis_defuzzifier_specs()[d.spec].defuzzify(EmptySet{}, out.low, out.high, d.resolution)
-                             : integral_defuzzifier_specs()[d.spec].defuzzify(EmptySet{}, out.low, out.high, d.resolution, p_.tolerance);
-    body += fmt::format("  const P_acc_ {} = {};  /* {}: {} of an empty set */\n", r, integer(q(value)), out.name, keyword);
+    body += fmt::format("  const P_acc_ {} = {};  /* {}: {} of an empty set */\n", r, integer(q(unscanned_value(out, p_.tolerance))), out.name, keyword);
     return;
   }
   const int n = SystemProgram::samples(out);
-  const bool bisector = !fis && keyword == "Bisector";
-  std::vector<double> xs;
-  for (int i = 0; i < n; ++i) xs.push_back(fis ? matlab_sample(out.low, out.high, n, i) : fuzzylite_sample(out.low, out.high, n, i));
-  for (int j = 0; bisector && j < n; ++j) xs.push_back(fuzzylite_sample_from_high(out.low, out.high, n, j));
+  const std::vector<double> xs = sample_points(out);
   std::vector<std::int64_t> qx;
   for (const double x : xs) qx.push_back(q(x));
   if (fis && (keyword == "som" || keyword == "lom")) {  // the magnitudes' ranks, for MATLAB's comparisons of |x|

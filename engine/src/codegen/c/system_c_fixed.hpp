@@ -33,7 +33,6 @@ class FixedPoint {
   /// does not compute (see above).
   FixedPoint(const SystemProgram& program, int bits);
 
-  [[nodiscard]] int bits() const noexcept { return bits_; }
   /// The header's first comment's lines on what the integers mean.
   [[nodiscard]] std::vector<std::string> comment() const;
   /// The typedefs and the arithmetic's helpers (prefix P_).

@@ -272,4 +272,31 @@ bool reads_samples(const SystemProgram::Output& out) {
   return d.family == Defuzzifier::Family::integral && !out.activations.empty();
 }
 
+namespace {
+/// The set an unscanned output's defuzzifier reads: 0 at every sample.
+class EmptySet final : public SetSamples {
+ public:
+  double at(int) const override { return 0.0; }
+  double from_high(int) const override { return 0.0; }
+};
+}  // namespace
+
+double unscanned_value(const SystemProgram::Output& out, const Tolerance& tolerance) {
+  const Defuzzifier& d = out.defuzzifier;
+  const EmptySet empty;
+  if (d.family == Defuzzifier::Family::fis) return fis_defuzzifier_specs()[d.spec].defuzzify(empty, out.low, out.high, d.resolution);
+  if (!std::isfinite(out.low + out.high)) return std::nan("");
+  return integral_defuzzifier_specs()[d.spec].defuzzify(empty, out.low, out.high, d.resolution, tolerance);
+}
+
+std::vector<double> sample_points(const SystemProgram::Output& out) {
+  const Defuzzifier& d = out.defuzzifier;
+  const bool fis = d.family == Defuzzifier::Family::fis;
+  const bool bisector = !fis && integral_defuzzifier_specs()[d.spec].keyword == "Bisector";
+  std::vector<double> xs;
+  for (int i = 0; i < d.resolution; ++i) xs.push_back(fis ? matlab_sample(out.low, out.high, d.resolution, i) : fuzzylite_sample(out.low, out.high, d.resolution, i));
+  for (int j = 0; bisector && j < d.resolution; ++j) xs.push_back(fuzzylite_sample_from_high(out.low, out.high, d.resolution, j));
+  return xs;
+}
+
 }  // namespace fuzzy::system_code

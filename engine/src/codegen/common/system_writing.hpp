@@ -92,16 +92,15 @@ struct Liveness {
 /// "1 rule", "3 rules": n and the noun, plural but for one.
 [[nodiscard]] std::string counted(std::size_t n, std::string_view noun);
 
-/// The set of an output no rule concludes, as its defuzzifier reads it: 0 at every sample.
-class EmptySet final : public SetSamples {
- public:
-  double at(int) const override { return 0.0; }
-  double from_high(int) const override { return 0.0; }
-};
-
 /// Whether the header scans the output's samples: its defuzzifier integrates or searches the
 /// set, and some rule concludes it or MATLAB's evalfis defuzzifies it all the same (fuzzylite
 /// gives an output whose set has no term its default, or its previous value, without a scan).
 [[nodiscard]] bool reads_samples(const SystemProgram::Output& out);
+/// What an integral output's defuzzifier gives where the header does not scan its set (no
+/// rule concludes it, or fuzzylite's range is not finite): the interpreter's constant.
+[[nodiscard]] double unscanned_value(const SystemProgram::Output& out, const Tolerance& tolerance);
+/// Where an integral output's defuzzifier samples its set, in the order of its tables (the
+/// Bisector's from the high end after those from the low end).
+[[nodiscard]] std::vector<double> sample_points(const SystemProgram::Output& out);
 
 }  // namespace fuzzy::system_code
