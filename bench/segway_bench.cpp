@@ -107,7 +107,7 @@ void step_interpreter(benchmark::State& state) {
 }
 
 void step_evaluator(benchmark::State& state) {
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model()));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model()));
   std::array<double, 2> out{};
   step_benchmark(state, [&](const Inputs5& x) {
     evaluator.evaluate(x, out);
@@ -354,7 +354,7 @@ void hold300s_evaluator(benchmark::State& state) {
   fuzzy::dsl::Diagnostics diagnostics;
   const auto tuned = fuzzy::dsl::load_system(fuzzy::dsl::read_source(FUZZC_SEGWAY_TUNED_RULES), diagnostics);
   if (!tuned) throw std::runtime_error("cannot load " FUZZC_SEGWAY_TUNED_RULES);
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(*tuned));
+  fuzzy::Evaluator evaluator(fuzzy::compile(*tuned));
   hold_benchmark(state, [&](std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
     std::array<double, 5> x{};
     std::array<double, 2> e{};

@@ -1,6 +1,7 @@
 # fuzzc::engine — the System (model/: every semantics, term class, hedge, norm
 # and defuzzifier, one list each), its reference interpreter (interpreter/),
-# the flat IRs with their compilers and in-process evaluators (ir/), and the
+# the flat IR with its lowering, its passes (ir/passes/) and in-process
+# evaluators (ir/), and the
 # CSV and atomic-output helpers (io/). Knows nothing of the DSL.
 add_library(fuzzc_engine
   src/model/fuzzc_semantics.cpp
@@ -9,7 +10,10 @@ add_library(fuzzc_engine
   src/model/fis_names.cpp
   src/model/system_checks.cpp
   src/interpreter/inference.cpp
-  src/ir/compile.cpp
+  src/ir/lower_fuzzc.cpp
+  src/ir/passes/passes.cpp
+  src/ir/passes/factor_lattice.cpp
+  src/ir/fuzzc_form.cpp
   src/ir/mirror.cpp
   src/ir/dump.cpp
   src/ir/evaluator.cpp
@@ -22,11 +26,12 @@ add_library(fuzzc_engine
 add_library(fuzzc::engine ALIAS fuzzc_engine)
 target_include_directories(fuzzc_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(fuzzc_engine PRIVATE src)
 target_compile_features(fuzzc_engine PUBLIC cxx_std_20)
 target_link_libraries(fuzzc_engine PRIVATE fmt::fmt)
 
 # fuzzc::codegen — the header writers (codegen/cpp: C++17, codegen/c: C99, each
-# from fuzzc's IR and from the System's; codegen/common: what they share) and the
+# from the IR: its fuzzc form, or any other system's; codegen/common: what they share) and the
 # exporters to fuzzylite's FLL and MATLAB's FIS (export/).
 add_library(fuzzc_codegen
   src/codegen/common/codegen_common.cpp

@@ -6,22 +6,26 @@
 
 #include "cli.hpp"
 #include "fuzzy/engine/codegen.hpp"
-#include "fuzzy/engine/program.hpp"
 #include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzc {
 
-const std::string_view ir_help = R"(usage: fuzzc ir FILE.fuzzy
-       fuzzc ir FILE.fll|FILE.fis [--header [--scalar double|float]]
+const std::string_view ir_help = R"(usage: fuzzc ir FILE [--passes | --header [--scalar double|float]]
 
-Prints the flat IR that evaluators and the header generator read: one line per
-slot (memberships, then shared conjunction and aggregation steps), then each
-output term's activation slot.
+Prints the flat IR that the evaluators and the header writers read, for any
+file (.fuzzy in any semantics, .fll, .fis): one line per slot (inputs,
+memberships, the rules' strengths, the masks of which rules fire, the
+defuzzifiers), then each output's activations.
 
---header (a fuzzylite or MATLAB system): then what its C++ header does with the
-slots besides writing them, each exact: slots left out, running sums kept off
-the select chain, two terms in one evaluation's lanes, rules in lanes, integral
-outputs scanned side by side (in the header's scalar).
+--passes: the IR as lowered from the file, then after each pass (ir/passes/),
+with the condition under which the pass is exact and how many slots it left.
+
+--header: what the C++ header does with the IR besides writing it, each exact.
+In fuzzc's semantics, the form its writer reads: memberships, then the shared
+conjunction and aggregation steps, then each output term's activation slot.
+Otherwise: slots left out, running sums kept off the select chain, two terms in
+one evaluation's lanes, rules in lanes, integral outputs scanned side by side
+(in the header's scalar).
 )";
 
 const std::string_view compile_help = R"(usage: fuzzc compile FILE.fuzzy -o OUT.hpp [--lang c++|c] [--namespace NS] [--scalar double|float|q15|q31]
@@ -103,13 +107,8 @@ int run_compile(Args args) {
   const fuzzy::System system = load_system(rules);
   std::string header;
   try {
-    if (system.semantics == fuzzy::Semantics::fuzzc) {
-      const fuzzy::Program program = fuzzy::compile_fuzzc(system);
-      header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
-    } else {
-      const fuzzy::SystemProgram program = fuzzy::compile(system);
-      header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
-    }
+    const fuzzy::SystemProgram program = fuzzy::compile(system);
+    header = language == "c" ? fuzzy::generate_c_header(program, options) : fuzzy::generate_header(program, options);
   } catch (const fuzzy::SystemCompileError& e) {
     report_at_origin(e.origin, rules, e.what());
     return exit_bad_input;
@@ -121,21 +120,26 @@ int run_compile(Args args) {
 }
 
 int run_ir(Args args) {
-  const CommandLine line("ir", args, {"--scalar"}, {"--header"});
+  const CommandLine line("ir", args, {"--scalar"}, {"--header", "--passes"});
   const std::string file = line.file();
   fuzzy::CodegenOptions options;
   if (!line.value("--scalar").empty()) options.scalar = line.value("--scalar");
   if (options.scalar != "double" && options.scalar != "float") throw UsageError("ir: --scalar is double or float");
+  if (line.flag("--header") && line.flag("--passes")) throw UsageError("ir: --passes or --header, not both");
   const fuzzy::System system = load_system(file);
-  if (line.flag("--header") && system.semantics == fuzzy::Semantics::fuzzc)
-    throw UsageError("ir: --header describes a fuzzylite or MATLAB system's C++ header; fuzzc's own IR is already the header's");
   std::string text;
   try {
-    if (system.semantics == fuzzy::Semantics::fuzzc) {
-      text = fuzzy::dump(fuzzy::compile_fuzzc(system));
+    if (line.flag("--passes")) {
+      fuzzy::SystemProgram program = fuzzy::lower(system);
+      text = fmt::format("# lowered: {} slots\n{}", program.code.size(), fuzzy::dump(program));
+      for (const fuzzy::Pass& pass : fuzzy::passes()) {
+        program = pass.run(std::move(program));
+        text += fmt::format("\n# after {} (exact where {}): {} slots\n{}", pass.name, pass.exact_when, program.code.size(), fuzzy::dump(program));
+      }
     } else {
       const fuzzy::SystemProgram program = fuzzy::compile(system);
-      text = fuzzy::dump(program);
+      // fuzzc's header writer reads the fuzzc form, which describe_header_plan gives alone.
+      if (program.semantics != fuzzy::Semantics::fuzzc || !line.flag("--header")) text = fuzzy::dump(program);
       if (line.flag("--header")) text += fuzzy::describe_header_plan(program, options);
     }
   } catch (const fuzzy::SystemCompileError& e) {

@@ -246,8 +246,18 @@ fuzzc_cli_test(compile_c_keyword_prefix EXIT 1 STDERR "prefix 'restrict' cannot 
   COMMAND $<TARGET_FILE:fuzzc> compile ${segway} -o - --lang c --namespace restrict)
 fuzzc_cli_test(golden_ir EXIT 0
   STDOUT_FILE ${PROJECT_SOURCE_DIR}/tests/golden/segway.ir
-  REFRESH "build/dsl/fuzzc/fuzzc ir rules/segway.fuzzy > tests/golden/segway.ir"
+  REFRESH "build/dsl/fuzzc/fuzzc ir rules/segway.fuzzy --header > tests/golden/segway.ir"
+  COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy --header)
+# The one IR of a .fuzzy file, and what its pass did: 162 rules of 1 to 5 tests
+# lowered to their folds, then factored (tests/golden/segway.ir counts the 174 steps).
+fuzzc_cli_test(ir_fuzzc EXIT 0
+  STDOUT "system segway [(]rules/segway.fuzzy[)]: [0-9]+ slots.*s7 = membership N s2  # phi3 is N.*s[0-9]+ = finish e_right s[0-9]+  # e_right's value.*output e_left = s[0-9]+: NB[(]s[0-9]+ if s1[)]"
   COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy)
+fuzzc_cli_test(ir_passes EXIT 0
+  STDOUT "# lowered: 459 slots.system segway.*# after factor_lattice [(]exact where an activation is Maximum over rules of Minimum.*[)]: 264 slots.system segway"
+  COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy --passes)
+fuzzc_cli_test(ir_passes_or_header EXIT 2 STDERR "ir: --passes or --header, not both"
+  COMMAND $<TARGET_FILE:fuzzc> ir rules/segway.fuzzy --passes --header)
 fuzzc_cli_test(compile_help EXIT 0 STDOUT "usage: fuzzc compile FILE.fuzzy -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile --help)
 fuzzc_cli_test(compile_without_output EXIT 2 STDERR "name the header with -o OUT.hpp" COMMAND $<TARGET_FILE:fuzzc> compile ${segway})
 fuzzc_cli_test(compile_bad_scalar EXIT 2 STDERR "--scalar is double or float \\(or, with --lang c, q15 or q31\\), not 'half'"
@@ -319,8 +329,6 @@ fuzzc_cli_test(compile_system_integrated_function EXIT 1
 fuzzc_cli_test(ir_header_plan EXIT 0
   STDOUT "C[+][+] header [(]double[)]: what it does with the slots.*two terms in one evaluation's lanes: s3 [(]DARK[)] and s5 [(]MEDIUM[)].*rules in lanes: Power's 3 rules on Ambient"
   COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/takagi-sugeno/SimpleDimmer.fll --header)
-fuzzc_cli_test(ir_header_plan_fuzzc EXIT 2 STDERR "ir: --header describes a fuzzylite or MATLAB system's C[+][+] header"
-  COMMAND $<TARGET_FILE:fuzzc> ir ${segway} --header)
 fuzzc_cli_test(ir_system EXIT 0 STDOUT "system SimpleDimmer .*SimpleDimmer.fll.: [0-9]+ slots.*s[0-9]+ = membership DARK s[0-9]+.*output Power = s[0-9]+: HIGH"
   COMMAND $<TARGET_FILE:fuzzc> ir ${fuzzylite_examples}/mamdani/SimpleDimmer.fll)
 add_test(NAME cli.compile_system_keeps_output_on_error

@@ -36,7 +36,11 @@ if a is M and b is H and c is X then y is Z
 if a is M then y is P
 )",
                                                   conjunction, aggregation, defuzzifier));
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
+  // The IR itself, run instruction by instruction, as lowered and after its passes.
+  const fuzzy::SystemProgram lowered = fuzzy::lower(model), compiled = fuzzy::compile(model);
+  fuzzy::ProgramState lowered_state = fuzzy::initial_state(lowered), compiled_state = fuzzy::initial_state(compiled);
+  std::vector<double> slots;
   test::Reference reference(model);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-4.0, 4.0);
@@ -44,16 +48,20 @@ if a is M then y is P
     const std::vector<double> x{u(rng), u(rng), n % 97 == 0 ? std::nan("") : u(rng)};
     const auto expected = reference(x);
     const auto got = evaluator.evaluate(x);
+    fuzzy::evaluate(lowered, x, lowered_state, slots);
+    fuzzy::evaluate(compiled, x, compiled_state, slots);
     for (std::size_t o = 0; o < 2; ++o) {
       INFO(conjunction << "/" << aggregation << "/" << defuzzifier << " output " << o << " at " << x[0] << ", " << x[1] << ", " << x[2]);
       REQUIRE(std::bit_cast<std::uint64_t>(got[o]) == std::bit_cast<std::uint64_t>(expected[o]));
+      REQUIRE(std::bit_cast<std::uint64_t>(lowered_state.values[o]) == std::bit_cast<std::uint64_t>(expected[o]));
+      REQUIRE(std::bit_cast<std::uint64_t>(compiled_state.values[o]) == std::bit_cast<std::uint64_t>(expected[o]));
     }
   }
 }
 
 TEST_CASE("the evaluator refuses a wrong number of inputs", "[evaluator]") {
   const auto model = test::system_from("system s\ninput a { X = triangle(0, 1, 2) }\noutput y { P = 1 }\nif a is X then y is P\n");
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
   CHECK_THROWS_AS(evaluator.evaluate(std::vector{1.0, 2.0}), std::invalid_argument);
 }
 

@@ -40,7 +40,7 @@ void for_each_segway_point(F&& visit) {
 
 TEST_CASE("generated header == interpreter == evaluator, bit for bit, on the thesis's controller", "[codegen][segway]") {
   const auto model = test::segway_system();
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
   test::Reference reference(model);
   const auto& trace = reference.trace();
   std::vector<double> in_process(2);
@@ -124,7 +124,7 @@ template <class Evaluate>
 void check_model(const std::string& file, Evaluate&& header) {
   const auto source = fuzzy::dsl::read_source(test::repository_path("tests/dsl/cases/good/" + file));
   const auto model = test::system_from(source.text, file);
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
   test::Reference reference(model);
   for (const auto& x : random_inputs(model, 5000)) {
     const auto expected = reference(x);

@@ -2,6 +2,7 @@
 // memberships, a header may run both in the lanes of one vector.
 
 #include "fuzzy/engine/mirror.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -11,12 +12,12 @@
 
 namespace {
 
-std::optional<fuzzy::MirroredOutputs> mirror_of(const std::string& text) { return fuzzy::find_mirrored_outputs(fuzzy::compile_fuzzc(test::system_from(text))); }
+std::optional<fuzzy::MirroredOutputs> mirror_of(const std::string& text) { return fuzzy::find_mirrored_outputs(fuzzy::fuzzc_form(fuzzy::compile(test::system_from(text)))); }
 
 /// The membership slot of `input`'s term `term`.
-fuzzy::Program::Slot slot_of(const fuzzy::Program& p, const std::string& input, const std::string& term) {
+fuzzy::FuzzcForm::Slot slot_of(const fuzzy::FuzzcForm& p, const std::string& input, const std::string& term) {
   for (std::size_t m = 0; m < p.memberships.size(); ++m)
-    if (p.inputs[p.memberships[m].input].name == input && p.memberships[m].term == term) return fuzzy::Program::membership_slot(m);
+    if (p.inputs[p.memberships[m].input].name == input && p.memberships[m].term == term) return fuzzy::FuzzcForm::membership_slot(m);
   FAIL("no membership " << input << " is " << term);
   return 0;
 }
@@ -54,7 +55,7 @@ if tilt is Z and turn is N then u_left is PS
 }  // namespace
 
 TEST_CASE("the thesis's wheels are mirrored: vel_right for vel_left, the curvature's N and P swapped", "[mirror]") {
-  const auto program = fuzzy::compile_fuzzc(test::segway_system());
+  const auto program = fuzzy::fuzzc_form(fuzzy::compile(test::segway_system()));
   const auto mirror = fuzzy::find_mirrored_outputs(program);
   REQUIRE(mirror);
   CHECK(program.outputs[mirror->first].name == "e_right");

@@ -12,7 +12,7 @@
 #include "fuzzy/engine/csv.hpp"
 #include "fuzzy/engine/evaluator.hpp"
 #include "fuzzy/engine/inference.hpp"
-#include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   const auto points = fuzzy::dsl::read_source(argv[2]);
   const auto rows = fuzzy::csv::numbers(fuzzy::csv::parse(points.text), names);
 
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(*model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(*model));
   const fuzzy::System system = *model;
   fuzzy::SystemState state = fuzzy::initial_state(system);
   std::string out;

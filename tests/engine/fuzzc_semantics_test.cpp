@@ -17,7 +17,7 @@
 #include "../support.hpp"
 #include "fuzzy/engine/inference.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 namespace {
 
@@ -45,7 +45,7 @@ std::uint64_t bits(double x) { return std::isnan(x) ? 0x7ff8000000000000u : std:
 void check_same(const fuzzy::System& model) {
   const fuzzy::System system = model;
   const auto values = probes(model);
-  fuzzy::Evaluator evaluator(fuzzy::compile_fuzzc(model));
+  fuzzy::Evaluator evaluator(fuzzy::compile(model));
   std::mt19937_64 random(2011);
   fuzzy::SystemState state = fuzzy::initial_state(system);
   std::vector<double> x(model.inputs.size());

@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)fuzzy::dsl::format(source, diagnostics);  // printing a diagnostic must not crash either
   if (!model || model->inputs.size() > 64 || model->blocks.at(0).rules.size() > 4096) return 0;
 
-  const auto program = fuzzy::compile_fuzzc(*model);
+  const auto program = fuzzy::compile(*model);
   fuzzy::Evaluator evaluator(program);
   // Inputs from the file's own breakpoints, a little off them, and the special values.
   const double specials[] = {0.0, -0.0, 1e300, -1e300, INFINITY, -INFINITY, NAN};

@@ -45,10 +45,12 @@ inline double clamped_membership(const Ramps& r, double x) noexcept {
 
 }  // namespace
 
-Evaluator::Evaluator(const Program& program)
+Evaluator::Evaluator(const SystemProgram& program) : Evaluator(fuzzc_form(program)) {}
+
+Evaluator::Evaluator(const FuzzcForm& program)
     : input_count_(program.inputs.size()), values_(program.slot_count(), 0.0), kernel_(pick(program.operators)) {
-  values_[Program::zero_slot] = 0.0;
-  values_[Program::one_slot] = 1.0;
+  values_[FuzzcForm::zero_slot] = 0.0;
+  values_[FuzzcForm::one_slot] = 1.0;
   for (const auto& m : program.memberships) {
     membership_input_.push_back(m.input);
     membership_ramps_.push_back(m.ramps);
@@ -78,7 +80,7 @@ Evaluator::Evaluator(const Program& program)
     const auto slot = static_cast<std::uint32_t>(first_step + i);
     operand_a_[slot] = renumber[step.a];
     operand_b_[slot] = renumber[step.b];
-    const bool conjoin = step.kind == Program::StepKind::conjoin;
+    const bool conjoin = step.kind == FuzzcForm::StepKind::conjoin;
     const auto d = depth[first_step + order[i]];
     if (runs_.empty() || runs_.back().conjoin != conjoin || depth[first_step + order[i - 1]] != d)
       runs_.push_back({slot, slot + 1, conjoin});
@@ -109,7 +111,7 @@ void Evaluator::kernel(Evaluator& e, const double* inputs, double* outputs) noex
   double* v = e.values_.data();
   const std::size_t memberships = e.membership_ramps_.size();
   for (std::size_t m = 0; m < memberships; ++m)
-    v[Program::first_membership + m] = clamped_membership(e.membership_ramps_[m], inputs[e.membership_input_[m]]);
+    v[FuzzcForm::first_membership + m] = clamped_membership(e.membership_ramps_[m], inputs[e.membership_input_[m]]);
   const std::uint32_t* a = e.operand_a_.data();
   const std::uint32_t* b = e.operand_b_.data();
   for (const Run& run : e.runs_) {

@@ -11,7 +11,7 @@
 namespace fuzzy {
 namespace {
 
-using Slot = Program::Slot;
+using Slot = FuzzcForm::Slot;
 using Clause = std::vector<Slot>;  // a conjunction of memberships, sorted
 using Form = std::vector<Clause>;  // a disjunction of clauses: sorted, none containing another
 
@@ -31,16 +31,16 @@ Form reduced(Form f) {
 }
 
 /// Every slot's reduced disjunctive normal form, or nullopt past max_clauses.
-std::optional<std::vector<Form>> normal_forms(const Program& p) {
+std::optional<std::vector<Form>> normal_forms(const FuzzcForm& p) {
   std::vector<Form> forms(p.slot_count());
-  forms[Program::one_slot] = {Clause{}};
-  for (std::size_t m = 0; m < p.memberships.size(); ++m) forms[Program::membership_slot(m)] = {Clause{Program::membership_slot(m)}};
+  forms[FuzzcForm::one_slot] = {Clause{}};
+  for (std::size_t m = 0; m < p.memberships.size(); ++m) forms[FuzzcForm::membership_slot(m)] = {Clause{FuzzcForm::membership_slot(m)}};
   for (std::size_t s = 0; s < p.steps.size(); ++s) {
     const auto& step = p.steps[s];
     const Form& a = forms[step.a];
     const Form& b = forms[step.b];
     Form f;
-    if (step.kind == Program::StepKind::aggregate) {
+    if (step.kind == FuzzcForm::StepKind::aggregate) {
       f = a;
       f.insert(f.end(), b.begin(), b.end());
     } else {
@@ -61,25 +61,25 @@ std::optional<std::vector<Form>> normal_forms(const Program& p) {
 bool same_number(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 /// The inputs an output's activations read, ascending.
-std::vector<std::uint32_t> inputs_read(const Program& p, const std::vector<Form>& forms, const Program::Output& output) {
+std::vector<std::uint32_t> inputs_read(const FuzzcForm& p, const std::vector<Form>& forms, const FuzzcForm::Output& output) {
   std::set<std::uint32_t> read;
   for (const auto& term : output.terms)
     for (const auto& clause : forms[term.activation])
-      for (const Slot s : clause) read.insert(p.memberships[s - Program::first_membership].input);
+      for (const Slot s : clause) read.insert(p.memberships[s - FuzzcForm::first_membership].input);
   return {read.begin(), read.end()};
 }
 
 /// Per term: how many of its clauses test `input` — what a renaming must keep.
-std::vector<std::size_t> signature(const Program& p, const std::vector<Form>& forms, const Program::Output& output, std::uint32_t input) {
+std::vector<std::size_t> signature(const FuzzcForm& p, const std::vector<Form>& forms, const FuzzcForm::Output& output, std::uint32_t input) {
   std::vector<std::size_t> counts;
   for (const auto& term : output.terms)
     counts.push_back(static_cast<std::size_t>(std::count_if(forms[term.activation].begin(), forms[term.activation].end(), [&](const Clause& c) {
-      return std::any_of(c.begin(), c.end(), [&](Slot s) { return p.memberships[s - Program::first_membership].input == input; });
+      return std::any_of(c.begin(), c.end(), [&](Slot s) { return p.memberships[s - FuzzcForm::first_membership].input == input; });
     })));
   return counts;
 }
 
-bool renames(const std::vector<Form>& forms, const Program::Output& a, const Program::Output& b, const std::vector<Slot>& partner) {
+bool renames(const std::vector<Form>& forms, const FuzzcForm::Output& a, const FuzzcForm::Output& b, const std::vector<Slot>& partner) {
   for (std::size_t k = 0; k < a.terms.size(); ++k) {
     Form mapped = forms[a.terms[k].activation];
     for (auto& clause : mapped) {
@@ -92,7 +92,7 @@ bool renames(const std::vector<Form>& forms, const Program::Output& a, const Pro
   return true;
 }
 
-std::optional<std::vector<Slot>> find_partner(const Program& p, const std::vector<Form>& forms, const Program::Output& a, const Program::Output& b) {
+std::optional<std::vector<Slot>> find_partner(const FuzzcForm& p, const std::vector<Form>& forms, const FuzzcForm::Output& a, const FuzzcForm::Output& b) {
   if (a.terms.size() != b.terms.size() || !same_number(a.default_value, b.default_value)) return std::nullopt;
   for (std::size_t k = 0; k < a.terms.size(); ++k)
     if (!same_number(a.terms[k].value, b.terms[k].value)) return std::nullopt;
@@ -100,7 +100,7 @@ std::optional<std::vector<Slot>> find_partner(const Program& p, const std::vecto
   auto to = inputs_read(p, forms, b);
   if (from.size() != to.size() || from.size() > max_inputs) return std::nullopt;
   std::vector<std::vector<Slot>> terms_of(p.inputs.size());
-  for (std::size_t m = 0; m < p.memberships.size(); ++m) terms_of[p.memberships[m].input].push_back(Program::membership_slot(m));
+  for (std::size_t m = 0; m < p.memberships.size(); ++m) terms_of[p.memberships[m].input].push_back(FuzzcForm::membership_slot(m));
   std::vector<std::vector<std::size_t>> signature_a(p.inputs.size()), signature_b(p.inputs.size());
   for (const auto i : from) signature_a[i] = signature(p, forms, a, i);
   for (const auto i : to) signature_b[i] = signature(p, forms, b, i);
@@ -126,7 +126,7 @@ std::optional<std::vector<Slot>> find_partner(const Program& p, const std::vecto
 
 }  // namespace
 
-std::optional<MirroredOutputs> find_mirrored_outputs(const Program& program) {
+std::optional<MirroredOutputs> find_mirrored_outputs(const FuzzcForm& program) {
   if (conjunction_specs[program.operators.conjunction].keyword != "min" || aggregation_specs[program.operators.aggregation].keyword != "max")
     return std::nullopt;
   const auto forms = normal_forms(program);

@@ -5,11 +5,12 @@
 namespace fuzzy {
 
 SystemEvaluator::SystemEvaluator(const System& system) : inputs_(system.inputs.size()), outputs_(system.outputs.size()) {
-  if (system.semantics == Semantics::fuzzc) {
-    fuzzc_.emplace(compile_fuzzc(system));
+  const SystemProgram program = compile(system);
+  if (program.semantics == Semantics::fuzzc) {
+    fuzzc_.emplace(program);
     return;
   }
-  program_ = std::make_shared<const SystemProgram>(compile(system));
+  program_ = std::make_shared<const SystemProgram>(program);
   state_ = initial_state(*program_);
 }
 

@@ -3,6 +3,8 @@
 
 #include "fuzzy/engine/system_program.hpp"
 
+#include "ir/lower_fuzzc.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -41,10 +43,13 @@ class Lowering {
     p_.source = system.source;
     p_.semantics = system.semantics;
     p_.tolerance = system.tolerance;
-    for (const SystemInput& in : system.inputs) p_.inputs.push_back({in.name, in.low, in.high, in.lock_range});
+    if (!system.blocks.empty()) p_.conjunction = system.blocks.front().conjunction;
+    for (const SystemInput& in : system.inputs) p_.inputs.push_back({in.name, in.low, in.high, in.lock_range, in.unit, in.origin});
     for (const SystemOutput& out : system.outputs) {
       SystemProgram::Output o;
       o.name = out.name;
+      o.unit = out.unit;
+      o.origin = out.origin;
       o.enabled = out.enabled;
       o.low = out.low;
       o.high = out.high;
@@ -346,7 +351,13 @@ class Lowering {
 
 int SystemProgram::samples(const Output& output) noexcept { return output.defuzzifier.resolution; }
 
-SystemProgram compile(const System& system) { return Lowering(system).run(); }
+SystemProgram lower(const System& system) { return system.semantics == Semantics::fuzzc ? lower_fuzzc(system) : Lowering(system).run(); }
+
+SystemProgram compile(const System& system) {
+  SystemProgram program = lower(system);
+  for (const Pass& pass : passes()) program = pass.run(std::move(program));
+  return program;
+}
 
 ProgramState initial_state(const SystemProgram& program) {
   return {std::vector<double>(program.outputs.size(), std::nan("")), std::vector<double>(program.outputs.size(), std::nan(""))};

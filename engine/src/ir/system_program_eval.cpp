@@ -67,7 +67,7 @@ void evaluate(const SystemProgram& p, std::span<const double> inputs, ProgramSta
   const std::span<double> locked(slots.data() + n, inputs.size());
   for (std::size_t i = 0; i < inputs.size(); ++i)
     locked[i] = p.inputs[i].lock_range ? lock_to_range(inputs[i], p.inputs[i].low, p.inputs[i].high) : inputs[i];
-  const TermContext context{p.tolerance, locked, state.values};
+  const TermContext context{p.tolerance, locked, state.values, p.semantics};
   const Tolerance& q = p.tolerance;
   std::vector<std::vector<double>> ranked(p.rankings.size());  // each ranking's places, at its first rank instruction
   for (std::size_t s = 0; s < n; ++s) {

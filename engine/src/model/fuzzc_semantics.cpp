@@ -45,30 +45,38 @@ double fuzzc_membership(const Term& term, double x) {
   return membership(shape.ramps(std::span(b.data(), shape.arity)), x);
 }
 
-Range fuzzc_extent(const SystemInput& input) {
-  const bool ranged = std::isfinite(input.low) && std::isfinite(input.high);
-  Range range{ranged ? input.low : INFINITY, ranged ? input.high : -INFINITY};
-  for (const Term& t : input.terms)
+Range fuzzc_extent(const SystemInput& input) { return fuzzc_extent(input.low, input.high, input.terms); }
+
+Range fuzzc_extent(double low, double high, std::span<const Term> terms) {
+  const bool ranged = std::isfinite(low) && std::isfinite(high);
+  Range range{ranged ? low : INFINITY, ranged ? high : -INFINITY};
+  for (const Term& t : terms)
     for (const double b : t.parameters) range.low = std::min(range.low, b), range.high = std::max(range.high, b);
   return range;
 }
 
 Operators fuzzc_operators(const System& system) {
+  const bool outputs = !system.outputs.empty();
+  return fuzzc_operators(system.blocks.empty() ? no_operator : system.blocks.front().conjunction,
+                         outputs ? system.outputs.front().aggregation : no_operator,
+                         outputs ? system.outputs.front().defuzzifier.spec : no_operator);
+}
+
+Operators fuzzc_operators(std::size_t tnorm, std::size_t snorm, std::size_t defuzzifier) {
   Operators ops;
   const auto named = [](const auto& specs, auto matches) {
     for (std::size_t i = 0; i < specs.size(); ++i)
       if (matches(specs[i])) return i;
     throw std::logic_error("fuzzc semantics has no such operator");
   };
-  if (!system.blocks.empty()) {
-    const std::string_view conjunction = tnorm_specs()[system.blocks.front().conjunction].keyword;
+  if (tnorm != no_operator) {
+    const std::string_view conjunction = tnorm_specs()[tnorm].keyword;
     ops.conjunction = named(conjunction_specs, [&](const ConjunctionSpec& c) { return c.fll == conjunction; });
   }
-  if (!system.outputs.empty()) {
-    const SystemOutput& out = system.outputs.front();
-    const std::string_view aggregation = out.aggregation == no_operator ? "" : snorm_specs()[out.aggregation].keyword;
+  if (defuzzifier != no_operator) {
+    const std::string_view aggregation = snorm == no_operator ? "" : snorm_specs()[snorm].keyword;
     ops.aggregation = named(aggregation_specs, [&](const AggregationSpec& a) { return a.fll_disjunction == aggregation; });
-    const std::string_view weighted = weighted_defuzzifier_specs()[out.defuzzifier.spec].keyword;
+    const std::string_view weighted = weighted_defuzzifier_specs()[defuzzifier].keyword;
     ops.defuzzifier = named(defuzzifier_specs, [&](const DefuzzifierSpec& d) { return d.fll.substr(0, d.fll.find(' ')) == weighted; });
   }
   return ops;

@@ -1,6 +1,6 @@
 #pragma once
-// The in-process evaluator: runs a Program with no branch that depends on the
-// data. Memberships are min/max arithmetic, steps are grouped by depth and kind
+// The in-process evaluator of a program in fuzzc's semantics: runs its fuzzc
+// form (fuzzy/engine/fuzzc_form.hpp) with no branch that depends on the data. Memberships are min/max arithmetic, steps are grouped by depth and kind
 // into runs (one tight loop each, over index arrays), and "no rule fired" is a
 // vector select; its only branches are loops over the program. The results
 // equal the interpreter's bit for bit.
@@ -13,14 +13,15 @@
 #include <span>
 #include <vector>
 
-#include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 #include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzy {
 
 class Evaluator {
  public:
-  explicit Evaluator(const Program& program);
+  /// A compiled program (fuzzy::compile) in fuzzc's semantics; throws std::invalid_argument for any other.
+  explicit Evaluator(const SystemProgram& program);
 
   /// inputs: one per program input; outputs: one per program output (declaration order).
   void evaluate(std::span<const double> inputs, std::span<double> outputs) noexcept;
@@ -37,6 +38,7 @@ class Evaluator {
   };
 
  private:
+  explicit Evaluator(const FuzzcForm& form);
   using Kernel = void (*)(Evaluator&, const double* inputs, double* outputs) noexcept;
   template <std::size_t C, std::size_t A, std::size_t D>
   static void kernel(Evaluator& e, const double* inputs, double* outputs) noexcept;
@@ -62,7 +64,7 @@ class Evaluator {
 };
 
 /// Any System compiled to its IR and run in process: one in fuzzc's semantics by
-/// an Evaluator over its Program, any other by its SystemProgram's evaluator,
+/// an Evaluator, any other by its SystemProgram's evaluator,
 /// carrying the state (lock-previous) from one evaluation to the next. Either
 /// way the outputs equal the generated header's bit for bit. One object serves
 /// one thread at a time; copies share the compiled program and start from the

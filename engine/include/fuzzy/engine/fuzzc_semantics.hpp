@@ -5,6 +5,7 @@
 // System; the compiler, the exporters and the pictures read it through these.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "fuzzy/engine/operators.hpp"
@@ -29,8 +30,13 @@ struct FuzzcShape {
 /// A fuzzc-semantics input's extent: its range (if it has one) widened to hold
 /// every breakpoint, the breakpoints' span without one; beyond it each membership is constant.
 [[nodiscard]] Range fuzzc_extent(const SystemInput& input);
+/// The same of a range [low, high] (infinite: none) and terms.
+[[nodiscard]] Range fuzzc_extent(double low, double high, std::span<const Term> terms);
 
 /// The operators of a System in fuzzc's semantics, by the .fuzzy file's names.
 [[nodiscard]] Operators fuzzc_operators(const System& system);
+/// The same of a rule block's t-norm, an output's aggregation and weighted defuzzifier
+/// (into tnorm_specs, snorm_specs, weighted_defuzzifier_specs; no_operator: none given).
+[[nodiscard]] Operators fuzzc_operators(std::size_t tnorm, std::size_t snorm, std::size_t defuzzifier);
 
 }  // namespace fuzzy

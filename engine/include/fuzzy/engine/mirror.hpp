@@ -1,5 +1,5 @@
 #pragma once
-// Mirrored outputs: two outputs of a Program that compute one function of
+// Mirrored outputs: two outputs of a FuzzcForm that compute one function of
 // different memberships — the thesis's right and left wheels, whose rule maps
 // are each other's with vel_right for vel_left and the curvature's N and P
 // swapped. A header can then run one output's steps on pairs of memberships and
@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 namespace fuzzy {
 
@@ -18,7 +18,7 @@ struct MirroredOutputs {
   std::size_t second = 0;  ///< the output that takes lane 1
   /// Per slot: the slot that stands in for it in `second`'s computation. The
   /// constants stand for themselves; so does every slot `first` does not read.
-  std::vector<Program::Slot> partner;
+  std::vector<FuzzcForm::Slot> partner;
 };
 
 /// The first pair of outputs (in output order) for which a renaming of the
@@ -35,6 +35,6 @@ struct MirroredOutputs {
 /// nullopt when the operators are not min and max (rounding then depends on each
 /// output's own order), when no renaming fits, or when a normal form would grow
 /// past a few thousand clauses.
-[[nodiscard]] std::optional<MirroredOutputs> find_mirrored_outputs(const Program& program);
+[[nodiscard]] std::optional<MirroredOutputs> find_mirrored_outputs(const FuzzcForm& program);
 
 }  // namespace fuzzy

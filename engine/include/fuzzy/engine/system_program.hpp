@@ -17,6 +17,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fuzzy/engine/system.hpp"
@@ -65,6 +66,9 @@ struct SystemProgram {
     Slot fired = 0;
     std::size_t implication = no_operator;  ///< its block's, into tnorm_specs()
     std::uint32_t table = 0;        ///< integral defuzzifiers: into Output::tables
+    /// fuzzc's semantics, where an activation is one output term's: the rules it gathers, as
+    /// "line 72, Table 6: phi3 is Z and ..." (the header's comments name them).
+    std::vector<std::string> rules;
   };
 
   /// Highest and Lowest: a block's rules in the order they trigger (ranked_rules()).
@@ -78,10 +82,14 @@ struct SystemProgram {
     std::string name;
     double low = 0.0, high = 0.0;
     bool lock_range = false;
+    std::string unit;    ///< as the file gives it (fuzzc's semantics), else empty
+    std::string origin;  ///< where it is declared, "file:line"
   };
 
   struct Output {
     std::string name;
+    std::string unit;    ///< as for inputs
+    std::string origin;
     bool enabled = true;
     double low = 0.0, high = 0.0;
     bool lock_range = false;
@@ -102,6 +110,7 @@ struct SystemProgram {
   Semantics semantics = Semantics::fuzzylite;
   Tolerance tolerance;
   std::size_t rule_count = 0;
+  std::size_t conjunction = no_operator;  ///< the first rule block's, into tnorm_specs() (for descriptions)
   std::vector<Input> inputs;
   std::vector<Output> outputs;
   std::vector<Term> terms;  ///< every term an instruction or an activation names
@@ -126,7 +135,21 @@ struct SystemCompileError : std::runtime_error {
   std::string origin;
 };
 
-/// Compiles a system into the flat IR. Throws SystemCompileError.
+/// Lowers a system into the flat IR, the interpreter's evaluation unrolled in its
+/// order, before any pass. Throws SystemCompileError.
+[[nodiscard]] SystemProgram lower(const System& system);
+
+/// An IR → IR rewrite that leaves every output's bits as they were wherever its
+/// condition holds, and the program unchanged where it does not.
+struct Pass {
+  std::string_view name;
+  std::string_view exact_when;  ///< the condition under which it applies, in words
+  SystemProgram (*run)(SystemProgram program);
+};
+/// The passes compile() runs, in order (ir/passes/).
+[[nodiscard]] std::span<const Pass> passes();
+
+/// lower() and then every pass: what the evaluators and header writers read.
 [[nodiscard]] SystemProgram compile(const System& system);
 
 /// What an evaluation of a program carries to the next: each output's value

@@ -24,7 +24,7 @@ using codegen_detail::fast_math_guard;
 
 class CWriter : codegen_detail::Emitter {
  public:
-  CWriter(const Program& p, const CodegenOptions& o)
+  CWriter(const FuzzcForm& p, const CodegenOptions& o)
       : Emitter(p, o, zero_of(p, o), one_of(p, o), "NAN"), x_(prefix_of(p, o)), fixed_(o.scalar == "q15" || o.scalar == "q31") {
     if (o.scalar != "double" && o.scalar != "float" && !fixed_)
       throw CodegenError(fmt::format("unknown scalar type '{}'; use double, float, q15 or q31", o.scalar));
@@ -95,12 +95,12 @@ class CWriter : codegen_detail::Emitter {
   }
 
  private:
-  static std::string prefix_of(const Program& p, const CodegenOptions& o) { return o.name_space.empty() ? p.system : o.name_space; }
+  static std::string prefix_of(const FuzzcForm& p, const CodegenOptions& o) { return o.name_space.empty() ? p.system : o.name_space; }
   static bool fixed_of(const CodegenOptions& o) { return o.scalar == "q15" || o.scalar == "q31"; }
-  static std::string zero_of(const Program& p, const CodegenOptions& o) {
+  static std::string zero_of(const FuzzcForm& p, const CodegenOptions& o) {
     return fmt::format("(({}_{})0)", prefix_of(p, o), fixed_of(o) ? "acc_" : "scalar");
   }
-  static std::string one_of(const Program& p, const CodegenOptions& o) {
+  static std::string one_of(const FuzzcForm& p, const CodegenOptions& o) {
     return fixed_of(o) ? prefix_of(p, o) + "_ONE_" : "((" + prefix_of(p, o) + "_scalar)1)";
   }
 
@@ -123,7 +123,7 @@ class CWriter : codegen_detail::Emitter {
     if (!(s.half > 0)) s.half = 1;
     return s;
   }
-  [[nodiscard]] Scale output_scale(const Program::Output& output) const {
+  [[nodiscard]] Scale output_scale(const FuzzcForm::Output& output) const {
     if (defuzzifier_specs[p_.operators.defuzzifier].averages) {
       double low = INFINITY, high = -INFINITY;
       for (const auto& t : output.terms) low = std::min(low, t.value), high = std::max(high, t.value);
@@ -205,7 +205,7 @@ class CWriter : codegen_detail::Emitter {
   }
 
   /// (X - A) * K >> s: the ramp (x - anchor) * slope on the Q input.
-  [[nodiscard]] std::string fixed_ramp(const Ramp& r, const Program::Input& in, const std::string& x) const {
+  [[nodiscard]] std::string fixed_ramp(const Ramp& r, const FuzzcForm::Input& in, const std::string& x) const {
     const Scale s = scale_of(in.extent.low, in.extent.high);
     const double slope = r.slope * s.half;  // membership ONEs per input ONE
     const std::int64_t anchor = std::llround((r.anchor - s.centre) / s.half * static_cast<double>(one()));
@@ -230,20 +230,20 @@ class CWriter : codegen_detail::Emitter {
     line("  /* Memberships */");
     const auto read = slots_read();
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
-      if (!read[Program::membership_slot(m)]) continue;
+      if (!read[FuzzcForm::membership_slot(m)]) continue;
       const auto& mu = p_.memberships[m];
       const auto& input = p_.inputs[mu.input];
       const std::string x = "in->" + input.name;
       const bool one_edge = mu.ramps[0].anchor == mu.ramps[1].anchor && mu.ramps[0].slope == mu.ramps[1].slope;
       const std::string edge = one_edge ? fixed_ramp(mu.ramps[0], input, x)
                                         : fmt::format("{}_lo_({}, {})", x_, fixed_ramp(mu.ramps[0], input, x), fixed_ramp(mu.ramps[1], input, x));
-      line("  const {} {} = {}_mu_({});", a, names_[Program::membership_slot(m)], x_, edge);
+      line("  const {} {} = {}_mu_({});", a, names_[FuzzcForm::membership_slot(m)], x_, edge);
     }
     line("");
     line("  /* Rule strengths and activations, factored and shared */");
     for (std::size_t k = 0; k < p_.steps.size(); ++k) {
       const auto& step = p_.steps[k];
-      const auto code = step.kind == Program::StepKind::conjoin ? conjunction_specs[p_.operators.conjunction].fixed
+      const auto code = step.kind == FuzzcForm::StepKind::conjoin ? conjunction_specs[p_.operators.conjunction].fixed
                                                                 : aggregation_specs[p_.operators.aggregation].fixed;
       line("  const {} {} = {};", a, names_[p_.step_slot(k)],
            fmt::format(fmt::runtime(code), fmt::arg("a", names_[step.a]), fmt::arg("b", names_[step.b]), fmt::arg("lo", x_ + "_lo_"),
@@ -262,8 +262,8 @@ class CWriter : codegen_detail::Emitter {
         if (v != 0) products.push_back(fmt::format("(({} * {}) >> {})", names_[term.activation], integer(v), bits_ - 8));
         activations.push_back(names_[term.activation]);
       }
-      line("    const {} num = {};", a, pairwise_sum_text(products, names_[Program::zero_slot]));
-      line("    const {} den = {};", a, pairwise_sum_text(activations, names_[Program::zero_slot]));
+      line("    const {} num = {};", a, pairwise_sum_text(products, names_[FuzzcForm::zero_slot]));
+      line("    const {} den = {};", a, pairwise_sum_text(activations, names_[FuzzcForm::zero_slot]));
       const std::string value = defuzzifier.averages
                                     ? fmt::format(fmt::runtime(defuzzifier.fixed), fmt::arg("num", "num"), fmt::arg("den", "den"),
                                                   fmt::arg("div", x_ + "_div_"))
@@ -394,8 +394,8 @@ class CWriter : codegen_detail::Emitter {
     line("  /* Memberships */");
     const auto read = slots_read();
     for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      if (read[Program::membership_slot(m)])
-        line("  const {} {} = {};", s, names_[Program::membership_slot(m)],
+      if (read[FuzzcForm::membership_slot(m)])
+        line("  const {} {} = {};", s, names_[FuzzcForm::membership_slot(m)],
              membership(m, fmt::format("in->{}", p_.inputs[p_.memberships[m].input].name), lo, x_ + "_mu_"));
     line("");
     line("  /* Rule strengths and activations, factored and shared (lo = and, hi = or for min/max) */");
@@ -406,8 +406,8 @@ class CWriter : codegen_detail::Emitter {
     for (const auto& output : p_.outputs) {
       line("  {{ /* {}: {} */", output.name, defuzzifier_specs[p_.operators.defuzzifier].meaning);
       term_comments(output, "    ", "/*", " */");
-      line("    const {} num = {};", s, numerator(output, names_[Program::zero_slot]));
-      line("    const {} den = {};", s, denominator(output, names_[Program::zero_slot]));
+      line("    const {} num = {};", s, numerator(output, names_[FuzzcForm::zero_slot]));
+      line("    const {} den = {};", s, denominator(output, names_[FuzzcForm::zero_slot]));
       line("    out.{} = {}_fired_or_(den, {}, {});", output.name, x_,
            fmt::format(fmt::runtime(finish), fmt::arg("num", "num"), fmt::arg("den", "den"), fmt::arg("hi", hi), fmt::arg("tiny", tiny)),
            number(output.default_value));
@@ -453,6 +453,8 @@ class CWriter : codegen_detail::Emitter {
 
 }  // namespace
 
-std::string generate_c_header(const Program& program, const CodegenOptions& options) { return CWriter(program, options).header(); }
+namespace codegen_detail {
+std::string fuzzc_c_header(const FuzzcForm& form, const CodegenOptions& options) { return CWriter(form, options).header(); }
+}  // namespace codegen_detail
 
 }  // namespace fuzzy

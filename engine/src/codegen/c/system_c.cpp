@@ -481,6 +481,9 @@ class CSystemWriter {
 
 }  // namespace
 
-std::string generate_c_header(const SystemProgram& program, const CodegenOptions& options) { return CSystemWriter(program, options).header(); }
+std::string generate_c_header(const SystemProgram& program, const CodegenOptions& options) {
+  if (program.semantics == Semantics::fuzzc) return codegen_detail::fuzzc_c_header(fuzzc_form(program), options);
+  return CSystemWriter(program, options).header();
+}
 
 }  // namespace fuzzy

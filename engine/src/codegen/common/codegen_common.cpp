@@ -55,18 +55,18 @@ void fast_math_guard(std::string& out) {
          "#endif\n";
 }
 
-Emitter::Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan)
+Emitter::Emitter(const FuzzcForm& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan)
     : p_(program), o_(options), single_(options.scalar == "float"), nan_(std::move(nan)) {
   // Memberships are named INPUT_TERM (a suffix only where two would clash), steps tN.
   names_.assign(p_.slot_count(), "");
-  names_[Program::zero_slot] = std::move(zero);
-  names_[Program::one_slot] = std::move(one);
+  names_[FuzzcForm::zero_slot] = std::move(zero);
+  names_[FuzzcForm::one_slot] = std::move(one);
   std::set<std::string> taken;
   for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
     std::string name = fmt::format("{}_{}", p_.inputs[p_.memberships[m].input].name, p_.memberships[m].term);
-    if (!taken.insert(name).second) name = fmt::format("{}_{}", name, Program::membership_slot(m));
+    if (!taken.insert(name).second) name = fmt::format("{}_{}", name, FuzzcForm::membership_slot(m));
     taken.insert(name);
-    names_[Program::membership_slot(m)] = name;
+    names_[FuzzcForm::membership_slot(m)] = name;
   }
   for (std::size_t s = 0; s < p_.steps.size(); ++s) names_[p_.step_slot(s)] = fmt::format("t{}", s);
 }
@@ -101,13 +101,13 @@ std::string Emitter::membership(std::size_t m, const std::string& x, std::string
   return fmt::format("{}({})", mu, one_edge ? ramp(r[0], x) : fmt::format("{}({}, {})", lo, ramp(r[0], x), ramp(r[1], x)));
 }
 
-std::string Emitter::step(const Program::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const {
-  const auto code = s.kind == Program::StepKind::conjoin ? conjunction_specs[p_.operators.conjunction].code
+std::string Emitter::step(const FuzzcForm::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const {
+  const auto code = s.kind == FuzzcForm::StepKind::conjoin ? conjunction_specs[p_.operators.conjunction].code
                                                          : aggregation_specs[p_.operators.aggregation].code;
   return fmt::format(fmt::runtime(code), fmt::arg("a", names[s.a]), fmt::arg("b", names[s.b]), fmt::arg("lo", lo), fmt::arg("hi", hi));
 }
 
-void Emitter::term_comments(const Program::Output& output, std::string_view indent, std::string_view open, std::string_view close) {
+void Emitter::term_comments(const FuzzcForm::Output& output, std::string_view indent, std::string_view open, std::string_view close) {
   for (const auto& term : output.terms) {
     line("{}{} {} = {} <- {}{}", indent, open, term.name, number(term.value),
          term.rules.empty() ? "no rule" : fmt::format("{} rule{}:", term.rules.size(), term.rules.size() == 1 ? "" : "s"), close);
@@ -115,14 +115,14 @@ void Emitter::term_comments(const Program::Output& output, std::string_view inde
   }
 }
 
-std::string Emitter::numerator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
+std::string Emitter::numerator(const FuzzcForm::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
   std::vector<std::string> products;  // summed pairwise, as every fuzzc evaluator does
   for (const auto& term : output.terms)
     if (term.value != 0.0) products.push_back(fmt::format("{} * {}", names[term.activation], number(term.value)));
   return pairwise_sum_text(products, zero);
 }
 
-std::string Emitter::denominator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
+std::string Emitter::denominator(const FuzzcForm::Output& output, const std::string& zero, const std::vector<std::string>& names) const {
   std::vector<std::string> activations;
   for (const auto& term : output.terms) activations.push_back(names[term.activation]);
   return pairwise_sum_text(activations, zero);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fuzzy/engine/codegen.hpp"
-#include "fuzzy/engine/program.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 namespace fuzzy::codegen_detail {
 
@@ -25,12 +25,17 @@ void check_variable_name(const std::string& name, std::string_view what, const s
 /// (which GCC and clang announce by __FAST_MATH__), unless the user defines FUZZC_ALLOW_FAST_MATH.
 void fast_math_guard(std::string& out);
 
+/// The headers of a program in fuzzc's semantics, written from its fuzzc form
+/// (cpp/codegen.cpp, c/codegen_c.cpp): what generate_header and generate_c_header give for it.
+[[nodiscard]] std::string fuzzc_header(const FuzzcForm& form, const CodegenOptions& options);
+[[nodiscard]] std::string fuzzc_c_header(const FuzzcForm& form, const CodegenOptions& options);
+
 /// A generator's text and the names it gives the IR's values.
 class Emitter {
  public:
   /// `zero` and `one` spell the constants 0 and 1 of the scalar type; `nan`
   /// spells a quiet NaN.
-  Emitter(const Program& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan);
+  Emitter(const FuzzcForm& program, const CodegenOptions& options, std::string zero, std::string one, std::string nan);
 
  protected:
   template <class... Args>
@@ -46,16 +51,16 @@ class Emitter {
   /// The membership of slot m's term of `x`, with `lo` and `mu` naming the arithmetic.
   [[nodiscard]] std::string membership(std::size_t m, const std::string& x, std::string_view lo, std::string_view mu) const;
   /// One step's expression, with `lo` and `hi` naming the header's min and max.
-  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi) const { return step(s, lo, hi, names_); }
-  [[nodiscard]] std::string step(const Program::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const;
+  [[nodiscard]] std::string step(const FuzzcForm::Step& s, std::string_view lo, std::string_view hi) const { return step(s, lo, hi, names_); }
+  [[nodiscard]] std::string step(const FuzzcForm::Step& s, std::string_view lo, std::string_view hi, const std::vector<std::string>& names) const;
   /// The rules that conclude each term, as comments; and the pairwise sums of
   /// Σ act·value and Σ act of `output`.
-  void term_comments(const Program::Output& output, std::string_view indent, std::string_view open, std::string_view close);
+  void term_comments(const FuzzcForm::Output& output, std::string_view indent, std::string_view open, std::string_view close);
   /// Both over names_ unless given the slots' names.
-  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero) const { return numerator(output, zero, names_); }
-  [[nodiscard]] std::string numerator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
-  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero) const { return denominator(output, zero, names_); }
-  [[nodiscard]] std::string denominator(const Program::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
+  [[nodiscard]] std::string numerator(const FuzzcForm::Output& output, const std::string& zero) const { return numerator(output, zero, names_); }
+  [[nodiscard]] std::string numerator(const FuzzcForm::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
+  [[nodiscard]] std::string denominator(const FuzzcForm::Output& output, const std::string& zero) const { return denominator(output, zero, names_); }
+  [[nodiscard]] std::string denominator(const FuzzcForm::Output& output, const std::string& zero, const std::vector<std::string>& names) const;
   [[nodiscard]] std::string source_file() const;
   /// Per slot: whether the activations of `outputs` read it (directly or through other steps).
   [[nodiscard]] std::vector<bool> slots_read(const std::vector<std::size_t>& outputs) const;
@@ -63,7 +68,7 @@ class Emitter {
   /// IR but gets no line in a header (it would be an unused variable).
   [[nodiscard]] std::vector<bool> slots_read() const;
 
-  const Program& p_;
+  const FuzzcForm& p_;
   const CodegenOptions& o_;
   bool single_;
   std::vector<std::string> names_;  ///< per slot: memberships INPUT_TERM, steps tN, the constants

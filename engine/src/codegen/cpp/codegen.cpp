@@ -20,7 +20,7 @@ using codegen_detail::fast_math_guard;
 
 class Writer : codegen_detail::Emitter {
  public:
-  Writer(const Program& p, const CodegenOptions& o) : Emitter(p, o, "scalar(0)", "scalar(1)", "std::numeric_limits<scalar>::quiet_NaN()") {
+  Writer(const FuzzcForm& p, const CodegenOptions& o) : Emitter(p, o, "scalar(0)", "scalar(1)", "std::numeric_limits<scalar>::quiet_NaN()") {
     if (o.scalar != "double" && o.scalar != "float")
       throw CodegenError(fmt::format("unknown scalar type '{}' for C++; use double or float (fixed point is written as C)", o.scalar));
     ns_ = o.name_space.empty() ? p.system : o.name_space;
@@ -199,7 +199,7 @@ class Writer : codegen_detail::Emitter {
     line("  // Memberships");
     const auto read = slots_read();
     for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      if (read[Program::membership_slot(m)]) membership_line(m);
+      if (read[FuzzcForm::membership_slot(m)]) membership_line(m);
     line("");
     line("  // Rule strengths and activations, factored and shared (lo = and, hi = or for min/max)");
     for (std::size_t s = 0; s < p_.steps.size(); ++s) line("  const T {} = {};", names_[p_.step_slot(s)], step(p_.steps[s], "Ops::lo", "Ops::hi"));
@@ -218,12 +218,12 @@ class Writer : codegen_detail::Emitter {
 
   /// `const T name = ...;` for membership m, over the arithmetic Ops.
   void membership_line(std::size_t m) {
-    line("  const T {} = {};", names_[Program::membership_slot(m)],
+    line("  const T {} = {};", names_[FuzzcForm::membership_slot(m)],
          membership(m, fmt::format("in.{}", p_.inputs[p_.memberships[m].input].name), "Ops::lo", "Ops::mu"));
   }
 
   /// num, den and `assign` the defuzzified value, over type T with arithmetic Ops.
-  void defuzzify(const Program::Output& output, std::string_view type, std::string_view ops, const std::vector<std::string>& names,
+  void defuzzify(const FuzzcForm::Output& output, std::string_view type, std::string_view ops, const std::vector<std::string>& names,
                  std::string_view assign) {
     const auto zero = fmt::format("{}::splat(0)", ops);
     line("    const {} num = {};", type, numerator(output, zero, names));
@@ -248,16 +248,16 @@ class Writer : codegen_detail::Emitter {
     const auto unpaired = slots_read(others);
     std::vector<bool> computed(p_.slot_count(), false);  // the scalar memberships needed
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
-      const auto slot = Program::membership_slot(m);
+      const auto slot = FuzzcForm::membership_slot(m);
       if (paired[slot]) computed[slot] = computed[mirror.partner[slot]] = true;
       if (unpaired[slot]) computed[slot] = true;
     }
     std::vector<std::string> pair_names(p_.slot_count());
-    pair_names[Program::zero_slot] = "pairs::splat(0)";
-    pair_names[Program::one_slot] = "pairs::splat(1)";
+    pair_names[FuzzcForm::zero_slot] = "pairs::splat(0)";
+    pair_names[FuzzcForm::one_slot] = "pairs::splat(1)";
     std::vector<std::string> renamed;
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
-      const auto slot = Program::membership_slot(m);
+      const auto slot = FuzzcForm::membership_slot(m);
       const auto partner = mirror.partner[slot];
       pair_names[slot] = partner == slot ? names_[slot] + "_both" : fmt::format("{}_and_{}", names_[slot], names_[partner]);
       if (paired[slot] && partner != slot) renamed.push_back(fmt::format("{} -> {}", names_[slot], names_[partner]));
@@ -289,10 +289,10 @@ class Writer : codegen_detail::Emitter {
     line("  using Ops = lanes;");
     line("  using T = scalar;");
     for (std::size_t m = 0; m < p_.memberships.size(); ++m)
-      if (computed[Program::membership_slot(m)]) membership_line(m);
+      if (computed[FuzzcForm::membership_slot(m)]) membership_line(m);
     line("");
     for (std::size_t m = 0; m < p_.memberships.size(); ++m) {
-      const auto slot = Program::membership_slot(m);
+      const auto slot = FuzzcForm::membership_slot(m);
       const auto lanes = fmt::format("{}, {}", names_[slot], names_[mirror.partner[slot]]);
       if (paired[slot]) line("  const pair {} = pair{{{}}};", pair_names[slot], single_ ? fmt::format("{}, {}", lanes, lanes) : lanes);
     }
@@ -379,6 +379,8 @@ class Writer : codegen_detail::Emitter {
 
 }  // namespace
 
-std::string generate_header(const Program& program, const CodegenOptions& options) { return Writer(program, options).header(); }
+namespace codegen_detail {
+std::string fuzzc_header(const FuzzcForm& form, const CodegenOptions& options) { return Writer(form, options).header(); }
+}  // namespace codegen_detail
 
 }  // namespace fuzzy

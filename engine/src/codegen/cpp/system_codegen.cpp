@@ -759,6 +759,9 @@ class SystemWriter {
 
 }  // namespace
 
-std::string generate_header(const SystemProgram& program, const CodegenOptions& options) { return SystemWriter(program, options).header(); }
+std::string generate_header(const SystemProgram& program, const CodegenOptions& options) {
+  if (program.semantics == Semantics::fuzzc) return codegen_detail::fuzzc_header(fuzzc_form(program), options);
+  return SystemWriter(program, options).header();
+}
 
 }  // namespace fuzzy

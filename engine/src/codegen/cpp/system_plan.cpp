@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fuzzy/engine/codegen.hpp"
+#include "fuzzy/engine/fuzzc_form.hpp"
 
 #include "common/system_code.hpp"
 #include "cpp/system_samples.hpp"
@@ -77,6 +78,7 @@ HeaderPlan plan_header(const SystemProgram& p, const Spelling& spelling, const s
 namespace fuzzy {
 
 std::string describe_header_plan(const SystemProgram& p, const CodegenOptions& options) {
+  if (p.semantics == Semantics::fuzzc) return dump(fuzzc_form(p));
   using Op = SystemProgram::Op;
   using Slot = SystemProgram::Slot;
   using system_code::no_partner;

@@ -1,27 +1,23 @@
 #pragma once
-// The flat IR of a System in fuzzc's semantics (Semantics::fuzzc), compiled into a straight-line program over one array of
-// values. Slots 0 and 1 hold the constants 0 and 1, then one slot per input term's
-// membership, then one per step; each step combines two earlier slots with the
-// conjunction or the aggregation. Each output term's activation is a slot.
-// Every evaluator and generator reads this and nothing else.
-//
-// With min and max (a distributive lattice) the activations are factored
-// — max(min(a, x), min(a, y)) = min(a, max(x, y)) holds exactly in floating
-// point — and common subexpressions are shared, across outputs too. With other
-// operators rounding depends on order, so each rule is folded over its inputs
-// in declaration order and each activation over its rules in file order,
-// exactly as the interpreter does. Either way the result equals the
-// interpreter's bit for bit.
+// A program in fuzzc's semantics read in the thesis's terms, for the header
+// writers that write fuzzc's own code (and the mirrored-outputs analysis):
+// the IR's slots renumbered as slot 0 and 1 the constants 0 and 1, then one
+// slot per input term's membership (its two ramps), then one per step, each
+// combining two earlier slots with the conjunction or the aggregation; each
+// output term's activation is a slot, and each output the weighted average
+// of its terms. It is read off the one IR (fuzzy/engine/system_program.hpp)
+// after its passes, and adds nothing to it.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "fuzzy/engine/fuzzc_semantics.hpp"
+#include "fuzzy/engine/system_program.hpp"
 
 namespace fuzzy {
 
-struct Program {
+struct FuzzcForm {
   using Slot = std::uint32_t;
   static constexpr Slot zero_slot = 0;  ///< an output term no rule concludes
   static constexpr Slot one_slot = 1;   ///< a rule that tests no input
@@ -72,7 +68,7 @@ struct Program {
   [[nodiscard]] std::size_t slot_count() const noexcept { return first_membership + memberships.size() + steps.size(); }
 };
 
-/// The floating-point operations one evaluation of a program needs, counted as
+/// The floating-point operations one evaluation needs, counted as
 /// the generated code does them: a ramp is a multiply and, unless its anchor is
 /// 0, a subtraction; a membership adds a min of two distinct ramps and the
 /// clamp's two selects; each step is one operation; each output term adds a
@@ -83,13 +79,13 @@ struct OperationCount {
   std::size_t defuzzification = 0;
   [[nodiscard]] std::size_t total() const noexcept { return memberships + steps + defuzzification; }
 };
-[[nodiscard]] OperationCount count_operations(const Program& program);
+[[nodiscard]] OperationCount count_operations(const FuzzcForm& form);
 
-/// Compiles a System in fuzzc's semantics (Semantics::fuzzc) into the flat IR;
-/// throws std::invalid_argument for any other semantics.
-[[nodiscard]] Program compile_fuzzc(const System& system);
+/// The fuzzc form of a compiled program in fuzzc's semantics (Semantics::fuzzc);
+/// throws std::invalid_argument for any other.
+[[nodiscard]] FuzzcForm fuzzc_form(const SystemProgram& program);
 
-/// The program as text, one line per slot: for people and golden files.
-[[nodiscard]] std::string dump(const Program& program);
+/// The form as text, one line per slot: for people and golden files.
+[[nodiscard]] std::string dump(const FuzzcForm& form);
 
 }  // namespace fuzzy
