@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(fuzzc VERSION 0.3.0 LANGUAGES CXX C
+project(fuzzc VERSION 0.4.0 LANGUAGES CXX C
         DESCRIPTION "Fuzzy rule maps: a DSL, a reference engine and a rule compiler")
 
 # Release unless the user asks otherwise: the evaluators are what this project is about.

@@ -1,7 +1,7 @@
 # fuzzc_describe_build(TARGET <target>)
 #
 # Tells <target>'s sources what build they are part of, for --version and for
-# the benchmarks' context: FUZZC_VERSION ("0.3.0"), FUZZC_COMPILER ("GNU
+# the benchmarks' context: FUZZC_VERSION ("0.4.0"), FUZZC_COMPILER ("GNU
 # 12.2.0"), FUZZC_BUILD_TYPE ("Release") and FUZZC_FLAGS, every flag the C++
 # sources of this project compile with (the configuration's flags and the
 # options added for the whole project, such as -ffp-contract=off).

@@ -11,7 +11,7 @@ set(FUZZC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzc)
 install(EXPORT fuzzcTargets NAMESPACE fuzzc:: DESTINATION ${FUZZC_INSTALL_CMAKEDIR} COMPONENT development)
 configure_package_config_file(cmake/templates/fuzzcConfig.cmake.in ${PROJECT_BINARY_DIR}/fuzzcConfig.cmake
                               INSTALL_DESTINATION ${FUZZC_INSTALL_CMAKEDIR})
-# 0.x: a minor version may break the API, so 0.3 accepts only 0.3.*.
+# 0.x: a minor version may break the API, so 0.4 accepts only 0.4.*.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/fuzzcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/fuzzcConfig.cmake ${PROJECT_BINARY_DIR}/fuzzcConfigVersion.cmake cmake/FuzzcGenerate.cmake
         DESTINATION ${FUZZC_INSTALL_CMAKEDIR} COMPONENT development)

@@ -5,6 +5,6 @@ project(fuzzc_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(fuzzc 0.3 CONFIG REQUIRED)
+find_package(fuzzc 0.4 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 fuzzc_generate(TARGET consumer RULES ${RULES})

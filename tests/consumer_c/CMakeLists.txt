@@ -6,6 +6,6 @@ set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 
-find_package(fuzzc 0.3 CONFIG REQUIRED)
+find_package(fuzzc 0.4 CONFIG REQUIRED)
 add_executable(consumer_c main.c)
 fuzzc_generate(TARGET consumer_c RULES ${RULES} LANG c)

@@ -6,6 +6,6 @@ project(fuzzc_consumer_fll LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(fuzzc 0.3 CONFIG REQUIRED)
+find_package(fuzzc 0.4 CONFIG REQUIRED)
 add_executable(consumer_fll main.cpp)
 fuzzc_generate(TARGET consumer_fll RULES ${RULES})

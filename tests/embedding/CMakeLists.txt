@@ -3,6 +3,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(fuzzc_embedding LANGUAGES CXX)
 
-find_package(fuzzc 0.3 CONFIG REQUIRED)
+find_package(fuzzc 0.4 CONFIG REQUIRED)
 add_executable(embedding main.cpp)
 target_link_libraries(embedding PRIVATE fuzzc::dsl fuzzc::engine)

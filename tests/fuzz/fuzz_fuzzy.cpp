@@ -67,6 +67,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const auto program = fuzzy::compile(*model);
   fuzzy::Evaluator evaluator(program);
+  // The IR as lowered, before its passes, run instruction by instruction.
+  const auto lowered = fuzzy::lower(*model);
+  fuzzy::ProgramState lowered_state = fuzzy::initial_state(lowered);
+  std::vector<double> slots;
   // Inputs from the file's own breakpoints, a little off them, and the special values.
   const double specials[] = {0.0, -0.0, 1e300, -1e300, INFINITY, -INFINITY, NAN};
   std::vector<double> x(model->inputs.size()), expected, got(model->outputs.size());
@@ -82,8 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     fuzzy::evaluate(system, x, state, trace);
     evaluator.evaluate(x, got);
+    fuzzy::evaluate(lowered, x, lowered_state, slots);
     for (std::size_t o = 0; o < got.size(); ++o)
-      if (!same_bits(got[o], trace.outputs[o])) std::abort();
+      if (!same_bits(got[o], trace.outputs[o]) || !same_bits(lowered_state.values[o], trace.outputs[o])) std::abort();
   }
   try {
     (void)fuzzy::generate_header(program, fuzzy::CodegenOptions{"", "double", "fuzz"});
