@@ -314,7 +314,7 @@ fuzzc_cli_test(compile_system_c_fixed_refused_function EXIT 1
   STDERR "approximation.fll:40:9: error: fixed point: output 'trueFx' concludes term 'fx', a Function"
   COMMAND $<TARGET_FILE:fuzzc> compile ${fuzzylite_examples}/takagi-sugeno/approximation.fll -o - --lang c --scalar q15)
 fuzzc_cli_test(compile_system_c_fixed_refused_power EXIT 1
-  STDERR "sugeno_tip_calculator.fis: error: fixed point: a rule raises a degree to the power 0.333"
+  STDERR "sugeno_tip_calculator.fis:89:2: error: fixed point: a rule raises a degree to the power 0.333.*\n +89 [|]  1.30   1.30,"
   COMMAND $<TARGET_FILE:fuzzc> compile ${octave_examples}/sugeno_tip_calculator.fis -o - --lang c --scalar q15)
 fuzzc_cli_test(compile_system_c_integrated_function EXIT 1
   STDERR "integrated_function.fll:8:1: error: output 'power' integrates term 'high', which reads the variables"

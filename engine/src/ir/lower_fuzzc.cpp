@@ -27,6 +27,7 @@ std::uint32_t index(std::size_t i) { return static_cast<std::uint32_t>(i); }
 Slot emit(SystemProgram& p, const SystemProgram::Instruction& instruction, std::string note = {}) {
   p.code.push_back(instruction);
   p.notes.push_back(std::move(note));
+  p.origins.push_back(instruction.op == Op::membership ? p.terms[instruction.index].origin : "");
   return index(p.code.size() - 1);
 }
 

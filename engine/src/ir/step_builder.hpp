@@ -32,6 +32,7 @@ class StepBuilder {
       it->second = static_cast<Slot>(program_.code.size());
       program_.code.push_back({kind.op, kind.spec, a, b});
       program_.notes.emplace_back();
+      program_.origins.emplace_back();  // a step may serve many rules
     }
     return it->second;
   }

@@ -85,6 +85,7 @@ class Lowering {
     rule_degrees_.resize(s_.blocks.size());
     for (std::size_t b = 0; b < s_.blocks.size(); ++b)
       if (s_.blocks[b].enabled) block(b);
+    rule_origin_.clear();
     for (std::size_t o = 0; o < s_.outputs.size(); ++o) {
       if (!s_.outputs[o].enabled) {
         p_.outputs[o].value = emit({Op::output, index(o)});  // it keeps its value
@@ -112,6 +113,8 @@ class Lowering {
     const Slot slot = static_cast<Slot>(p_.code.size());
     p_.code.push_back(instruction);
     p_.notes.emplace_back();
+    const bool term = instruction.op == Op::membership || instruction.op == Op::inverse;
+    p_.origins.push_back(term ? p_.terms[instruction.index].origin : rule_origin_);
     if (pure) seen_.emplace(key, slot);
     return slot;
   }
@@ -170,6 +173,7 @@ class Lowering {
 
   Slot degree(const RuleBlock& block, std::size_t r) {
     const SystemRule& rule = block.rules[r];
+    rule_origin_ = rule.origin;
     const Slot c = condition(block, rule, rule.nodes.size() - 1);
     return rule.weight == 1.0 ? c : op(Op::multiply, number(rule.weight), c);
   }
@@ -245,6 +249,7 @@ class Lowering {
   void trigger(std::size_t b, std::size_t r, Slot degree, Slot fired, std::string_view place = "") {
     const RuleBlock& block = s_.blocks[b];
     const SystemRule& rule = block.rules[r];
+    rule_origin_ = rule.origin;
     // The file's name without its folder: generated code must not depend on where it was built.
     const std::string origin = rule.origin.substr(rule.origin.find_last_of('/') == std::string::npos ? 0 : rule.origin.find_last_of('/') + 1);
     note(fired, fmt::format("{} fires{}: {}", origin.empty() ? fmt::format("rule {}", r + 1) : origin, place, rule_text(s_, rule, Grouping::needed)));
@@ -258,7 +263,7 @@ class Lowering {
       for (std::size_t h = c.hedges.size(); h-- > 0;)
         running = emit({Op::hedge, index(c.hedges[h].spec), running, 0, 0, c.hedges[h].exponent});
       SystemProgram::Output& o = p_.outputs[c.output];
-      o.activations.push_back({term(true, c.output, c.term), running, fired, block.implication, 0});
+      o.activations.push_back({term(true, c.output, c.term), running, fired, block.implication, 0, {}});
       o.any_fired = o.any_fired == never_ ? fired : op(Op::either, o.any_fired, fired);
       if (!tested_[c.output]) continue;
       Slot& acc = accumulated_[c.output][c.term];
@@ -339,6 +344,7 @@ class Lowering {
   const System& s_;
   SystemProgram p_;
   Slot zero_ = 0, never_ = 0;
+  std::string rule_origin_;  ///< the rule being lowered: its slots' origin
   std::vector<Slot> inputs_;
   std::vector<bool> tested_;                     ///< per output: whether a rule tests it (a chained system)
   std::vector<std::vector<Slot>> accumulated_;   ///< per output term: its activation so far (chained rules read it)

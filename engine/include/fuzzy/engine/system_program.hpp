@@ -119,6 +119,9 @@ struct SystemProgram {
   /// What a slot means to a reader ("Ambient is DARK", "rule 2 fires: if ..."), for the
   /// header's comments and the dump; empty where nothing needs saying. One per slot.
   std::vector<std::string> notes;
+  /// Where in the source each slot's value is written, "file:line[:col]" (a membership: its
+  /// term's; what a rule computes: the rule's), for diagnostics; empty where no one place is.
+  std::vector<std::string> origins;
   Slot any_rule_fired = 0;        ///< mask: some rule of the system fired (MATLAB's default)
   /// Whether an evaluation reads the state: lock-previous, a Function term
   /// reading an output, or a disabled output (which keeps its value).

@@ -196,6 +196,7 @@ P_INLINE_ P_acc_ P_fis_lom_(const P_acc_* mu, const P_acc_* x, int n, P_acc_ low
 })"},
 }};
 
+/// `origin` "file:line[:col]", or empty where the reason is in no one place (the file is named then).
 [[noreturn]] void refuse(const std::string& origin, const std::string& what) {
   throw CodegenError(fmt::format("fixed point: {}; write this system in double or float (--scalar double|float)", what), origin);
 }
@@ -247,7 +248,7 @@ Polyline clip(const Polyline& p, double low, double high) {
 FixedPoint::FixedPoint(const SystemProgram& program, int bits) : p_(program), bits_(bits) {
   for (const auto& in : p_.inputs) {
     if (!std::isfinite(in.low) || !std::isfinite(in.high) || !(in.low < in.high))
-      refuse(p_.source, fmt::format("input '{}' has no finite range to scale to integers", in.name));
+      refuse(in.origin, fmt::format("input '{}' has no finite range to scale to integers", in.name));
     inputs_.push_back({(in.low + in.high) / 2, (in.high - in.low) / 2});
   }
   infer();  // first: a term that is the reason is named at its line
@@ -264,7 +265,7 @@ void FixedPoint::scale_outputs() {
     const auto include = [&](double lo, double hi) { low = std::min(low, lo), high = std::max(high, hi); };
     if (integral(out)) {
       if (!std::isfinite(out.low) || !std::isfinite(out.high))
-        refuse(p_.source, fmt::format("output '{}' has no finite range to scale to integers", out.name));
+        refuse(out.origin, fmt::format("output '{}' has no finite range to scale to integers", out.name));
       include(out.low, out.high);
     }
     double positive = 0, negative = 0;
@@ -345,19 +346,19 @@ void FixedPoint::infer() {
         // close as that, a whole exponent (products differ from pow() by their rounding only).
         const bool whole_power = name == "power" && k.value >= 1 && k.value <= 16 && std::abs(k.value - std::round(k.value)) < 1e-9;
         if (!find(fixed_hedges, name) && !whole_power)
-          refuse(p_.source, name == "power" ? fmt::format("a rule raises a degree to the power {}, which fixed point does not compute", shortest(k.value))
+          refuse(p_.origins[s], name == "power" ? fmt::format("a rule raises a degree to the power {}, which fixed point does not compute", shortest(k.value))
                                             : fmt::format("the hedge '{}' takes a square root, which fixed point does not compute", name));
         v = {Kind::degree, 0};
         break;
       }
       case Op::tnorm:
         if (!find(fixed_tnorms, tnorm_specs()[k.index].keyword))
-          refuse(p_.source, fmt::format("the t-norm {} has no fixed-point form", tnorm_specs()[k.index].keyword));
+          refuse(p_.origins[s], fmt::format("the t-norm {} has no fixed-point form", tnorm_specs()[k.index].keyword));
         v = {Kind::degree, 0};
         break;
       case Op::snorm:
         if (!find(fixed_snorms, snorm_specs()[k.index].keyword))
-          refuse(p_.source, fmt::format("the s-norm {} has no fixed-point form", snorm_specs()[k.index].keyword));
+          refuse(p_.origins[s], fmt::format("the s-norm {} has no fixed-point form", snorm_specs()[k.index].keyword));
         v = {Kind::degree, 0};
         break;
       case Op::multiply: {

@@ -202,6 +202,7 @@ SystemProgram factor_lattice(SystemProgram p) {
   SystemProgram q = p;
   q.code.clear();
   q.notes.clear();
+  q.origins.clear();
   std::vector<Slot> renamed(p.code.size(), 0);
   const auto copy = [&](std::size_t s) {
     if (lattice.is_step(static_cast<Slot>(s)) && !read[s]) return;
@@ -210,6 +211,7 @@ SystemProgram factor_lattice(SystemProgram p) {
     renamed[s] = static_cast<Slot>(q.code.size());
     q.code.push_back(k);
     q.notes.push_back(p.notes[s]);
+    q.origins.push_back(p.origins[s]);
   };
   for (std::size_t s = 0; s < after_leaves; ++s) copy(s);
   StepBuilder steps(q);
