@@ -234,7 +234,7 @@ endif()
 
 # Each example's header, compiled strictly at -O2 by GCC and by clang: its
 # evaluate() holds no conditional jump but loop latches and the guards of the
-# C library calls it names (header_branch_free.cmake). Once, in the plain
+# C library calls it names (system_branch_free.cmake). Once, in the plain
 # build: they compile the headers themselves, without the build's flags.
 find_program(CLANGXX NAMES clang++ clang++-14)
 if(FUZZC_SANITIZE)
@@ -244,15 +244,15 @@ foreach(NAMESPACE IN LISTS header_namespaces)
   foreach(compiler IN ITEMS ${CMAKE_CXX_COMPILER} ${CLANGXX})
     get_filename_component(compiler_name ${compiler} NAME)
     add_test(NAME conformance.header_branch_free.${compiler_name}.${NAMESPACE}
-             COMMAND ${CMAKE_COMMAND} -DCXX=${compiler} -DHEADER=${header_of_${NAMESPACE}} -DNS=${NAMESPACE}
+             COMMAND ${CMAKE_COMMAND} -DCOMPILER=${compiler} -DHEADER=${header_of_${NAMESPACE}} -DNS=${NAMESPACE}
                      -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/branch_free/${compiler_name}_${NAMESPACE}.o
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_branch_free.cmake)
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/system_branch_free.cmake)
   endforeach()
 endforeach()
 
 # Each C99 header (through its wrapper, which calls all of it) compiled by clang as strict
 # C99 too: the library above is GCC's. Once, in the plain build.
-# And each one's evaluate held to the branch-free test by GCC and clang (c_header_branch_free.cmake).
+# And each one's evaluate held to the same branch-free test by GCC and clang.
 find_program(CLANG NAMES clang clang-14)
 if(CLANG AND NOT FUZZC_SANITIZE)
   foreach(PREFIX IN LISTS c_header_prefixes)
@@ -261,9 +261,9 @@ if(CLANG AND NOT FUZZC_SANITIZE)
     foreach(compiler IN ITEMS ${CMAKE_C_COMPILER} ${CLANG})
       get_filename_component(compiler_name ${compiler} NAME)
       add_test(NAME conformance.c_header_branch_free.${compiler_name}.${PREFIX}
-               COMMAND ${CMAKE_COMMAND} -DCC=${compiler} -DHEADER=${c_header_of_${PREFIX}} -DNS=${PREFIX}
+               COMMAND ${CMAKE_COMMAND} -DCOMPILER=${compiler} -DLANG=c -DHEADER=${c_header_of_${PREFIX}} -DNS=${PREFIX}
                        -DOBJECT=${CMAKE_CURRENT_BINARY_DIR}/c_branch_free/${compiler_name}_${PREFIX}.o
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/c_header_branch_free.cmake)
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/system_branch_free.cmake)
     endforeach()
   endforeach()
 endif()
