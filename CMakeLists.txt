@@ -50,6 +50,7 @@ include(FuzzcManualPage)
 add_subdirectory(engine)
 add_subdirectory(dsl)
 add_subdirectory(plant)
+add_subdirectory(tune)
 include(FuzzcPackage)
 
 # The literal transcription of the thesis's Anexo B: the tests' oracle, and a benchmark entry.

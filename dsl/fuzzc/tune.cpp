@@ -1,29 +1,20 @@
 // fuzzc tune FILE.fuzzy --vary ...: a vehicle controller's numbers searched
 // with NLopt on the nonlinear plant, the rules kept as they are.
 //
-// A candidate is FILE's text with new numbers in place, loaded like any file
-// (in any semantics) and run by the in-process evaluator (fuzzy::SystemEvaluator):
-// it reads the IR, so a candidate changes without recompiling, and it equals
-// the generated header bit for bit (tests/engine), so the scores hold for the
-// header too.
+// The search itself is tune/ (fuzzy::tune): here, its options and what it writes.
 
 #include <fmt/format.h>
-
-#include <nlopt.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <thread>
 
 #include "cli.hpp"
-#include "fuzzy/dsl/formatter.hpp"
 #include "fuzzy/dsl/parameters.hpp"
 #include "fuzzy/dsl/parse.hpp"
 #include "fuzzy/engine/evaluator.hpp"
-#include "fuzzy/plant/holding.hpp"
-#include "fuzzy/plant/parallel.hpp"
+#include "fuzzy/tune/report.hpp"
 
 namespace fuzzc {
 
@@ -96,233 +87,8 @@ output:
 
 namespace {
 
-namespace plant = fuzzy::plant;
 using fuzzy::dsl::NumberSite;
-
-/// One parameter: a factor on some numbers of the file.
-struct Group {
-  std::string name;
-  std::vector<std::size_t> sites;
-  double low = 0.25, high = 4.0;
-};
-
-/// Where the vehicle's signals sit in the model's inputs and outputs.
-struct Wiring {
-  std::array<std::size_t, 5> inputs{};  ///< in WheelInputs order
-  std::array<std::size_t, 2> outputs{};  ///< e_right, e_left
-};
-
-Wiring wiring_of(const fuzzy::System& model, const std::string& path) {
-  constexpr std::array<std::string_view, 5> inputs{"phi3", "phi3_dot", "vel_right", "vel_left", "curv"};
-  constexpr std::array<std::string_view, 2> outputs{"e_right", "e_left"};
-  Wiring w;
-  const auto fail = [&](const std::string& why) {
-    fmt::print(stderr, "{}: error: {}; tune drives the vehicle: its controller reads phi3, phi3_dot, vel_right, vel_left and curv "
-                       "and sets e_right and e_left\n", path, why);
-    throw InputError(path);
-  };
-  if (model.inputs.size() != inputs.size())
-    fail(fmt::format("it reads {} input{}", model.inputs.size(), model.inputs.size() == 1 ? "" : "s"));
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const auto at = model.input_index(inputs[i]);
-    if (!at) fail(fmt::format("no input '{}'", inputs[i]));
-    w.inputs[i] = *at;
-  }
-  for (std::size_t o = 0; o < outputs.size(); ++o) {
-    const auto at = model.output_index(outputs[o]);
-    if (!at) fail(fmt::format("no output '{}'", outputs[o]));
-    w.outputs[o] = *at;
-  }
-  return w;
-}
-
-/// A candidate's controller: the evaluator of its program, wired to the vehicle.
-class Controller {
- public:
-  Controller(fuzzy::SystemEvaluator evaluator, Wiring wiring)
-      : evaluator_(std::move(evaluator)), wiring_(wiring), in_(evaluator_.input_count()), out_(evaluator_.output_count()) {}
-
-  std::array<double, 2> operator()(const plant::WheelInputs& w) {
-    const std::array<double, 5> signals{w.phi3, w.phi3_dot, w.vel_right, w.vel_left, w.curv};
-    for (std::size_t i = 0; i < signals.size(); ++i) in_[wiring_.inputs[i]] = signals[i];
-    evaluator_.evaluate(in_, out_);
-    return {out_[wiring_.outputs[0]], out_[wiring_.outputs[1]]};
-  }
-  void batch(std::size_t n, const std::array<const double*, 5>& in, const std::array<double*, 2>& out) {
-    for (std::size_t r = 0; r < n; ++r) {
-      const auto e = (*this)({in[0][r], in[1][r], in[2][r], in[3][r], in[4][r]});
-      out[0][r] = e[0];
-      out[1][r] = e[1];
-    }
-  }
-
- private:
-  fuzzy::SystemEvaluator evaluator_;
-  Wiring wiring_;
-  std::vector<double> in_, out_;
-};
-
-struct Settings {
-  std::vector<double> users{0.8, 1.0, 1.2};
-  double bd = plant::bd_anexo_b;
-  plant::HoldingTest test;
-  bool held_torque = true;
-  double lean_weight = 0.1, voltage_weight = 0.01, tracking_weight = 0.1, chatter_weight = 1e-4;
-  int digits = 3;
-  double torque_target = INFINITY;  ///< N·m: held torque beyond it earns nothing
-};
-
-/// How one user fares under a candidate.
-struct UserScore {
-  bool standing = false;     ///< through the thesis scenario
-  double peak_lean = 0;      ///< max |phi1 + phi3| in it (the trunk from vertical), rad
-  double peak_trunk = 0;     ///< max |phi1| in it (the trunk against the frame), rad
-  double integral = 0;       ///< of |phi1| + |phi3| over it, rad·s
-  double tracking = 0;       ///< of |vel_right| + |vel_left| over it, rad
-  double chatter = 0;        ///< sum of |e[k] - e[k-1]| over it and both motors, V
-  double peak_voltage = 0;   ///< max |e| in it, V
-  double held = std::nan("");  ///< the largest constant torque held, N·m (when it was searched)
-};
-
-struct Score {
-  double value = -2000;  ///< what the search maximises
-  std::vector<UserScore> users;
-  [[nodiscard]] double worst_held() const {
-    double worst = users.empty() ? std::nan("") : INFINITY;
-    for (const auto& u : users) worst = std::isnan(u.held) ? u.held : std::min(worst, u.held);
-    return worst;
-  }
-};
-
-/// The search's view of the file: its numbers, the groups, and the score of any factors.
-class Tuning {
- public:
-  Tuning(fuzzy::dsl::Source source, std::vector<NumberSite> sites, std::vector<Group> groups, Settings settings, Wiring wiring)
-      : source_(std::move(source)), sites_(std::move(sites)), groups_(std::move(groups)), settings_(std::move(settings)), wiring_(wiring) {
-    for (const double q : settings_.users) people_.push_back(plant::thesis_parameters(q, settings_.bd));
-  }
-
-  [[nodiscard]] const std::vector<Group>& groups() const noexcept { return groups_; }
-  [[nodiscard]] const std::vector<NumberSite>& sites() const noexcept { return sites_; }
-
-  /// Each site's text under `factors` (one per group): rounded as written.
-  [[nodiscard]] std::vector<std::string> texts(const std::vector<double>& factors) const {
-    std::vector<std::string> out;
-    for (const auto& s : sites_) out.push_back(s.number.text);
-    for (std::size_t g = 0; g < groups_.size(); ++g)
-      for (const std::size_t s : groups_[g].sites) out[s] = fuzzy::dsl::rounded_text(sites_[s].number.value * factors[g], settings_.digits);
-    return out;
-  }
-
-  /// The file as it would be written under `factors`, in the canonical layout.
-  [[nodiscard]] std::string text(const std::vector<double>& factors) const {
-    const fuzzy::dsl::Source tuned{source_.name, fuzzy::dsl::with_numbers(source_, sites_, texts(factors))};
-    fuzzy::dsl::Diagnostics ignored;
-    const auto file = fuzzy::dsl::parse(tuned, ignored);
-    return file ? fuzzy::dsl::formatted(*file, tuned) : tuned.text;
-  }
-
-  /// The peak leans the constraint compares with (FILE's own controller's).
-  void set_reference(const Score& s) { reference_ = s.users; }
-
-  /// The score of `factors`; the held torque of every user, or (what the
-  /// objective needs) only of the weakest, the others' then lower bounds.
-  [[nodiscard]] Score score(const std::vector<double>& factors, bool every_user = false) const {
-    Score s;
-    const auto texts_now = texts(factors);
-    if (!ordered(texts_now)) return s;
-    fuzzy::dsl::Diagnostics diagnostics;
-    const auto system = fuzzy::dsl::load_system({source_.name, fuzzy::dsl::with_numbers(source_, sites_, texts_now)}, diagnostics);
-    if (!system) return s;
-    const fuzzy::SystemEvaluator program(*system);
-    s.users.resize(people_.size());
-    plant::parallel_for(people_.size(), [&](std::size_t u) { s.users[u] = scenario(program, people_[u], settings_.users[u]); });
-    double excess = 0, integral = 0, tracking = 0, chatter = 0, voltage = 0;
-    for (std::size_t u = 0; u < s.users.size(); ++u) {
-      excess += s.users[u].standing ? 0.0 : 1.0;
-      if (u < reference_.size())
-        excess += std::max(0.0, s.users[u].peak_lean - reference_[u].peak_lean) + std::max(0.0, s.users[u].peak_trunk - reference_[u].peak_trunk);
-      integral += s.users[u].integral / static_cast<double>(s.users.size());
-      tracking += s.users[u].tracking / static_cast<double>(s.users.size());
-      chatter += s.users[u].chatter / static_cast<double>(s.users.size());
-      voltage = std::max(voltage, s.users[u].peak_voltage);
-    }
-    if (excess > 0) {
-      s.value = -1000 - excess;
-      return s;
-    }
-    double held = 0;
-    if (settings_.held_torque) {
-      const auto torques = plant::held_torques(
-          people_, settings_.test, [&](const std::vector<plant::HoldingRun>& runs) { return spread(program, runs); }, !every_user);
-      for (std::size_t u = 0; u < torques.size(); ++u) s.users[u].held = torques[u];
-      held = std::min(s.worst_held(), settings_.torque_target);
-    }
-    s.value = held - settings_.lean_weight * integral - settings_.tracking_weight * tracking - settings_.chatter_weight * chatter -
-              settings_.voltage_weight * voltage;
-    return s;
-  }
-
- private:
-  /// Whether every output's singletons keep their order.
-  [[nodiscard]] bool ordered(const std::vector<std::string>& texts) const {
-    for (std::size_t i = 0; i < sites_.size(); ++i)
-      for (std::size_t j = i + 1; j < sites_.size(); ++j) {
-        if (sites_[i].kind != NumberSite::Kind::singleton || sites_[j].kind != NumberSite::Kind::singleton ||
-            sites_[i].variable != sites_[j].variable)
-          continue;
-        const double before = sites_[i].number.value - sites_[j].number.value;
-        const double after = std::strtod(texts[i].c_str(), nullptr) - std::strtod(texts[j].c_str(), nullptr);
-        if ((before < 0) != (after < 0) || (before > 0) != (after > 0)) return false;
-      }
-    return true;
-  }
-
-  [[nodiscard]] UserScore scenario(const fuzzy::SystemEvaluator& program, const plant::Parameters& p, double q) const {
-    Controller controller(program, wiring_);
-    plant::Trajectory t;
-    const plant::Scenario thesis = plant::thesis_scenario(q);
-    plant::run_nonlinear(p, thesis,
-                         [&](const plant::Vector6& x, double h, double f) { return controller(plant::wheel_inputs(x, h, f)); },
-                         settings_.test.conditions, t);
-    UserScore u;
-    u.standing = !t.fell_at && !t.diverged_at;
-    for (std::size_t k = 0; k < t.x.size(); ++k) {
-      const auto& x = t.x[k];
-      u.peak_lean = std::max(u.peak_lean, std::abs(x[0] + x[2]));
-      u.peak_trunk = std::max(u.peak_trunk, std::abs(x[0]));
-      u.integral += (std::abs(x[0]) + std::abs(x[2])) * plant::sample_time;
-      const plant::WheelInputs w = plant::wheel_inputs(x, thesis.h[k], thesis.f[k]);
-      u.tracking += (std::abs(w.vel_right) + std::abs(w.vel_left)) * plant::sample_time;
-      u.peak_voltage = std::max({u.peak_voltage, std::abs(t.u[k][0]), std::abs(t.u[k][1])});
-      if (k > 0) u.chatter += std::abs(t.u[k][0] - t.u[k - 1][0]) + std::abs(t.u[k][1] - t.u[k - 1][1]);
-    }
-    return u;
-  }
-
-  /// holds() over the cores: run i on thread i mod threads, each with its own evaluator.
-  [[nodiscard]] std::vector<char> spread(const fuzzy::SystemEvaluator& program, const std::vector<plant::HoldingRun>& runs) const {
-    const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(runs.size(), 1));
-    std::vector<char> verdict(runs.size());
-    plant::parallel_for(threads, [&](std::size_t t) {
-      std::vector<plant::HoldingRun> mine;
-      for (std::size_t i = t; i < runs.size(); i += threads) mine.push_back(runs[i]);
-      Controller controller(program, wiring_);
-      const auto held = plant::holds(mine, [&](std::size_t n, const auto& in, const auto& out) { controller.batch(n, in, out); },
-                                     settings_.test);
-      for (std::size_t j = 0; j < mine.size(); ++j) verdict[t + j * threads] = held[j];
-    });
-    return verdict;
-  }
-
-  fuzzy::dsl::Source source_;
-  std::vector<NumberSite> sites_;
-  std::vector<Group> groups_;
-  Settings settings_;
-  Wiring wiring_;
-  std::vector<plant::Parameters> people_;
-  std::vector<UserScore> reference_;
-};
+using namespace fuzzy::tune;
 
 double number_option(const CommandLine& line, std::string_view option, double fallback) {
   const std::string text = line.value(option);
@@ -390,134 +156,8 @@ std::vector<Group> groups_of(const CommandLine& line, const std::vector<NumberSi
 }
 
 nlopt::algorithm algorithm_named(std::string_view option, const std::string& name, bool global) {
-  if (global && name == "crs2") return nlopt::GN_CRS2_LM;
-  if (global && name == "isres") return nlopt::GN_ISRES;
-  if (!global && name == "bobyqa") return nlopt::LN_BOBYQA;
-  if (!global && name == "cobyla") return nlopt::LN_COBYLA;
+  if (const auto algorithm = fuzzy::tune::algorithm_named(name, global)) return *algorithm;
   throw UsageError(fmt::format("tune: {} takes {}|none, not '{}'", option, global ? "crs2|isres" : "bobyqa|cobyla", name));
-}
-
-/// One evaluation, as the history keeps it.
-struct Visit {
-  std::string phase;
-  std::vector<double> factors;
-  Score score;
-};
-
-struct Search {
-  const Tuning* tuning = nullptr;
-  std::string phase;
-  std::vector<Visit> visits;
-  std::size_t best = 0;
-};
-
-double objective(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
-  auto& search = *static_cast<Search*>(data);
-  std::vector<double> factors;
-  for (const double v : x) factors.push_back(std::exp(v));
-  Score s = search.tuning->score(factors);
-  const double value = s.value;
-  search.visits.push_back({search.phase, std::move(factors), std::move(s)});
-  if (value > search.visits[search.best].score.value) search.best = search.visits.size() - 1;
-  return value;
-}
-
-void run_phase(Search& search, nlopt::algorithm algorithm, std::string phase, std::size_t evaluations, std::vector<double>& x,
-               const std::vector<Group>& groups) {
-  if (evaluations == 0) return;
-  nlopt::opt opt(algorithm, static_cast<unsigned>(x.size()));
-  std::vector<double> low, high;
-  for (const auto& g : groups) {
-    low.push_back(std::log(g.low));
-    high.push_back(std::log(g.high));
-  }
-  opt.set_lower_bounds(low);
-  opt.set_upper_bounds(high);
-  opt.set_max_objective(objective, &search);
-  opt.set_maxeval(static_cast<int>(evaluations));
-  // The numbers are written to a few digits: steps below that change nothing.
-  opt.set_xtol_abs(1e-4);
-  search.phase = std::move(phase);
-  double value = 0;
-  try {
-    opt.optimize(x, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // it stopped where rounding hides further progress; the best visit stands
-  }
-  x.clear();
-  for (const double f : search.visits[search.best].factors) x.push_back(std::log(f));
-}
-
-std::string held_text(double held, double upper) {
-  if (std::isnan(held)) return "-";
-  return held >= upper ? fmt::format(">= {:.0f}", upper) : fmt::format("{:.2f}", held);
-}
-
-std::string report(const std::string& file, const Tuning& tuning, const Settings& settings, const Search& search, const Score& before,
-                   const std::string& algorithms, double seconds) {
-  const auto& best = search.visits[search.best];
-  std::string out = fmt::format("# fuzzc tune {}\n\n", file);
-  out += fmt::format("{} parameters; {}; {} evaluations in {:.0f} s ({:.2f} a second, {} threads).\n", tuning.groups().size(), algorithms,
-                     search.visits.size(), seconds, static_cast<double>(search.visits.size()) / seconds,
-                     std::max(1u, std::thread::hardware_concurrency()));
-  out += fmt::format("Plant: nonlinear, 100 Hz, {} Runge-Kutta steps a sample, |e| <= {} V, bd = {}; users q = {}.\n",
-                     settings.test.conditions.substeps, settings.test.conditions.voltage_limit, settings.bd, fmt::join(settings.users, ", "));
-  out += fmt::format("Score: {}{:.3g} per rad·s of the thesis scenario's mean integral of |phi1| + |phi3|, {:.3g} per rad of that of "
-                     "|vel_right| + |vel_left|, {:.3g} per volt of its total variation of e, {:.3g} per volt of its peak |e|.\n\n",
-                     settings.held_torque ? fmt::format("the smallest torque held for {} s with every rung of {} N·m below it (to {} N·m{}) less ",
-                                                        settings.test.seconds, settings.test.step, settings.test.tolerance,
-                                                        std::isinf(settings.torque_target)
-                                                            ? ""
-                                                            : fmt::format("; counted up to {} N·m", settings.torque_target))
-                                          : "minus ",
-                     settings.lean_weight, settings.tracking_weight, settings.chatter_weight, settings.voltage_weight);
-  out += "## Best score over the search\n\n| evaluation | phase | score | smallest torque held [N·m] |\n|---:|---|---:|---:|\n";
-  double best_so_far = -INFINITY;
-  for (std::size_t i = 0; i < search.visits.size(); ++i) {
-    const auto& v = search.visits[i];
-    if (!(v.score.value > best_so_far)) continue;
-    best_so_far = v.score.value;
-    out += fmt::format("| {} | {} | {:.4f} | {} |\n", i + 1, v.phase, v.score.value,
-                       v.score.users.empty() ? "-" : held_text(v.score.worst_held(), settings.test.upper));
-  }
-  out += "\n## Parameters\n\n| parameter | factor | numbers (FILE → tuned) |\n|---|---:|---|\n";
-  const std::vector<double> ones(tuning.groups().size(), 1.0);
-  const auto was = tuning.texts(ones), now = tuning.texts(best.factors);
-  for (std::size_t g = 0; g < tuning.groups().size(); ++g) {
-    std::vector<std::string> changes;
-    for (const std::size_t s : tuning.groups()[g].sites) {
-      const std::string change = fmt::format("{} → {}", was[s], now[s]);
-      if (std::find(changes.begin(), changes.end(), change) == changes.end()) changes.push_back(change);
-    }
-    out += fmt::format("| {} | {:.4f} | {} |\n", tuning.groups()[g].name, best.factors[g], fmt::join(changes, ", "));
-  }
-  out += "\n## Users (FILE → tuned; the thesis scenario but for the torque held)\n\n"
-         "| q | torque held [N·m] | peak abs(phi1 + phi3) [rad] | peak abs(phi1) [rad] | ∫ abs(phi1) + abs(phi3) [rad·s] "
-         "| ∫ abs(vel_right) + abs(vel_left) [rad] | Σ abs(Δe) [V] | peak abs(e) [V] |\n|---:|---|---|---|---|---|---|---|\n";
-  for (std::size_t u = 0; u < best.score.users.size(); ++u) {
-    const auto &a = before.users[u], &b = best.score.users[u];
-    out += fmt::format("| {} | {} → {} | {:.4f} → {:.4f} | {:.4f} → {:.4f} | {:.4f} → {:.4f} | {:.3f} → {:.3f} | {:.0f} → {:.0f} | {:.2f} → {:.2f} |\n",
-                       settings.users[u], held_text(a.held, settings.test.upper), held_text(b.held, settings.test.upper), a.peak_lean,
-                       b.peak_lean, a.peak_trunk, b.peak_trunk, a.integral, b.integral, a.tracking, b.tracking, a.chatter, b.chatter,
-                       a.peak_voltage, b.peak_voltage);
-  }
-  return out;
-}
-
-std::string history_csv(const Tuning& tuning, const Search& search) {
-  std::string out = "evaluation,phase,score,best,smallest_held";
-  for (const auto& g : tuning.groups()) out += fmt::format(",\"{}\"", g.name);
-  out += '\n';
-  double best = -INFINITY;
-  for (std::size_t i = 0; i < search.visits.size(); ++i) {
-    const auto& v = search.visits[i];
-    best = std::max(best, v.score.value);
-    out += fmt::format("{},{},{:.17g},{:.17g},{}", i + 1, v.phase, v.score.value, best,
-                       v.score.users.empty() ? std::string("nan") : fmt::format("{:.17g}", v.score.worst_held()));
-    for (const double f : v.factors) out += fmt::format(",{:.17g}", f);
-    out += '\n';
-  }
-  return out;
 }
 
 }  // namespace
@@ -566,7 +206,13 @@ int run_tune(Args args) {
     throw InputError(path);
   }
   const fuzzy::System controller = load_system(path);
-  const Wiring wiring = wiring_of(controller, path);
+  std::string why;
+  const auto wiring = wiring_of(controller, why);
+  if (!wiring) {
+    fmt::print(stderr, "{}: error: {}; tune drives the vehicle: its controller reads phi3, phi3_dot, vel_right, vel_left and curv "
+                       "and sets e_right and e_left\n", path, why);
+    throw InputError(path);
+  }
   if (fuzzy::SystemEvaluator(controller).stateful()) {
     fmt::print(stderr, "{}: error: its outputs keep state from one evaluation to the next (lock-previous, or a disabled output); tune runs "
                        "many vehicles through one evaluator and takes controllers without state only\n", path);
@@ -578,7 +224,7 @@ int run_tune(Args args) {
   const auto file = fuzzy::dsl::parse(*source, diagnostics);
   auto sites = fuzzy::dsl::number_sites(*file);
   auto groups = groups_of(line, sites, settings.test.conditions.voltage_limit);
-  Tuning tuning(*source, std::move(sites), std::move(groups), settings, wiring);
+  Tuning tuning(*source, std::move(sites), std::move(groups), settings, *wiring);
 
   const auto started = std::chrono::steady_clock::now();
   const std::vector<double> ones(tuning.groups().size(), 1.0);
@@ -594,11 +240,11 @@ int run_tune(Args args) {
   nlopt::srand(seed);
   std::string algorithms;
   if (global_evaluations > 0) {
-    run_phase(search, global_algorithm, global, global_evaluations, x, tuning.groups());
+    run_phase(search, global_algorithm, global, global_evaluations, x);
     algorithms = fmt::format("{} ({} evaluations)", global == "crs2" ? "CRS2 with local mutation" : "ISRES", global_evaluations);
   }
   if (local_evaluations > 0) {
-    run_phase(search, local_algorithm, local, local_evaluations, x, tuning.groups());
+    run_phase(search, local_algorithm, local, local_evaluations, x);
     algorithms += fmt::format("{}{} ({} evaluations)", algorithms.empty() ? "" : " then ", local == "bobyqa" ? "BOBYQA" : "COBYLA", local_evaluations);
   }
   if (search.visits.empty()) throw UsageError("tune: --global none and --local none leave nothing to search");
@@ -613,7 +259,7 @@ int run_tune(Args args) {
     return exit_bad_input;
   }
   best.score = tuning.score(best.factors, true);  // every user's held torque, for the report (the same score)
-  const std::string text = report(path, tuning, settings, search, before, algorithms, seconds);
+  const std::string text = report(path, tuning, search, before, algorithms, seconds);
   fmt::print(output == "-" ? stderr : stdout, "{}", text);
   if (const int status = write_or_report(output, tuning.text(best.factors)); status != exit_ok) return status;
   if (const auto r = line.value("--report"); !r.empty())
