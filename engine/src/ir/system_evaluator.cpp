@@ -1,16 +1,17 @@
 #include <algorithm>
+#include <utility>
 
 #include "fuzzy/engine/evaluator.hpp"
 
 namespace fuzzy {
 
 SystemEvaluator::SystemEvaluator(const System& system) : inputs_(system.inputs.size()), outputs_(system.outputs.size()) {
-  const SystemProgram program = compile(system);
+  SystemProgram program = compile(system);
   if (program.semantics == Semantics::fuzzc) {
     fuzzc_.emplace(program);
     return;
   }
-  program_ = std::make_shared<const SystemProgram>(program);
+  program_ = std::make_shared<const SystemProgram>(std::move(program));
   state_ = initial_state(*program_);
 }
 

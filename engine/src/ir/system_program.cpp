@@ -355,6 +355,15 @@ class Lowering {
 
 }  // namespace
 
+std::size_t slot_operands(Op op) noexcept {
+  switch (op) {
+    case Op::number: case Op::input: case Op::output: case Op::defuzzify: return 0;
+    case Op::membership: case Op::inverse: case Op::hedge: case Op::fires: case Op::compare: case Op::rank: case Op::finish: return 1;
+    case Op::pick: return 3;
+    default: return 2;  // tnorm, snorm, add, multiply, divide, both, either
+  }
+}
+
 int SystemProgram::samples(const Output& output) noexcept { return output.defuzzifier.resolution; }
 
 SystemProgram lower(const System& system) { return system.semantics == Semantics::fuzzc ? lower_fuzzc(system) : Lowering(system).run(); }

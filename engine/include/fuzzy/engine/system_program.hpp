@@ -131,6 +131,17 @@ struct SystemProgram {
   [[nodiscard]] static int samples(const Output& output) noexcept;
 };
 
+/// How many of an instruction's a, b, c (in that order) are slots it reads: the others
+/// name an output, a rule, or nothing.
+[[nodiscard]] std::size_t slot_operands(SystemProgram::Op op) noexcept;
+
+/// f(slot) for each slot instruction k reads; k may be const or not (f may then rename them).
+template <class Instruction, class F>
+void for_each_operand(Instruction& k, F f) {
+  decltype(&k.a) operands[] = {&k.a, &k.b, &k.c};
+  for (std::size_t i = 0; i < slot_operands(k.op); ++i) f(*operands[i]);
+}
+
 /// A system the compiler cannot turn into straight-line code, and where:
 /// `origin` is the part's "file:line" (empty if unknown).
 struct SystemCompileError : std::runtime_error {

@@ -182,11 +182,7 @@ Liveness liveness(const SystemProgram& p, const std::vector<SystemProgram::Slot>
     const auto& k = p.code[s];
     if (k.op == Op::finish || k.op == Op::defuzzify) live.used[s] = true;
     if (!live.used[s]) continue;
-    const bool reads_b = k.op == Op::tnorm || k.op == Op::snorm || k.op == Op::add || k.op == Op::multiply || k.op == Op::divide ||
-                         k.op == Op::both || k.op == Op::either || k.op == Op::pick;
-    if (k.op != Op::number && k.op != Op::input && k.op != Op::output && k.op != Op::defuzzify) read(k.a);
-    if (reads_b) read(k.b);
-    if (k.op == Op::pick) read(k.c);
+    for_each_operand(k, read);
     if (k.op == Op::membership || k.op == Op::inverse)
       for (const std::size_t i : inputs_read(p, p.terms[k.index])) read(input_slots[i]);
     if (k.op == Op::finish && p.semantics != Semantics::matlab) read(p.outputs[k.index].any_fired);  // MATLAB's: any_rule_fired

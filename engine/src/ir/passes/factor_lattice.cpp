@@ -34,23 +34,6 @@ using ir_detail::StepOp;
 
 constexpr std::size_t max_clauses = 4096;
 
-/// How many of an instruction's a, b, c are slots.
-std::size_t slot_operands(Op op) {
-  switch (op) {
-    case Op::number: case Op::input: case Op::output: case Op::defuzzify: return 0;
-    case Op::membership: case Op::inverse: case Op::hedge: case Op::fires: case Op::compare: case Op::rank: case Op::finish: return 1;
-    case Op::pick: return 3;
-    default: return 2;
-  }
-}
-
-/// Calls f on each of k's slot operands.
-template <class F>
-void for_each_operand(SystemProgram::Instruction& k, F f) {
-  Slot* operands[] = {&k.a, &k.b, &k.c};
-  for (std::size_t i = 0; i < slot_operands(k.op); ++i) f(*operands[i]);
-}
-
 template <class Specs>
 std::uint32_t spec_named(const Specs& specs, std::string_view keyword) {
   for (std::size_t i = 0; i < specs.size(); ++i)
@@ -155,8 +138,7 @@ std::vector<bool> still_read(const SystemProgram& p, const Factoring& lattice, c
     if (!replaced.contains(s)) read[s] = true;
   };
   for (std::size_t s = 0; s < p.code.size(); ++s) {
-    SystemProgram::Instruction k = p.code[s];
-    if (!lattice.is_step(static_cast<Slot>(s))) for_each_operand(k, root);
+    if (!lattice.is_step(static_cast<Slot>(s))) for_each_operand(p.code[s], root);
   }
   for (const SystemProgram::Output& out : p.outputs) {
     for (const auto& a : out.activations) root(a.degree), root(a.fired);
@@ -192,9 +174,8 @@ SystemProgram factor_lattice(SystemProgram p) {
   for (const auto& [slot, clauses] : factored) replaced.insert(slot);
   // The new steps are written right after the last leaf: whatever reads an activation must come later.
   for (std::size_t s = 0; s < after_leaves; ++s) {
-    SystemProgram::Instruction k = p.code[s];
     bool reads_one = false;
-    for_each_operand(k, [&](Slot operand) { reads_one = reads_one || replaced.contains(operand); });
+    for_each_operand(p.code[s], [&](Slot operand) { reads_one = reads_one || replaced.contains(operand); });
     if (reads_one) return p;
   }
   const std::vector<bool> read = still_read(p, lattice, replaced);
